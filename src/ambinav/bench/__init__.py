@@ -1,0 +1,1 @@
+"""VisDia benchmark: datasets, metrics, runners, reports."""

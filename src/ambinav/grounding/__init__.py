@@ -1,0 +1,1 @@
+"""The offline map resolver and candidate tracking."""

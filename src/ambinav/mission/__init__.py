@@ -1,0 +1,1 @@
+"""Missions, scheduler and persistence."""

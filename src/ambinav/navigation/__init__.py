@@ -1,0 +1,1 @@
+"""ambinav.navigation."""

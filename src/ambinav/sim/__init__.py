@@ -1,0 +1,1 @@
+"""MuJoCo simulator: scene specs, world building, rendering, LiDAR, scene generation."""

@@ -1,0 +1,7 @@
+"""Commands of ambinav.sim (registered on the main app by ambinav.cli)."""
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    """Add this package's commands to the main app."""

@@ -1,0 +1,1 @@
+"""The operator console (FastAPI) and the demo."""
