@@ -1,0 +1,1 @@
+"""Imports every built-in resolver so that it registers its name."""

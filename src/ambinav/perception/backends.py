@@ -1,0 +1,1 @@
+"""Imports every built-in perception backend so that it registers its name."""
