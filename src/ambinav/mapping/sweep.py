@@ -42,6 +42,8 @@ class View:
     pose: Pose2D
     mount: CameraMount
     instances: np.ndarray | None = None
+    # The sweep's instance value -> scene id table (shared), so a detector given only a view can name them.
+    instance_ids: dict[int, str] = field(default_factory=dict)
 
     @property
     def T_map_cam(self) -> np.ndarray:
@@ -59,6 +61,10 @@ class Sweep:
     path: Path | None = None
     warnings: list[str] = field(default_factory=list)
     extra: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        for v in self.views:
+            v.instance_ids = v.instance_ids or self.instance_ids
 
     @property
     def intrinsics(self) -> CameraIntrinsics:
