@@ -1,0 +1,211 @@
+"""From the map-frame points of each detection to one box per physical object.
+
+    obs = estimate_observations(points, det_of_point, table, cams)   # one row per detection
+    labels = associate(obs)                                          # (n,) cluster per detection
+
+Position estimate of one detection (``estimator="robust"``, the default):
+
+1. Height band: points below ``FLOOR_CUT`` (floor leaking into the mask) or above
+   ``CEILING_CUT`` are dropped.
+2. Outliers along the view ray: the horizontal range from the camera is compared with its
+   median; points farther off than 0.6 of the category's footprint diagonal (the wall behind, a
+   neighbour) or than 4 robust standard deviations are dropped.
+3. Trimmed extents: 2-98 % quantiles across the ray give the lateral centre (the silhouette is
+   seen whole); along the ray the near edge is the 3 % quantile.
+4. Visible-surface bias: a camera sees the front of a chair, not its centre. The centre along
+   the ray is the near edge plus half the object's depth along the ray, taken from the category
+   size prior rotated by the fitted yaw, or half the visible depth when that is larger.
+
+``estimator="mean"`` is the paper's: the mean of all projected points (no band, no trimming).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from ambinav.geometry.camera import wrap_angle
+
+FLOOR_CUT = 0.04  # m; floor pixels leak into masks; depth noise keeps them below this
+CEILING_CUT = 2.6  # m
+MIN_POINTS = 12  # fewer valid points than this: the detection is not placed
+EDGE_PX = 2.0  # a box this close to the left/right border is truncated
+
+
+def size_prior(category: str) -> np.ndarray | None:
+    """(3,) default extents along the object's own x (front), y, z for a known category."""
+    from ambinav.sim.scene import CATEGORIES  # the shared category table (plain data)
+
+    info = CATEGORIES.get(category)
+    return None if info is None else np.asarray(info.size, float)
+
+
+@dataclass
+class Observations:
+    """One placed detection per row (arrays with the detection count n first).
+
+    view (n,) index into the flat camera list; det (n,) detection index within its view;
+    category (n,) str; score (n,); bbox (n, 4) pixels; center (n, 3), size (n, 3) along the
+    object's own axes, yaw (n,) rad, all in the map frame; weight (n,) trust in the estimate;
+    truncated (n,) bool, box cut by the image's left or right border; n_points (n,) inliers;
+    visible (n, 4, 2) footprint of the seen points alone (a truncated view's reliable part).
+    """
+
+    view: np.ndarray
+    det: np.ndarray
+    category: np.ndarray
+    score: np.ndarray
+    bbox: np.ndarray
+    center: np.ndarray
+    size: np.ndarray
+    yaw: np.ndarray
+    weight: np.ndarray
+    truncated: np.ndarray
+    n_points: np.ndarray
+    visible: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.view)
+
+
+def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, top_cut: bool = False,
+                 bottom_cut: bool = False, estimator: str = "robust"):
+    """Box of one detection from its map-frame points ``P`` (m, 3) seen from camera centre
+    ``cam`` (3,). Returns (center (3,), size (3,), yaw, n_inliers, visible (4, 2)), or None with
+    too few points; ``visible`` is the footprint of the seen points alone.
+
+    ``top_cut`` / ``bottom_cut``: the box touches the image's top / bottom edge, so the measured
+    top / bottom is only a bound and the prior height completes it.
+    """
+    if estimator == "mean":
+        if len(P) < MIN_POINTS:
+            return None
+        lo, hi = np.percentile(P, [2, 98], axis=0)
+        vis = cv2.boxPoints(cv2.minAreaRect(P[:, :2].astype(np.float32))).astype(float)
+        return P.mean(axis=0).astype(float), np.maximum(hi - lo, 0.02), 0.0, len(P), vis
+    P = P[(P[:, 2] > FLOOR_CUT) & (P[:, 2] < CEILING_CUT)]
+    if len(P) < MIN_POINTS:
+        return None
+    d = P[:, :2] - cam[:2].astype(np.float32)
+    r = np.hypot(d[:, 0], d[:, 1])
+    r_med = float(np.median(r))
+    diag = 1.0 if prior is None else float(np.hypot(prior[0], prior[1]))
+    mad = 1.4826 * float(np.median(np.abs(r - r_med)))
+    keep = np.abs(r - r_med) <= max(min(0.6 * diag + 0.1, 4.0 * mad + 0.1), 0.1)
+    P, d = P[keep], d[keep]
+    if len(P) < MIN_POINTS:
+        return None
+    ray = np.median(d, axis=0).astype(float)
+    ray /= max(np.linalg.norm(ray), 1e-9)
+    perp = np.array([-ray[1], ray[0]])
+    a, s = d @ ray.astype(np.float32), d @ perp.astype(np.float32)
+    s_lo, s_hi = np.percentile(s, [2, 98])
+    a_lo, a_hi = np.percentile(a, [3, 97])
+    yaw, dims = _fit_yaw(P[:, :2], prior)
+    if prior is not None:
+        dims = np.maximum(dims, prior[:2])
+    ray_yaw = math.atan2(ray[1], ray[0])
+    depth_along = abs(dims[0] * math.cos(yaw - ray_yaw)) + abs(dims[1] * math.sin(yaw - ray_yaw))
+    along = a_lo + max(depth_along, a_hi - a_lo) / 2.0
+    xy = cam[:2] + along * ray + (s_lo + s_hi) / 2.0 * perp
+    z_lo, z_hi = np.percentile(P[:, 2], [1, 99])
+    bottom, top = float(z_lo), float(z_hi)
+    if prior is not None and bottom_cut:
+        bottom = max(0.0, min(bottom, top - prior[2]))
+    if prior is not None and top_cut:
+        top = max(top, bottom + prior[2])
+    if bottom < 0.12:  # standing on the floor; its lowest few cm fell in the floor band
+        bottom = 0.0
+    h = max(top - bottom, 0.02)
+    vis = cv2.boxPoints(cv2.minAreaRect(P[:, :2].astype(np.float32))).astype(float)
+    return np.array([xy[0], xy[1], bottom + h / 2.0]), np.array([dims[0], dims[1], h]), yaw, len(P), vis
+
+
+def _fit_yaw(xy: np.ndarray, prior: np.ndarray | None) -> tuple[float, np.ndarray]:
+    """Yaw and (2,) extents of the minimum-area rectangle around points (m, 2); the rectangle's
+    side matched to the prior's own x axis is the one whose length ratio agrees with the prior."""
+    (_, _), (w, h), ang = cv2.minAreaRect(xy.astype(np.float32))
+    yaw = math.radians(ang)
+    dims = np.array([w, h], float)
+    if prior is not None and (w >= h) != (prior[0] >= prior[1]) and abs(prior[0] - prior[1]) > 0.05:
+        yaw += math.pi / 2
+        dims = dims[::-1].copy()
+    # A box is the same under a half turn; keep yaw in [-pi/2, pi/2).
+    return float(wrap_angle(2 * yaw) / 2), dims
+
+
+def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
+    """(4, 2) corners of a box's footprint, counter-clockwise, in the map frame."""
+    sx, sy = size[0] / 2.0, size[1] / 2.0
+    local = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]])
+    c, s = math.cos(yaw), math.sin(yaw)
+    return local @ np.array([[c, s], [-s, c]]) + np.asarray(center)[:2]
+
+
+def box_corners(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
+    """(8, 3) corners of a yawed 3D box."""
+    fp = footprint(center, size, yaw)
+    z0, z1 = center[2] - size[2] / 2.0, center[2] + size[2] / 2.0
+    return np.concatenate([np.c_[fp, np.full(4, z0)], np.c_[fp, np.full(4, z1)]])
+
+
+def overlap(fp_a: np.ndarray, fp_b: np.ndarray) -> float:
+    """Intersection area over the smaller area of two convex footprints (4, 2)."""
+    area, _ = cv2.intersectConvexConvex(fp_a.astype(np.float32), fp_b.astype(np.float32))
+    small = min(cv2.contourArea(fp_a.astype(np.float32)), cv2.contourArea(fp_b.astype(np.float32)))
+    return float(area) / small if small > 1e-9 else 0.0
+
+
+def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
+    """Cluster label (n,) per observation: one cluster per physical object.
+
+    Greedy in order of decreasing weight (ties by view, detection: deterministic). An
+    observation joins the closest cluster of its category whose best footprint it overlaps by
+    ``min_overlap`` of the smaller area, whose best footprint holds half of the observation's
+    seen points' footprint (a view cut by the image border completes its box poorly), or whose
+    centre lies within half the smaller footprint side, unless the cluster already holds a detection of the same image: one image never
+    shows one object twice.
+    """
+    n = len(obs)
+    order = np.lexsort((obs.det, obs.view, -obs.weight))
+    labels = np.full(n, -1, int)
+    heads: list[int] = []  # the first (most trusted) member of each cluster
+    members: list[set] = []
+    fps = [footprint(obs.center[i], obs.size[i], obs.yaw[i]) for i in range(n)]
+    for i in order.tolist():
+        best, best_d = -1, math.inf
+        for k, h in enumerate(heads):
+            if obs.category[h] != obs.category[i] or int(obs.view[i]) in members[k]:
+                continue
+            dist = float(np.linalg.norm(obs.center[h, :2] - obs.center[i, :2]))
+            if dist >= np.hypot(*obs.size[h, :2]) + np.hypot(*obs.size[i, :2]):
+                continue
+            near = dist < 0.5 * min(obs.size[h, 0], obs.size[h, 1], obs.size[i, 0], obs.size[i, 1])
+            fits = near or overlap(fps[h], fps[i]) >= min_overlap or overlap(fps[h], obs.visible[i]) >= 0.5
+            if fits and dist < best_d:
+                best, best_d = k, dist
+        if best < 0:
+            heads.append(i)
+            members.append({int(obs.view[i])})
+            labels[i] = len(heads) - 1
+        else:
+            members[best].add(int(obs.view[i]))
+            labels[i] = best
+    return labels
+
+
+def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """(center (3,), size (3,), yaw, score) of one cluster's observations ``idx``.
+
+    Untruncated views are trusted over views cut by the image border when there are any.
+    """
+    full = idx[~obs.truncated[idx]]
+    use = full if len(full) else idx
+    w = obs.weight[use] / obs.weight[use].sum()
+    center = (obs.center[use] * w[:, None]).sum(axis=0)
+    size = (obs.size[use] * w[:, None]).sum(axis=0)
+    best = use[np.argmax(obs.weight[use])]
+    return center, size, float(obs.yaw[best]), float(obs.score[idx].max())

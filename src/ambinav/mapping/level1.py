@@ -1,0 +1,300 @@
+"""Level-1 mapping: sweeps -> detections -> masks -> map-frame points -> one object per thing.
+
+    omap = build_object_map([load_sweep("out/render/p1")], detector="sim", segmenter="sim")
+    omap.save("out/map/objects.json")
+    images = marked_views(omap, sweep)          # one marked RGB image per view
+
+Ids are ``<category><k>`` (``chair7``; spaces in a category become ``_``), numbered from 1 per
+category in this order: by bearing from the first snapshot point, counter-clockwise, starting
+half a view step clockwise of its heading (so view 0's objects come first); ties by distance.
+
+Each object keeps the views and boxes it was detected in. Where a view shows a fused object that
+the detector missed there (in frame, not hidden behind nearer depth), the object's 3D box is
+projected into that view so the marks agree across views; such views are listed in
+``extra["reprojected"]`` as ``"<sweep>/<view>"``. ``extra["scene_id"]`` names the scene object
+whose instance pixels dominate the object's masks (simulator sweeps only; for evaluation — a
+resolver must never read it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+
+from ambinav.errors import InputError
+from ambinav.geometry.projection import Cameras, backproject, project_points
+from ambinav.mapping.fusion import (
+    EDGE_PX,
+    Observations,
+    associate,
+    box_corners,
+    estimate_box,
+    footprint,
+    fuse_cluster,
+    size_prior,
+)
+from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
+from ambinav.mapping.sweep import Sweep, clean_depth
+from ambinav.perception.base import Detections, make_detector, make_segmenter
+from ambinav.perception.boxes import clip_xyxy
+
+
+def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
+                     projection: str = "pinhole", estimator: str = "robust") -> ObjectMap:
+    """Detect, segment, back-project and fuse the objects of one or more sweeps of a space.
+
+    ``detector`` / ``segmenter`` are backend names (``"ssd"``, ``"depth"``) or backend objects;
+    ``segmenter=None`` keeps the detector's own masks.
+    """
+    detections, warnings = perceive(sweeps, detector, segmenter)
+    omap = map_detections(sweeps, detections, projection=projection, estimator=estimator)
+    omap.warnings[:0] = warnings
+    return omap
+
+
+def perceive(sweeps: list[Sweep], detector="sim", segmenter="sim") -> tuple[list[list[Detections]], list[str]]:
+    """Detections with masks for every view of every sweep (``[sweep][view]``) and warnings.
+
+    A view the backend rejects (an ``InputError``) gets no detections and a warning.
+    """
+    det = make_detector(detector) if isinstance(detector, str) else detector
+    seg = make_segmenter(segmenter) if isinstance(segmenter, str) else segmenter
+    out, warnings = [], []
+    for sweep in sweeps:
+        per_view = []
+        for view in sweep.views:
+            h, w = view.depth.shape[:2]
+            try:
+                d = det.detect(view)
+                if seg is not None and len(d):
+                    d = seg.segment(view, d)
+            except InputError as e:
+                warnings.append(f"{sweep.id} view {view.index}: skipped by the detector: {e}")
+                d = Detections.empty(h, w)
+            per_view.append(d)
+        out.append(per_view)
+    return out, warnings
+
+
+def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], projection: str = "pinhole",
+                   estimator: str = "robust", stride: int = 1) -> ObjectMap:
+    """The object map of sweeps whose detections are known (``detections[sweep][view]``).
+
+    ``stride`` > 1 uses every stride-th mask pixel in both directions (faster, nearly as exact).
+    """
+    if not sweeps:
+        raise InputError("no sweep to map.")
+    ids = [s.id for s in sweeps]
+    if len(set(ids)) != len(ids):
+        raise InputError(f"two sweeps share the id {Counter(ids).most_common(1)[0][0]!r}; "
+                         "each snapshot point needs its own id.")
+    warnings = [f"{s.id}: {w}" for s in sweeps for w in s.warnings]
+    flat = [(si, v) for si, s in enumerate(sweeps) for v in s.views]
+    flat_dets = [detections[si][vi] for si, s in enumerate(sweeps) for vi in range(len(s.views))]
+    cams = Cameras.from_views([v for _, v in flat])
+    px, table = _gather_pixels(sweeps, flat, flat_dets, stride, warnings)
+    points = backproject(px["u"], px["v"], px["z"], px["view"], cams, projection)
+    obs, inst = _observe(points, px, table, cams, flat, sweeps, estimator, warnings)
+    objects = _fuse(obs, inst, flat, sweeps)
+    _number(objects, sweeps)
+    _reproject_missed(objects, obs, flat, sweeps, cams)
+    sps = [SnapshotPoint(s.id, s.pose) for s in sweeps]
+    return ObjectMap(objects=objects, snapshot_points=sps, warnings=warnings)
+
+
+def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
+    """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
+    points of one detection are contiguous. ``table`` lists (flat view, detection index, box)."""
+    us, vs, zs, views, dets, insts = [], [], [], [], [], []
+    table = []
+    for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
+        where = f"{sweeps[si].id} view {view.index}"
+        h, w = view.depth.shape[:2]
+        if view.rgb.shape[:2] != (h, w):
+            warnings.append(f"{where} skipped: rgb {view.rgb.shape[1]}x{view.rgb.shape[0]} and "
+                            f"depth {w}x{h} differ in size.")
+            continue
+        if len(d) == 0:
+            warnings.append(f"{where}: no detections.")
+            continue
+        if d.mask is not None and d.mask.shape[1:] != (h, w):
+            warnings.append(f"{where} skipped: masks are {d.mask.shape[2]}x{d.mask.shape[1]}, "
+                            f"the image {w}x{h}.")
+            continue
+        depth = clean_depth(view.depth)
+        boxes = clip_xyxy(d.xyxy, w, h)
+        for j in range(len(d)):
+            x1, y1, x2, y2 = boxes[j]
+            c0, r0 = int(math.floor(x1)), int(math.floor(y1))
+            c1, r1 = int(math.ceil(x2)), int(math.ceil(y2))
+            if c1 - c0 < 2 or r1 - r0 < 2:
+                warnings.append(f"{where}: {d.category[j]} detection {j} skipped: its box "
+                                f"{[round(float(b)) for b in d.xyxy[j]]} is outside the image.")
+                continue
+            # Start on the stride lattice so pixels from overlapping boxes coincide.
+            r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
+            zc = depth[r0s:r1:stride, c0s:c1:stride]
+            ok = np.isfinite(zc)
+            if d.mask is not None:
+                ok &= d.mask[j, r0s:r1:stride, c0s:c1:stride]
+            rr, cc = np.nonzero(ok)
+            if len(rr) == 0:
+                warnings.append(f"{where}: {d.category[j]} detection {j} skipped: no valid depth "
+                                "in its mask.")
+                continue
+            g = len(table)
+            table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
+            us.append(cc * stride + c0s)
+            vs.append(rr * stride + r0s)
+            zs.append(zc[rr, cc])
+            views.append(np.full(len(rr), fi, np.int32))
+            dets.append(np.full(len(rr), g, np.int32))
+            if view.instances is not None:
+                insts.append(view.instances[r0s:r1:stride, c0s:c1:stride][rr, cc].astype(np.int64))
+            else:
+                insts.append(np.zeros(len(rr), np.int64))
+
+    def cat(parts, dtype):
+        return np.concatenate(parts).astype(dtype, copy=False) if parts else np.zeros(0, dtype)
+
+    px = {"u": cat(us, np.int32), "v": cat(vs, np.int32), "z": cat(zs, np.float32),
+          "view": cat(views, np.int32), "det": cat(dets, np.int32), "inst": cat(insts, np.int64)}
+    return px, table
+
+
+def _observe(points, px, table, cams, flat, sweeps, estimator, warnings):
+    """Observations (one per placed detection) and each one's dominant instance value."""
+    n = len(table)
+    bounds = np.searchsorted(px["det"], np.arange(n + 1))
+    rows, inst = [], []
+    for g, (fi, j, box, cat, score) in enumerate(table):
+        s, e = bounds[g], bounds[g + 1]
+        w_img, h_img = cams.size[fi]
+        top_cut, bottom_cut = box[1] <= EDGE_PX, box[3] >= h_img - EDGE_PX
+        est = estimate_box(points[s:e], cams.centers[fi], size_prior(cat), top_cut, bottom_cut, estimator)
+        si, view = flat[fi]
+        if est is None:
+            warnings.append(f"{sweeps[si].id} view {view.index}: {cat} detection {j} skipped: "
+                            "too few points with valid depth in the object's height band.")
+            continue
+        center, size, yaw, n_in, visible = est
+        truncated = box[0] <= EDGE_PX or box[2] >= w_img - EDGE_PX
+        weight = n_in * max(score, 0.05) * (0.15 if truncated else 1.0)
+        rows.append((fi, j, cat, score, box, center, size, yaw, weight, truncated, n_in, visible))
+        vals = px["inst"][s:e]
+        vals = vals[vals > 0]
+        if len(vals):
+            u, c = np.unique(vals, return_counts=True)
+            inst.append((int(u[np.argmax(c)]), int(c.max())))
+        else:
+            inst.append((0, 0))
+    cols = list(zip(*rows, strict=True)) if rows else [[] for _ in range(12)]
+    obs = Observations(
+        view=np.array(cols[0], int), det=np.array(cols[1], int), category=np.array(cols[2], object),
+        score=np.array(cols[3], float), bbox=np.array(cols[4], float).reshape(-1, 4),
+        center=np.array(cols[5], float).reshape(-1, 3), size=np.array(cols[6], float).reshape(-1, 3),
+        yaw=np.array(cols[7], float), weight=np.array(cols[8], float),
+        truncated=np.array(cols[9], bool), n_points=np.array(cols[10], int),
+        visible=np.array(cols[11], float).reshape(-1, 4, 2))
+    return obs, inst
+
+
+def _fuse(obs: Observations, inst, flat, sweeps) -> list[MapObject]:
+    labels = associate(obs)
+    objects = []
+    for k in range(labels.max() + 1 if len(labels) else 0):
+        idx = np.flatnonzero(labels == k)
+        center, size, yaw, score = fuse_cluster(obs, idx)
+        views = []
+        votes: Counter = Counter()
+        for i in idx[np.lexsort((obs.det[idx], obs.view[idx]))]:
+            si, view = flat[obs.view[i]]
+            views.append(ViewRef(sweeps[si].id, view.index, [float(b) for b in obs.bbox[i]]))
+            value, count = inst[i]
+            scene_id = sweeps[si].instance_ids.get(value) if value else None
+            if scene_id is not None:
+                votes[scene_id] += count
+        extra = {"scene_id": votes.most_common(1)[0][0]} if votes else {}
+        objects.append(MapObject(
+            id="", category=str(obs.category[idx[0]]), center=center, size=size, yaw=yaw,
+            score=score, views=views, footprint=footprint(center, size, yaw), extra=extra))
+    return objects
+
+
+def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
+    """Give ids ``<category><k>`` in the documented bearing order from the first snapshot point."""
+    origin = sweeps[0].pose
+    step = 2 * math.pi / max(len(sweeps[0].views), 1)
+    start = origin.yaw - step / 2
+
+    def key(o: MapObject):
+        dx, dy = o.center[0] - origin.x, o.center[1] - origin.y
+        bearing = (math.atan2(dy, dx) - start) % (2 * math.pi)
+        return (round(bearing, 4), round(math.hypot(dx, dy), 4))
+
+    counts: Counter = Counter()
+    for o in sorted(objects, key=lambda o: (o.category, key(o))):
+        counts[o.category] += 1
+        o.id = f"{o.category.replace(' ', '_')}{counts[o.category]}"
+    objects.sort(key=lambda o: (o.category, int(o.id[len(o.category):])))
+
+
+def _reproject_missed(objects, obs, flat, sweeps, cams, min_inside: float = 0.5,
+                      min_agree: float = 0.25) -> None:
+    """Add the projected 3D box to the views that show an object its detector missed.
+
+    A view shows the box when the box is in front of the camera, at least ``min_inside`` of its
+    projected area lies in the image, and ``min_agree`` of the valid depth inside the box lies
+    within the box's depth range (nothing nearer hides it, and it is not empty space).
+    """
+    if not objects:
+        return
+    corners = np.stack([box_corners(o.center, o.size, o.yaw) for o in objects])  # (m, 8, 3)
+    for fi, (si, view) in enumerate(flat):
+        key = (sweeps[si].id, view.index)
+        w, h = cams.size[fi]
+        uv, z = project_points(corners, cams, fi)  # (m, 8, 2), (m, 8)
+        depth = None
+        for k, o in enumerate(objects):
+            if np.any(z[k] <= 0.2) or any((r.sweep, r.view) == key for r in o.views):
+                continue
+            x1, y1 = uv[k].min(axis=0)
+            x2, y2 = uv[k].max(axis=0)
+            area = (x2 - x1) * (y2 - y1)
+            cx1, cy1, cx2, cy2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
+            if cx2 - cx1 < 6 or cy2 - cy1 < 6 or (cx2 - cx1) * (cy2 - cy1) < min_inside * area:
+                continue
+            if depth is None:
+                depth = clean_depth(view.depth)
+            crop = depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]
+            valid = crop[np.isfinite(crop)]
+            if len(valid) == 0:
+                continue
+            agree = np.mean((valid >= z[k].min() - 0.15) & (valid <= z[k].max() + 0.15))
+            if agree < min_agree:
+                continue
+            o.views.append(ViewRef(key[0], key[1], [float(cx1), float(cy1), float(cx2), float(cy2)]))
+            o.extra.setdefault("reprojected", []).append(f"{key[0]}/{key[1]}")
+
+
+def marked_views(omap: ObjectMap, sweep: Sweep, ids=None, highlight=None) -> list[np.ndarray]:
+    """One marked RGB image (H, W, 3) per view of ``sweep``: every object seen there (or only
+    ``ids``) with its box and id tag; ``highlight`` ids are drawn emphasised."""
+    from ambinav.marks.draw import annotate
+
+    wanted = None if ids is None else set(ids)
+    out = []
+    for view in sweep.views:
+        boxes, names = [], []
+        for o in omap.objects:
+            if wanted is not None and o.id not in wanted:
+                continue
+            for r in o.views:
+                if r.sweep == sweep.id and r.view == view.index:
+                    boxes.append(r.bbox)
+                    names.append(o.id)
+                    break
+        out.append(annotate(view.rgb, np.asarray(boxes, float).reshape(-1, 4), names, highlight))
+    return out

@@ -1,0 +1,101 @@
+"""A tiny analytic world for the Level-1 tests: yawed boxes in a rectangular room, ray-cast
+exactly (z-depth and instance images), so expected positions are known to the millimetre."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from ambinav.geometry.camera import CameraIntrinsics, CameraMount, Pose2D
+from ambinav.mapping.sweep import Sweep, View, view_yaws
+
+
+@dataclass
+class Box:
+    scene_id: str
+    center: tuple[float, float]  # footprint centre (m)
+    size: tuple[float, float, float]  # along own x, y, z
+    yaw: float = 0.0
+    bottom: float = 0.0
+    color: tuple[int, int, int] = (200, 60, 40)
+
+
+def raycast(boxes: list[Box], room: tuple[float, float, float], view_pose: Pose2D, K: CameraIntrinsics,
+            mount: CameraMount, noise: float = 0.0, rng=None):
+    """(rgb (H, W, 3) uint8, depth (H, W) float32 z-depth, instances (H, W) uint16) of one view."""
+    from ambinav.geometry.camera import T_map_cam_from
+
+    T = T_map_cam_from(view_pose, mount)
+    u, v = np.meshgrid(np.arange(K.width) + 0.5, np.arange(K.height) + 0.5)
+    d_cam = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u)], -1).reshape(-1, 3)
+    d = d_cam @ T[:3, :3].T  # ray per unit z-depth, map frame
+    o = T[:3, 3]
+    best = np.full(len(d), np.inf)
+    inst = np.zeros(len(d), np.uint16)
+    rgb = np.tile(np.array([180, 180, 170], np.uint8), (len(d), 1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for axis, lo, hi in ((0, 0.0, room[0]), (1, 0.0, room[1]), (2, 0.0, room[2])):
+            for plane in (lo, hi):
+                t = (plane - o[axis]) / d[:, axis]
+                t[t <= 0] = np.inf
+                closer = t < best
+                best[closer] = t[closer]
+                rgb[closer] = (120, 100, 80) if axis == 2 and plane == 0 else (200, 200, 190)
+        for k, b in enumerate(boxes):
+            c, s = math.cos(b.yaw), math.sin(b.yaw)
+            R = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+            ctr = np.array([b.center[0], b.center[1], b.bottom + b.size[2] / 2])
+            ol = R.T @ (o - ctr)
+            dl = d @ R
+            half = np.asarray(b.size) / 2
+            t1, t2 = (-half - ol) / dl, (half - ol) / dl
+            tn = np.nanmax(np.minimum(t1, t2), axis=1)
+            tf = np.nanmin(np.maximum(t1, t2), axis=1)
+            hit = (tn <= tf) & (tn > 0) & (tn < best)
+            best[hit] = tn[hit]
+            inst[hit] = k + 1
+            rgb[hit] = b.color
+    depth = best.astype(np.float32)
+    if noise:
+        rng = rng or np.random.default_rng(0)
+        depth = depth + rng.normal(0, noise, depth.shape).astype(np.float32) * depth ** 2
+    shape = (K.height, K.width)
+    return rgb.reshape(*shape, 3), depth.reshape(shape), inst.reshape(shape)
+
+
+def make_sweep(boxes, pose=(4.0, 3.2, 0.0), sweep_id="p1", room=(8.0, 6.5, 2.8), width=160, height=120,
+               hfov=math.radians(70), omega=8, noise=0.0, pitch=0.0, seed=0) -> Sweep:
+    K = CameraIntrinsics.from_fov(width, height, hfov)
+    mount = CameraMount(height=1.1, pitch=pitch)
+    p = Pose2D(*pose)
+    rng = np.random.default_rng(seed)
+    views = []
+    for i, yaw in enumerate(view_yaws(p.yaw, omega)):
+        vp = Pose2D(p.x, p.y, yaw)
+        rgb, depth, inst = raycast(boxes, room, vp, K, mount, noise, rng)
+        views.append(View(i, rgb, depth, K, vp, mount, inst))
+    return Sweep(sweep_id, p, views, {k + 1: b.scene_id for k, b in enumerate(boxes)})
+
+
+MEETING = [
+    Box("chair-1", (6.0, 3.2), (0.55, 0.55, 0.9), 0.3),
+    Box("chair-2", (5.8, 4.4), (0.55, 0.55, 0.9), -0.4, color=(40, 60, 200)),
+    Box("chair-3", (2.5, 4.6), (0.55, 0.55, 0.9), 1.0),
+    Box("table-1", (4.0, 5.4), (1.6, 0.8, 0.75), 0.0, color=(150, 110, 60)),
+    Box("chair-4", (2.2, 1.5), (0.55, 0.55, 0.9), 2.0),
+    Box("cabinet-1", (6.8, 1.0), (0.45, 0.9, 1.0), math.pi / 2, color=(230, 230, 230)),
+]
+
+
+@pytest.fixture(scope="session")
+def world():
+    """Boxes of a small meeting room and a factory for its sweeps."""
+    return MEETING, make_sweep
+
+
+@pytest.fixture(scope="session")
+def meeting_sweep():
+    return make_sweep(MEETING)
