@@ -1,1 +1,2 @@
 """Imports every built-in resolver so that it registers its name."""
+import ambinav.vlm.resolver  # noqa: F401  (vlm, hybrid)
