@@ -1,0 +1,287 @@
+"""The VisDia-Sim dataset generator: scenes, renders and dialogue items with exact ground truth.
+
+    ambinav bench generate --out visdia-sim [--scale 2]
+
+Per space it writes the scene spec, renders the sweeps and maps, finds which objects the
+robot can see (instance masks), and builds dialogue items like the paper's:
+
+- type A: D1 already names one object, but only by a relation that is hard to see
+  ("the chair closest to the whiteboard"); each later turn adds another fact about it;
+- type B: D1 covers n_1 > 1 objects ("Please go to the chair."); each turn narrows the set
+  until n_k = 1.
+
+The candidate set of every turn is computed from the scene geometry (``relations``), never
+typed, and each relation is only said when it is clear with a margin.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ambinav.bench import phrases
+from ambinav.bench.dataset import Dataset, Item, Turn, save_dataset
+from ambinav.bench.relations import SPOKEN_COLORS, Constraint, SceneGeometry
+from ambinav.errors import InputError
+from ambinav.sim.scene import SceneSpec, as_scene
+
+# The paper's VisDia: (space, dialogue type, items per scene). Snapshot points come with the scene.
+STANDARD_PLAN: list[tuple[str, str, int]] = [
+    ("meeting-room-1", "A", 10),
+    ("office", "A", 15),
+    ("meeting-room-2", "B", 15),
+    ("classroom", "B", 5),
+    ("cafeteria", "B", 20),
+]
+SHORT = {"meeting-room-1": "mr1", "office": "off", "meeting-room-2": "mr2", "classroom": "cls",
+         "cafeteria": "caf"}
+# Fraction of one view's pixels an object must cover in some view to count as seen.
+MIN_VISIBLE_SHARE = 0.0015
+NTH_MAX_SET = 6  # nobody counts "the fifth chair from the left" in a row of twelve
+
+
+@dataclass
+class _Plan:
+    """One dialogue being built: the target, constraints said so far, and the candidate sets."""
+
+    target: str
+    turns: list[tuple[list[Constraint | None], list[str]]]
+
+
+def visible_ids(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE_SHARE) -> set[str]:
+    """Scene ids whose instance pixels cover at least ``min_share`` of some view of the sweeps."""
+    import cv2
+
+    seen: set[str] = set()
+    for d in map(Path, sweep_dirs):
+        table_path = d / "instances.json"
+        if not table_path.is_file():
+            continue
+        table = {int(k): v for k, v in json.loads(table_path.read_text(encoding="utf-8")).items()}
+        for png in sorted(d.glob("instances_*.png")):
+            inst = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
+            if inst is None:
+                continue
+            counts = np.bincount(inst.reshape(-1).astype(np.int64))
+            need = min_share * inst.size
+            seen |= {table[v] for v in np.flatnonzero(counts >= need) if v in table}
+    return seen
+
+
+class ItemBuilder:
+    """Builds dialogue items for one scene and one snapshot point."""
+
+    def __init__(self, scene: SceneSpec | dict, point_id: str, observable: set[str] | None = None,
+                 rng: random.Random | None = None):
+        self.scene = as_scene(scene)
+        self.point = self.scene.point(point_id)
+        self.geo = SceneGeometry.from_scene(self.scene, viewpoint=self.point.pose)
+        self.rng = rng or random.Random(0)
+        ids = [o.id for o in self.scene.objects]
+        self.observable = [i for i in ids if observable is None or i in observable]
+        self.members: dict[str, list[str]] = {}
+        for oid in self.observable:
+            self.members.setdefault(self.geo.category[self.geo.index[oid]], []).append(oid)
+        self.anchors = self._anchors()
+
+    # --- anchors ----------------------------------------------------------------------
+
+    def _anchors(self) -> dict[str, str]:
+        """Objects a speaker can name without ambiguity -> their noun phrase ("the red sofa")."""
+        out: dict[str, str] = {}
+        for cat, ids in self.members.items():
+            word = phrases.category_word(cat)
+            if len(ids) == 1:
+                out[ids[0]] = f"the {word}"
+                continue
+            colors = [self.geo.color[self.geo.index[i]] for i in ids]
+            for oid, col in zip(ids, colors, strict=True):
+                if col in SPOKEN_COLORS and colors.count(col) == 1:
+                    # only when no other member could pass for that colour
+                    if self.geo.filter_set(Constraint("color", value=col), ids) == [oid]:
+                        out[oid] = f"the {col} {word}"
+        return out
+
+    # --- constraints ------------------------------------------------------------------
+
+    def options(self, target: str, ids: list[str]) -> list[tuple[Constraint, list[str]]]:
+        """Every clear constraint that is true of ``target`` within ``ids``, with what it leaves."""
+        g, t = self.geo, self.geo.index[target]
+        cands: list[Constraint] = [Constraint("color", value=g.color[t]), Constraint("tall"),
+                                   Constraint("big"), Constraint("small")]
+        for a in self.anchors:
+            if a == target or g.category[g.index[a]] == g.category[t]:
+                continue
+            cands += [Constraint(k, anchor=a) for k in ("near", "left_of", "right_of", "closest", "farthest")]
+            if g.on[t] == a:
+                cands.append(Constraint("on", anchor=a))
+        if len(ids) <= NTH_MAX_SET:
+            cands += [Constraint(k, value=n) for k in ("nth_left", "nth_right") for n in (1, 2, 3)
+                      if n <= len(ids)]
+        out = []
+        for c in cands:
+            kept = g.holds(c, target, ids)
+            if kept is not None:
+                out.append((c, sorted(kept)))
+        return out
+
+    # --- phrasing ---------------------------------------------------------------------
+
+    def _np(self, c: Constraint | None, cat: str) -> str:
+        return phrases.noun_phrase(self.rng, c, cat, self.anchors.get(c.anchor) if c else None)
+
+    def _pred(self, c: Constraint, cat: str) -> str:
+        return phrases.predicate(self.rng, c, cat, self.anchors.get(c.anchor))
+
+    # --- items ------------------------------------------------------------------------
+
+    def targets(self, min_members: int = 2) -> list[str]:
+        return [i for cat, ids in self.members.items() if len(ids) >= min_members for i in ids]
+
+    def type_a(self, target: str, k: int) -> list[Turn] | None:
+        """D1 names ``target`` uniquely; k - 1 more turns add facts that are also true of it."""
+        cat = self.geo.category[self.geo.index[target]]
+        members = self.members[cat]
+        opts = self.options(target, members)
+        unique = [c for c, kept in opts if kept == [target]]
+        if not unique:
+            return None
+        # relations first: a colour alone is too easy to be a type-A opening
+        spatial = [c for c in unique if c.kind not in ("color", "tall", "big", "small")]
+        first = self.rng.choice(spatial or unique)
+        more = [c for c, _ in opts if c != first and (c.kind, c.anchor) != (first.kind, first.anchor)]
+        self.rng.shuffle(more)
+        chosen = [first] + more[: k - 1]
+        if len(chosen) < 2:
+            return None
+        turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat)), [target], relation=first.to_dict())]
+        for i, c in enumerate(chosen[1:], start=2):
+            text = phrases.later_turn_a(self.rng, self._pred(c, cat), cat, last=i == len(chosen))
+            turns.append(Turn(text, [target], relation=c.to_dict()))
+        return turns
+
+    def type_b(self, target: str, k: int) -> list[Turn] | None:
+        """D1 covers n_1 > 1 objects with ``target`` among them; each turn narrows; the last leaves it alone."""
+        cat = self.geo.category[self.geo.index[target]]
+        members = sorted(self.members[cat])
+        first: Constraint | None = None
+        current = members
+        if len(members) > 12 or self.rng.random() < 0.3:
+            wide = [(c, kept) for c, kept in self.options(target, members)
+                    if not c.superlative and 1 < len(kept) < len(members)]
+            if wide:
+                first, current = self.rng.choice(wide)
+        if len(current) < 2:
+            return None
+        turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat)), list(current),
+                      relation=None if first is None else first.to_dict())]
+        used = {first} if first else set()
+        while len(current) > 1:
+            opts = [(c, kept) for c, kept in self.options(target, current)
+                    if c not in used and len(kept) < len(current)]
+            if not opts:
+                return None
+            last_turn = len(turns) + 1 >= k
+            final = [(c, kept) for c, kept in opts if kept == [target]]
+            narrowing = [(c, kept) for c, kept in opts if len(kept) > 1]
+            pool = final if (last_turn or not narrowing) and final else narrowing or final
+            c, kept = self.rng.choice(pool)
+            used.add(c)
+            current = kept
+            turns.append(Turn(phrases.later_turn_b(self.rng, c, cat, self.anchors.get(c.anchor)),
+                              list(current), relation=c.to_dict()))
+            if len(turns) > k + 1:
+                return None
+        return turns
+
+
+def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
+                   observable: set[str] | None = None, prefix: str | None = None,
+                   scene_path: str | None = None, render_path: str | None = None) -> list[Item]:
+    """``n`` dialogue items of type ``kind`` ("A" or "B") over the scene's snapshot points, in turn.
+
+    Raises InputError when the scene cannot give that many distinct items (too few objects
+    of one category, no nameable landmarks).
+    """
+    sc = as_scene(scene)
+    if kind not in ("A", "B"):
+        raise InputError(f"dialogue type must be 'A' or 'B', got {kind!r}.")
+    if not sc.snapshot_points:
+        raise InputError(f"scene {sc.name!r} has no snapshot point to speak from.")
+    rng = random.Random(f"{sc.name}:{seed}:{kind}")
+    builders = [ItemBuilder(sc, p.id, observable, rng) for p in sc.snapshot_points]
+    prefix = prefix or SHORT.get(sc.name, sc.name)
+    items: list[Item] = []
+    seen: set[tuple] = set()
+    attempts = 0
+    while len(items) < n:
+        attempts += 1
+        if attempts > 60 * n + 200:
+            raise InputError(f"scene {sc.name!r} (seed {seed}) gave only {len(items)} distinct type-{kind} "
+                             f"items of {n}: too few similar objects or landmarks.")
+        b = builders[len(items) % len(builders)]
+        targets = b.targets()
+        if not targets:
+            continue
+        target = rng.choice(targets)
+        k = rng.choice([2, 3, 3, 4, 4, 5]) if kind == "A" else rng.choice([2, 3, 3, 4])
+        turns = b.type_a(target, k) if kind == "A" else b.type_b(target, k)
+        if turns is None:
+            continue
+        key = (b.point.id, target, tuple(json.dumps(t.relation, sort_keys=True) for t in turns))
+        if key in seen:
+            continue
+        seen.add(key)
+        items.append(Item(f"{prefix}-{kind.lower()}-{len(items) + 1:02d}", sc.name, kind, target, turns,
+                          scene=scene_path, snapshot_point=b.point.id, render=render_path,
+                          extra={"seed": seed, "viewpoint": list(b.point.pose)}))
+    return items
+
+
+def generate_dataset(out: str | Path, scale: int = 1, *, width: int = 640, height: int = 480,
+                     plan: list[tuple[str, str, int]] | None = None,
+                     progress: Callable[[str], None] | None = None) -> Dataset:
+    """Write the VisDia-Sim dataset to ``out``: scenes/, render/, dataset.json.
+
+    ``scale`` N makes N times more items from scenes of other seeds (seeds 0..N-1).
+    Rendering is skipped for a scene whose render folder is already complete.
+    """
+    from ambinav.sim.generate import generate_scene
+    from ambinav.sim.render import render_scene
+    from ambinav.sim.scene import save_scene
+
+    if scale < 1:
+        raise InputError(f"--scale must be at least 1, got {scale}.")
+    out = Path(out)
+    plan = plan or STANDARD_PLAN
+    items: list[Item] = []
+    for space, kind, n in plan:
+        for seed in range(scale):
+            stem = space if seed == 0 else f"{space}-s{seed}"
+            if progress:
+                progress(f"{stem}: scene")
+            scene = as_scene(generate_scene(space, seed=seed))
+            scene_rel = f"scenes/{stem}.json"
+            save_scene(scene, out / scene_rel)
+            render_rel = f"render/{stem}"
+            render_dir = out / render_rel
+            done = render_dir / "DONE"
+            if not (done.is_file() and done.read_text() == f"{width}x{height}"):
+                if progress:
+                    progress(f"{stem}: rendering {len(scene.snapshot_points)} snapshot point(s)")
+                render_scene(scene, render_dir, width=width, height=height)
+                done.write_text(f"{width}x{height}")
+            seen = visible_ids(render_dir / p.id for p in scene.snapshot_points)
+            if progress:
+                progress(f"{stem}: {n} type-{kind} dialogues")
+            prefix = SHORT.get(space, space) + ("" if seed == 0 else f"-s{seed}")
+            items += generate_items(scene, kind, n, seed=seed, observable=seen, prefix=prefix,
+                                    scene_path=scene_rel, render_path=render_rel)
+    ds = Dataset("visdia-sim", items, 1, out, {"scale": scale, "image_size": [width, height]})
+    save_dataset(ds, out / "dataset.json")
+    return ds

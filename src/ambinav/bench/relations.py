@@ -1,0 +1,255 @@
+"""Ground-truth spatial relations over a scene spec: the geometry behind every dialogue turn.
+
+    g = SceneGeometry.from_scene(scene, viewpoint=(4.0, 3.2, 0.0))
+    g.filter_set(Constraint("left_of", anchor="door-1"), ["chair-1", "chair-4", "chair-9"])
+    # -> ["chair-4"] or None when some chair is too close to the line to say
+
+Every relation is decided with a margin: when a candidate sits too close to the boundary
+(a chair almost straight ahead of the door, two chairs almost as close to the whiteboard)
+the relation is *unusable* for that candidate set and the generator does not say it. So the
+candidate sets in a dataset hold under any sensible reading of the words and under the
+small position errors of a real map.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ambinav.sim.scene import COLORS, SceneSpec, as_scene, base_height, footprint
+
+# Margins (metres, degrees) that make a relation clear enough to say.
+NEAR_IN, NEAR_OUT = 0.5, 1.4  # gap to the anchor: "next to" <= NEAR_IN, clearly not >= NEAR_OUT
+SUPERLATIVE_MARGIN = 0.35  # the winner is closer (or farther) than the runner-up by this much
+SIDE_MIN_DEG, SIDE_MAX_DEG = 8.0, 150.0  # "left of X": bearing this far from X, not behind
+SIDE_MIN_LATERAL = 0.3  # ... and this far sideways from the line of sight to X
+ORDER_MIN_DEG = 9.0  # neighbours in a left-to-right order differ by this much bearing
+HEIGHT_GAP = 0.12  # "the high chair": its top is this much above every other's
+AREA_RATIO = 1.6  # "the big table": footprint area this many times every other's
+COLOR_DISTANCE = 0.35  # colours closer than this (RGB, 0..1) could be mistaken for each other
+
+# Colour words people use; the scene's finer names ("dark wood", "cream") are not said.
+SPOKEN_COLORS = ("black", "white", "gray", "red", "orange", "yellow", "green", "blue", "purple",
+                 "pink", "brown")
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """One thing a speaker can say about the target.
+
+    kind: ``color``, ``tall``, ``big``, ``small``, ``near``, ``left_of``, ``right_of``, ``on``
+    (filters), ``closest``, ``farthest``, ``nth_left``, ``nth_right`` (superlatives over a set).
+    """
+
+    kind: str
+    anchor: str | None = None  # scene id of the anchor object
+    value: str | int | None = None  # colour name, or n of "n-th from the left"
+
+    @property
+    def superlative(self) -> bool:
+        return self.kind in SUPERLATIVES
+
+    def to_dict(self) -> dict:
+        d: dict = {"kind": self.kind}
+        if self.anchor is not None:
+            d["anchor"] = self.anchor
+        if self.value is not None:
+            d["value"] = self.value
+        return d
+
+
+FILTERS = ("color", "tall", "big", "small", "near", "left_of", "right_of", "on")
+SUPERLATIVES = ("closest", "farthest", "nth_left", "nth_right")
+
+
+@dataclass
+class SceneGeometry:
+    """Arrays over the scene's objects (row i = ``ids[i]``) and the speaker's viewpoint."""
+
+    ids: list[str]
+    category: list[str]
+    color: list[str | None]
+    on: list[str | None]
+    xy: np.ndarray  # (n, 2) footprint centres, map frame
+    corners: np.ndarray  # (n, 4, 2) footprints
+    top: np.ndarray  # (n,) height of the top above the floor
+    area: np.ndarray  # (n,) footprint area
+    viewpoint: np.ndarray | None = None  # (3,) x, y, yaw
+    index: dict[str, int] = field(default_factory=dict)
+
+    @classmethod
+    def from_scene(cls, scene: SceneSpec | dict, viewpoint=None) -> SceneGeometry:
+        sc = as_scene(scene)
+        objs = sc.objects
+        corners = np.array([footprint(o) for o in objs]).reshape(-1, 4, 2)
+        top = np.array([base_height(sc, o) + o.size[2] for o in objs])
+        g = cls([o.id for o in objs], [o.category for o in objs], [o.color for o in objs],
+                [o.on for o in objs], np.array([o.position for o in objs], float).reshape(-1, 2),
+                corners, top, np.array([o.size[0] * o.size[1] for o in objs]),
+                None if viewpoint is None else np.asarray(viewpoint, float))
+        g.index = {oid: i for i, oid in enumerate(g.ids)}
+        return g
+
+    def with_viewpoint(self, viewpoint) -> SceneGeometry:
+        out = SceneGeometry(self.ids, self.category, self.color, self.on, self.xy, self.corners,
+                            self.top, self.area, np.asarray(viewpoint, float), self.index)
+        return out
+
+    def rows(self, ids) -> np.ndarray:
+        return np.array([self.index[i] for i in ids], int)
+
+    # --- distances and bearings --------------------------------------------------------
+
+    def gaps(self, ids, anchor: str) -> np.ndarray:
+        """(m,) edge-to-edge distance on the floor between each object's footprint and the anchor's."""
+        a = self.corners[self.index[anchor]]  # (4, 2)
+        b = self.corners[self.rows(ids)]  # (m, 4, 2)
+        # two disjoint rectangles are closest at a corner of one of them
+        b_to_a = _points_to_rects(b.reshape(-1, 2), a[None]).reshape(-1, 4).min(axis=1)
+        a_to_b = _points_to_rects(a, b).min(axis=0)
+        return np.minimum(b_to_a, a_to_b)
+
+    def centre_distances(self, ids, anchor: str) -> np.ndarray:
+        return np.linalg.norm(self.xy[self.rows(ids)] - self.xy[self.index[anchor]], axis=1)
+
+    def bearings(self, ids) -> np.ndarray:
+        """(m,) direction (rad) of each object's centre as seen from the viewpoint."""
+        d = self.xy[self.rows(ids)] - self.viewpoint[:2]
+        return np.arctan2(d[:, 1], d[:, 0])
+
+    # --- relations -------------------------------------------------------------------
+
+    def filter_set(self, c: Constraint, ids: list[str]) -> list[str] | None:
+        """The members of ``ids`` the constraint keeps, or None when it is unclear for some member."""
+        ids = [i for i in ids if i != c.anchor]
+        if not ids:
+            return None
+        r = self.rows(ids)
+        if c.kind == "color":
+            if c.value not in SPOKEN_COLORS:
+                return None
+            same = np.array([self.color[i] == c.value for i in r])
+            rgb = np.array([COLORS.get(self.color[i] or "", (9.0, 9.0, 9.0)) for i in r])
+            dist = np.linalg.norm(rgb - np.asarray(COLORS[c.value]), axis=1)
+            if np.any(~same & (dist < COLOR_DISTANCE)):
+                return None
+            keep = same
+        elif c.kind in ("tall", "big", "small"):
+            values = self.top[r] if c.kind == "tall" else self.area[r]
+            keep = _split(values, c.kind)
+            if keep is None:
+                return None
+        elif c.kind == "near":
+            g = self.gaps(ids, c.anchor)
+            if np.any((g > NEAR_IN) & (g < NEAR_OUT)):
+                return None
+            keep = g <= NEAR_IN
+        elif c.kind in ("left_of", "right_of"):
+            if self.viewpoint is None:
+                return None
+            side = self._sides(ids, c.anchor)
+            if side is None:
+                return None
+            keep = side > 0 if c.kind == "left_of" else side < 0
+        elif c.kind == "on":
+            keep = np.array([self.on[i] == c.anchor for i in r])
+        else:
+            raise ValueError(f"{c.kind} is not a filter")
+        return [oid for oid, k in zip(ids, keep, strict=True) if k]
+
+    def pick(self, c: Constraint, ids: list[str]) -> str | None:
+        """The single member of ``ids`` a superlative names, or None when it is not clear."""
+        ids = [i for i in ids if i != c.anchor]
+        if len(ids) < 2:
+            return None
+        if c.kind in ("closest", "farthest"):
+            sign = 1.0 if c.kind == "closest" else -1.0
+            winners = set()
+            for d in (self.centre_distances(ids, c.anchor), self.gaps(ids, c.anchor)):
+                order = np.argsort(sign * d)
+                if abs(d[order[1]] - d[order[0]]) < SUPERLATIVE_MARGIN:
+                    return None
+                winners.add(ids[order[0]])
+            return winners.pop() if len(winners) == 1 else None
+        if c.kind in ("nth_left", "nth_right"):
+            if self.viewpoint is None:
+                return None
+            order = self._left_to_right(ids)
+            if order is None:
+                return None
+            n = int(c.value)
+            if not 1 <= n <= len(order):
+                return None
+            return order[n - 1] if c.kind == "nth_left" else order[-n]
+        raise ValueError(f"{c.kind} is not a superlative")
+
+    def holds(self, c: Constraint, target: str, ids: list[str]) -> list[str] | None:
+        """The subset of ``ids`` left after saying ``c``, when that is clear and keeps ``target``."""
+        if c.superlative:
+            got = self.pick(c, ids)
+            return [got] if got == target else None
+        kept = self.filter_set(c, ids)
+        return kept if kept is not None and target in kept else None
+
+    def _sides(self, ids, anchor: str) -> np.ndarray | None:
+        """+1 left of the anchor as seen from the viewpoint, -1 right; None if any is unclear."""
+        v = self.viewpoint[:2]
+        to_anchor = self.xy[self.index[anchor]] - v
+        rng = np.linalg.norm(to_anchor)
+        if rng < 0.5:
+            return None
+        d = self.xy[self.rows(ids)] - v
+        delta = np.degrees(_wrap(np.arctan2(d[:, 1], d[:, 0]) - math.atan2(to_anchor[1], to_anchor[0])))
+        lateral = (to_anchor[0] * d[:, 1] - to_anchor[1] * d[:, 0]) / rng  # signed offset from the sight line
+        clear = (np.abs(delta) >= SIDE_MIN_DEG) & (np.abs(delta) <= SIDE_MAX_DEG) & (np.abs(lateral) >= SIDE_MIN_LATERAL)
+        if not np.all(clear):
+            return None
+        return np.sign(delta)
+
+    def _left_to_right(self, ids) -> list[str] | None:
+        """``ids`` ordered from the viewer's left to right, or None when the order is unclear."""
+        b = self.bearings(ids)
+        ref = math.atan2(*np.sin(b).sum(keepdims=True), *np.cos(b).sum(keepdims=True))
+        rel = np.degrees(_wrap(b - ref))
+        if np.ptp(rel) > 120.0:
+            return None
+        order = np.argsort(-rel)  # larger bearing = further left (counter-clockwise)
+        if np.any(np.diff(-rel[order]) < ORDER_MIN_DEG):
+            return None
+        return [ids[i] for i in order]
+
+
+def _split(values: np.ndarray, kind: str) -> np.ndarray | None:
+    """Members that are clearly taller/bigger (or smaller) than all the others, or None."""
+    order = np.sort(values)
+    if len(values) < 2:
+        return None
+    # the widest gap in the sorted values splits the set in two
+    if kind == "tall":
+        gaps = np.diff(order)
+        ok = gaps >= HEIGHT_GAP
+    else:
+        ratio = order[1:] / np.maximum(order[:-1], 1e-9)
+        gaps, ok = ratio, ratio >= AREA_RATIO
+    if not ok.any():
+        return None
+    k = int(np.argmax(np.where(ok, gaps, -np.inf)))
+    threshold = (order[k] + order[k + 1]) / 2.0
+    return values < threshold if kind == "small" else values > threshold
+
+
+def _wrap(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+def _points_to_rects(points: np.ndarray, rects: np.ndarray) -> np.ndarray:
+    """Distance (p, m) from points (p, 2) to rectangles (m, 4, 2) given by their corners; 0 inside."""
+    c = rects.mean(axis=1)  # (m, 2)
+    e = np.stack([rects[:, 0] - rects[:, 1], rects[:, 1] - rects[:, 2]], axis=1)  # (m, 2 axes, 2)
+    length = np.linalg.norm(e, axis=2)  # (m, 2)
+    axes = e / np.maximum(length, 1e-12)[..., None]
+    local = np.einsum("pmj,maj->pma", points[:, None, :] - c[None], axes)
+    q = np.abs(local) - length[None] / 2.0
+    return np.linalg.norm(np.maximum(q, 0.0), axis=-1)

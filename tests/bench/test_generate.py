@@ -1,0 +1,118 @@
+"""The dialogue generator on a hand-made room: every turn's candidate set follows from the geometry."""
+
+import math
+
+import pytest
+
+from ambinav.bench.generate import generate_items
+from ambinav.bench.relations import Constraint, SceneGeometry
+from ambinav.errors import InputError
+
+
+def _room(objects, pose=(0.0, 0.0, 0.0)):
+    return {"name": "t", "room": {"polygon": [[-5, -5], [5, -5], [5, 5], [-5, 5]]},
+            "objects": objects, "snapshot_points": [{"id": "p1", "pose": list(pose)}]}
+
+
+def _chair(i, x, y, **kw):
+    return {"id": f"chair-{i}", "category": "chair", "position": [x, y], **kw}
+
+
+def test_left_right_are_seen_from_the_viewpoint():
+    # viewer at the origin looking +x; the door straight ahead at x = 4
+    objs = [{"id": "cabinet-1", "category": "cabinet", "position": [4.0, 0.0]},
+            _chair(1, 3.0, 1.5), _chair(2, 3.0, -1.5), _chair(3, 2.0, 0.05)]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    assert g.filter_set(Constraint("left_of", anchor="cabinet-1"), ["chair-1", "chair-2"]) == ["chair-1"]
+    assert g.filter_set(Constraint("right_of", anchor="cabinet-1"), ["chair-1", "chair-2"]) == ["chair-2"]
+    # chair-3 is almost on the line of sight: "left of the cabinet" is not clear, so it is not said
+    assert g.filter_set(Constraint("left_of", anchor="cabinet-1"), ["chair-1", "chair-3"]) is None
+    # turning the viewer around swaps the sides
+    g2 = g.with_viewpoint((8.0, 0.0, math.pi))
+    assert g2.filter_set(Constraint("left_of", anchor="cabinet-1"), ["chair-1", "chair-2"]) == ["chair-2"]
+
+
+def test_superlatives_need_a_margin():
+    objs = [{"id": "cabinet-1", "category": "cabinet", "position": [4.0, 0.0]},
+            _chair(1, 2.5, 0.0), _chair(2, 1.0, 0.0), _chair(3, 2.4, 1.2)]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(-2, 0, 0))
+    closest = Constraint("closest", anchor="cabinet-1")
+    assert g.pick(closest, ["chair-1", "chair-2"]) == "chair-1"
+    assert g.pick(Constraint("farthest", anchor="cabinet-1"), ["chair-1", "chair-2"]) == "chair-2"
+    # chair-3 is nearly as close as chair-1: no clear winner
+    assert g.pick(closest, ["chair-1", "chair-3"]) is None
+
+
+def test_near_colour_height_and_order():
+    objs = [{"id": "table-1", "category": "table", "position": [3.0, 0.0], "size": [1.2, 0.8, 0.75]},
+            _chair(1, 3.0, 0.75, yaw=-math.pi / 2, color="red"), _chair(2, 3.0, -2.5, color="black"),
+            _chair(3, 3.0, -3.5, style="high", color="black"), _chair(4, 3.0, 2.5, color="gray")]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    ids = ["chair-1", "chair-2", "chair-3", "chair-4"]
+    assert g.filter_set(Constraint("near", anchor="table-1"), ids) == ["chair-1"]
+    assert g.filter_set(Constraint("color", value="black"), ids) == ["chair-2", "chair-3"]
+    assert g.filter_set(Constraint("tall"), ids) == ["chair-3"]
+    # from the viewer, left to right: chair-4 (y 2.5), chair-1, chair-2, chair-3
+    assert g.pick(Constraint("nth_left", value=1), ids) == "chair-4"
+    assert g.pick(Constraint("nth_right", value=2), ids) == "chair-2"
+
+
+def _recompute(room_spec, item):
+    """Replay the recorded relations with the geometry, independently of the generator's loop."""
+    g = SceneGeometry.from_scene(room_spec, viewpoint=item.extra["viewpoint"])
+    members = sorted(i for i in g.ids if g.category[g.index[i]] == g.category[g.index[item.target]])
+    current = members
+    sets = []
+    for t in item.turns:
+        if t.relation is not None:
+            c = Constraint(t.relation["kind"], t.relation.get("anchor"), t.relation.get("value"))
+            if item.type == "B":
+                current = [g.pick(c, current)] if c.superlative else g.filter_set(c, current)
+            else:
+                kept = [g.pick(c, members)] if c.superlative else g.filter_set(c, members)
+                assert item.target in kept
+                current = [item.target]
+        sets.append(sorted(current))
+    return sets
+
+
+@pytest.mark.parametrize("kind", ["A", "B"])
+def test_items_follow_from_the_geometry(room_spec, kind):
+    items = generate_items(room_spec, kind, 10, seed=3)
+    assert len(items) == 10 and len({it.id for it in items}) == 10
+    assert {it.snapshot_point for it in items} == {"p1", "p2"}  # points taken in turn
+    for it in items:
+        assert it.truth == _recompute(room_spec, it), it.id
+        sizes = [len(t.candidates) for t in it.turns]
+        assert len(it.turns) >= 2 and sizes[-1] == 1 and it.truth[-1] == [it.target]
+        if kind == "A":
+            assert all(t.candidates == [it.target] for t in it.turns)
+        else:
+            assert sizes[0] > 1 and all(a > b for a, b in zip(sizes[:-1], sizes[1:], strict=True))
+        assert all(t.text[0].isupper() and t.text[-1] in ".?" for t in it.turns)
+
+
+def test_generation_is_deterministic_and_varied(room_spec):
+    a = generate_items(room_spec, "B", 8, seed=1)
+    b = generate_items(room_spec, "B", 8, seed=1)
+    c = generate_items(room_spec, "B", 8, seed=2)
+    assert [it.to_dict() for it in a] == [it.to_dict() for it in b]
+    assert [it.texts for it in a] != [it.texts for it in c]
+    first_words = {t.text.split()[0] for it in a + c for t in it.turns}
+    assert len(first_words) >= 4
+
+
+def test_unseen_objects_are_never_candidates(room_spec):
+    hidden = {"chair-1", "chair-2", "whiteboard-1"}
+    seen = {o["id"] for o in room_spec["objects"]} - hidden
+    for kind in "AB":
+        for it in generate_items(room_spec, kind, 6, observable=seen):
+            assert not hidden & {c for t in it.turns for c in t.candidates}
+            assert all((t.relation or {}).get("anchor") not in hidden for t in it.turns)
+            assert "whiteboard" not in " ".join(it.texts)
+
+
+def test_a_scene_without_similar_objects_is_refused():
+    spec = _room([_chair(1, 1.0, 1.0), {"id": "table-1", "category": "table", "position": [3.0, 3.0]}])
+    with pytest.raises(InputError, match="distinct type-B items"):
+        generate_items(spec, "B", 2)
