@@ -1,3 +1,3 @@
 """Imports every built-in perception backend so that it registers its name."""
 
-from ambinav.perception import ssd  # noqa: F401
+from ambinav.perception import depth, sim, ssd  # noqa: F401

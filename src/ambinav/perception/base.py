@@ -110,3 +110,19 @@ def make_detector(spec: str, **kwargs) -> Detector:
 
 def make_segmenter(spec: str, **kwargs) -> Segmenter:
     return _make("segmenter", SEGMENTERS, spec, **kwargs)
+
+
+def parse_options(arg: str, allowed: dict[str, type], what: str) -> dict:
+    """Options written after a backend's colon: ``"miss=0.2,jitter=0.05"`` -> {"miss": 0.2, ...}."""
+    out: dict = {}
+    for part in filter(None, (p.strip() for p in arg.split(","))):
+        key, eq, value = part.partition("=")
+        key = key.strip()
+        if not eq or key not in allowed:
+            raise InputError(f"{what}: bad option {part!r}; expected key=value with key one of "
+                             f"{', '.join(allowed)}.")
+        try:
+            out[key] = allowed[key](value.strip())
+        except ValueError:
+            raise InputError(f"{what}: option {key} needs a {allowed[key].__name__}, got {value!r}.") from None
+    return out

@@ -1,0 +1,253 @@
+"""Segmenter ``depth``: inside each box, the depth-consistent region of the object, refined by GrabCut.
+
+    seg = make_segmenter("depth")                 # or "depth:grabcut=0" for the depth region only
+    dets = seg.segment(view, make_detector("ssd").detect(view))
+    dets.mask                                     # (n, H, W) bool
+
+Per box: the floor is removed by height in the map frame (the view's T_map_cam is known);
+the object's depth is the dominant mode of the depth histogram, weighted towards the box
+centre and the near side (the wall behind an object is far, and shows around its border);
+the region is the depth-connected set of pixels around that mode (cut at depth
+discontinuities); GrabCut on the RGB crop, seeded with it (sure foreground = the eroded
+region, sure background = outside the box, the floor and everything well behind the object),
+recovers thin parts the depth misses and drops colour-distinct leaks. The result keeps the
+connected part that holds the depth region.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+from scipy import ndimage
+
+from ambinav.errors import InputError
+from ambinav.mapping.sweep import clean_depth
+from ambinav.perception.base import Detections, parse_options, register_segmenter
+from ambinav.perception.boxes import crop_slices
+
+
+def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
+    """Height above the floor (map z, metres) of every pixel (H, W) of a z-depth image; NaN where no depth."""
+    K = view.intrinsics
+    h, w = depth.shape
+    T = view.T_map_cam
+    # Map z of the point at z-depth d along pixel (u, v): d * (T[2,:3] @ [x_n, y_n, 1]) + T[2,3].
+    xn = (np.arange(w) + 0.5 - K.cx) / K.fx
+    yn = (np.arange(h) + 0.5 - K.cy) / K.fy
+    dz = T[2, 0] * xn[None, :] + T[2, 1] * yn[:, None] + T[2, 2]
+    return depth * dz + T[2, 3]
+
+
+class DepthSegmenter:
+    """Depth-consistent object masks inside boxes; see the module docstring.
+
+    floor: height (m) below which a pixel is floor (plus 1% of its depth for sensor noise);
+    bin: histogram bin (m); grabcut: refine with OpenCV GrabCut; max_side: GrabCut works on the
+    crop scaled to at most this many pixels a side (it is the slow part).
+    """
+
+    name = "depth"
+
+    def __init__(self, *, floor: float = 0.03, bin: float = 0.05, grabcut: bool = True,
+                 iterations: int = 2, max_side: int = 128, max_range: float = 10.0):
+        self.floor, self.bin, self.grabcut = float(floor), float(bin), bool(grabcut)
+        self.iterations, self.max_side, self.max_range = int(iterations), int(max_side), float(max_range)
+
+    def segment(self, view, detections: Detections) -> Detections:
+        depth = np.asarray(view.depth)
+        rgb = np.asarray(view.rgb)
+        if depth.ndim != 2 or rgb.shape[:2] != depth.shape:
+            raise InputError(f"view {view.index}: rgb {rgb.shape[:2]} and depth {depth.shape} "
+                             "must have the same height and width.")
+        h, w = depth.shape
+        d = clean_depth(depth, self.max_range)
+        z = pixel_heights(view, d)
+        floor = z < self.floor + 0.01 * d  # NaN compares False: no reading is not floor
+        n = len(detections)
+        masks = np.zeros((n, h, w), bool)
+        warnings = list(detections.meta.get("warnings", []))
+        for i in range(n):
+            sl = crop_slices(detections.xyxy[i], w, h)
+            if sl is None:
+                warnings.append(f"view {view.index}: box {i} lies outside the image; empty mask.")
+                continue
+            m = self._segment_box(d, floor, rgb, sl)
+            if m is None:
+                warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) has no valid "
+                                "depth above the floor; empty mask.")
+                continue
+            masks[i][sl] = m
+        out = detections[np.arange(n)]
+        out.mask = masks
+        out.meta["warnings"] = warnings
+        return out
+
+    def _segment_box(self, d, floor, rgb, sl) -> np.ndarray | None:
+        """Mask of the object in one box (the crop ``sl`` of the full-image depth d and floor mask),
+        or None when the crop has no usable depth."""
+        dc, fc = d[sl], floor[sl]
+        valid = np.isfinite(dc) & ~fc
+        if valid.sum() < max(4, 0.01 * dc.size):
+            return None
+        best, best_score = None, -np.inf
+        for d0, share in self._depth_modes(dc, valid):
+            region = self._depth_region(dc, valid, d0, d, floor, sl)
+            if region.sum() < 4:
+                continue
+            # A tight box holds its object: the object fills the box and does not go on past its
+            # edges at the same depth. An occluder in front, the wall behind or the next object
+            # at the side all spill out of the box.
+            score = _fill(region) * (1.0 - _spill(region, d, floor, sl)) + 0.25 * share
+            if score > best_score:
+                best, best_score = region, score
+        if best is None:
+            return None
+        if self.grabcut and min(dc.shape) >= 8:
+            span = dc[best]
+            lo, hi = np.percentile(span, 1), np.percentile(span, 99)
+            far = dc > hi + 0.3
+            plausible = (dc >= lo - 0.1) & (dc <= hi + 0.1)
+            best = self._refine(rgb, sl, best, fc | far, valid, plausible)
+        return best
+
+    def _depth_modes(self, d: np.ndarray, valid: np.ndarray, k: int = 4) -> list[tuple[float, float]]:
+        """Up to k peaks of the depth histogram weighted towards the box centre, as
+        (depth, share of the weight), the heaviest first."""
+        bh, bw = d.shape
+        yy = (np.arange(bh)[:, None] + 0.5) / bh - 0.5
+        xx = (np.arange(bw)[None, :] + 0.5) / bw - 0.5
+        centre = np.exp(-(xx ** 2 + yy ** 2) / (2 * 0.3 ** 2))
+        dv, wts = d[valid], centre[valid]
+        lo = dv.min()
+        nb = max(1, int(np.ceil((dv.max() - lo) / self.bin)) + 1)
+        hist, edges = np.histogram(dv, bins=nb, range=(lo, lo + nb * self.bin), weights=wts)
+        hist = np.convolve(hist, [0.25, 0.5, 0.25], mode="same")
+        padded = np.concatenate([[-1.0], hist, [-1.0]])
+        peaks = np.flatnonzero((hist >= padded[:-2]) & (hist > padded[2:]) & (hist > 0))
+        peaks = peaks[np.argsort(-hist[peaks])][:k]
+        total = hist.sum()
+        out = []
+        for p in peaks:
+            near = (dv >= edges[max(p - 1, 0)]) & (dv <= edges[min(p + 2, nb)])
+            out.append((float(np.median(dv[near])) if near.any() else float(edges[p]), float(hist[p] / total)))
+        return out
+
+    def _depth_region(self, dc: np.ndarray, valid: np.ndarray, d0: float, d, floor, sl) -> np.ndarray:
+        """The depth-connected pixels around depth d0 in a box crop dc: the components of the
+        valid pixels, cut at depth steps, that hold the pixels near d0 close to the box centre,
+        plus smaller pieces at the same depth that stay inside the box (parts split by an occluder)."""
+        dd = np.where(valid, dc, 1e6)  # no reading: a step to every neighbour
+        tau = 0.04 + 0.03 * np.nan_to_num(dc, nan=d0)
+        # Only the far side of a depth step is cut, so thin near parts (legs) survive.
+        step = np.zeros_like(valid)
+        dx = np.abs(np.diff(dd, axis=1)) > tau[:, 1:]
+        dy = np.abs(np.diff(dd, axis=0)) > tau[1:, :]
+        right_far, down_far = dd[:, 1:] > dd[:, :-1], dd[1:, :] > dd[:-1, :]
+        step[:, 1:] |= dx & right_far
+        step[:, :-1] |= dx & ~right_far
+        step[1:, :] |= dy & down_far
+        step[:-1, :] |= dy & ~down_far
+        smooth = valid & ~step
+        n, labels = cv2.connectedComponents(smooth.astype(np.uint8), connectivity=4)
+        band_width = 0.1 + 0.03 * d0
+        band = valid & (np.abs(dc - d0) < band_width)
+        bh, bw = dc.shape
+        core = np.zeros_like(valid)
+        core[bh // 5: bh - bh // 5, bw // 5: bw - bw // 5] = True
+        seed = band & core if (band & core).any() else band
+        hits = np.bincount(labels[seed & smooth], minlength=n)
+        hits[0] = 0
+        if hits.max(initial=0) == 0:
+            return band
+        keep = hits >= 0.2 * hits.max()
+        size = np.bincount(labels.ravel(), minlength=n)
+        med = np.full(n, np.inf)
+        if n > 1:
+            med[1:] = ndimage.median(np.nan_to_num(dc, nan=np.inf), labels, np.arange(1, n))
+        lo, hi = med[keep].min() - band_width, med[keep].max() + band_width
+        for k in np.flatnonzero(~keep & (size >= max(4, 0.005 * dc.size)) & (med >= lo) & (med <= hi)):
+            if k and _spill(labels == k, d, floor, sl) < 0.3:
+                keep[k] = True
+        keep[0] = False
+        return keep[labels] & smooth
+
+    def _refine(self, rgb, sl, region, background, valid, plausible) -> np.ndarray:
+        """GrabCut over the box crop and a margin around it, seeded with the depth region."""
+        H, W = rgb.shape[:2]
+        r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+        bh, bw = r1 - r0, c1 - c0
+        m = max(2, int(0.1 * max(bh, bw)))
+        R0, R1, C0, C1 = max(r0 - m, 0), min(r1 + m, H), max(c0 - m, 0), min(c1 + m, W)
+        gc = np.full((R1 - R0, C1 - C0), cv2.GC_BGD, np.uint8)
+        inner = gc[r0 - R0: r1 - R0, c0 - C0: c1 - C0]
+        inner[:] = cv2.GC_PR_BGD
+        inner[region] = cv2.GC_PR_FGD
+        core = cv2.erode(region.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+        inner[core] = cv2.GC_FGD
+        inner[background & ~region] = cv2.GC_BGD
+        if (gc == cv2.GC_BGD).sum() < 8 or not (inner == cv2.GC_FGD).any():
+            return region
+        img = np.ascontiguousarray(rgb[R0:R1, C0:C1, ::-1])
+        s = min(1.0, self.max_side / max(img.shape[:2]))
+        if s < 1.0:
+            size = (max(8, round(img.shape[1] * s)), max(8, round(img.shape[0] * s)))
+            img_s = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
+            gc_s = cv2.resize(gc, size, interpolation=cv2.INTER_NEAREST)
+        else:
+            img_s, gc_s = img, gc
+        bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+        try:
+            cv2.grabCut(img_s, gc_s, None, bgd, fgd, self.iterations, cv2.GC_INIT_WITH_MASK)
+        except cv2.error:  # degenerate colour models (a flat crop): keep the depth region
+            return region
+        if s < 1.0:
+            gc_s = cv2.resize(gc_s, (img.shape[1], img.shape[0]), interpolation=cv2.INTER_NEAREST)
+        fg = np.isin(gc_s, (cv2.GC_FGD, cv2.GC_PR_FGD))[r0 - R0: r1 - R0, c0 - C0: c1 - C0]
+        # GrabCut fills what depth missed (holes, edges) where the depth does not contradict it; it
+        # does not take away the depth region, whose thin parts (legs) it tends to lose to the floor.
+        fg = (fg & ~background & (plausible | ~valid)) | region
+        # Keep the connected parts of the result that hold the depth region.
+        n, labels = cv2.connectedComponents(fg.astype(np.uint8), connectivity=8)
+        hits = np.bincount(labels[region & fg], minlength=n)
+        hits[0] = 0
+        if hits.max(initial=0) == 0:
+            return region
+        return (hits >= 0.05 * hits.max())[labels] & fg
+
+
+def _fill(region: np.ndarray) -> float:
+    """Share of the crop covered by the region's bounding box."""
+    rows, cols = np.flatnonzero(region.any(axis=1)), np.flatnonzero(region.any(axis=0))
+    return (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1) / region.size
+
+
+def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl) -> float:
+    """Share of the region's pixels on the box edges whose neighbour just outside the box (in
+    the full image d) continues at the same depth; 0 where the box edge is the image edge."""
+    r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+    H, W = d.shape
+    on_edge = spilled = 0
+    sides = [(region[0], r0 - 1 >= 0 and d[r0 - 1, c0:c1], r0 - 1 >= 0 and floor[r0 - 1, c0:c1], d[r0, c0:c1]),
+             (region[-1], r1 < H and d[min(r1, H - 1), c0:c1], r1 < H and floor[min(r1, H - 1), c0:c1],
+              d[r1 - 1, c0:c1]),
+             (region[:, 0], c0 - 1 >= 0 and d[r0:r1, c0 - 1], c0 - 1 >= 0 and floor[r0:r1, c0 - 1], d[r0:r1, c0]),
+             (region[:, -1], c1 < W and d[r0:r1, min(c1, W - 1)], c1 < W and floor[r0:r1, min(c1, W - 1)],
+              d[r0:r1, c1 - 1])]
+    for inside, out_d, out_floor, in_d in sides:
+        if out_d is False:
+            continue
+        same = inside & ~out_floor & (np.abs(out_d - in_d) < 0.04 + 0.03 * in_d)
+        on_edge += int(inside.sum())
+        spilled += int(same.sum())
+    return spilled / on_edge if on_edge else 0.0
+
+
+def _flag(value: str) -> bool:
+    return value.lower() not in ("0", "false", "no", "off")
+
+
+@register_segmenter("depth")
+def _make_depth(arg: str = "", **kwargs) -> DepthSegmenter:
+    opts = parse_options(arg, {"floor": float, "bin": float, "grabcut": _flag,
+                               "iterations": int, "max_side": int}, "segmenter depth")
+    return DepthSegmenter(**{**opts, **kwargs})
