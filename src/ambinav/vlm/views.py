@@ -28,10 +28,11 @@ import numpy as np
 from ambinav.errors import InputError
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.mapping.sweep import Sweep
+from ambinav.marks import compose
+from ambinav.marks.draw import annotate
 from ambinav.vlm.images import crop_box, fit_low_detail
 
 STRATEGIES = ("multi", "grid", "strip", "sequential", "focused")
-RED = (220, 30, 30)
 
 
 @dataclass
@@ -76,7 +77,7 @@ def show(strategy: str, omap: ObjectMap, sweep: Sweep, candidates: list[str] | N
     for v in sweep.views:
         vb = boxes.get(v.index, {})
         ids = sorted(vb)
-        panels.append(annotate(v.rgb, [vb[i] for i in ids], ids))
+        panels.append(annotate(v.rgb, np.array([vb[i] for i in ids]).reshape(-1, 4), ids))
         marked.append(set(ids))
         pboxes.append({i: vb[i] for i in ids})
     sources = [{"view": v.index, "crop": None, "scale": 1.0} for v in sweep.views]
@@ -84,11 +85,12 @@ def show(strategy: str, omap: ObjectMap, sweep: Sweep, candidates: list[str] | N
     if strategy in ("multi", "sequential"):
         return Shown(strategy, panels, [detail] * len(panels), marked, pboxes, visible, sources)
     n = len(panels)
-    rows = 1 if strategy == "strip" else max(1, math.floor(math.sqrt(n)))
-    cols = math.ceil(n / rows)
-    numbered = [_number(p, i + 1) for i, p in enumerate(panels)]
-    return Shown(strategy, [compose(numbered, rows, cols)], [detail], marked, pboxes, visible, sources,
-                 rows, cols)
+    if strategy == "strip":
+        rows, cols, image = 1, n, compose.strip(panels)
+    else:
+        cols = math.ceil(math.sqrt(n))
+        rows, image = math.ceil(n / cols), compose.grid(panels, cols=cols)
+    return Shown(strategy, [image], [detail], marked, pboxes, visible, sources, rows, cols)
 
 
 def _focused(omap: ObjectMap, sweep: Sweep, boxes: dict, candidates: list[str] | None) -> Shown:
@@ -135,7 +137,7 @@ def _focused(omap: ObjectMap, sweep: Sweep, boxes: dict, candidates: list[str] |
             size = (max(1, round((x2 - x1) * s)), max(1, round((y2 - y1) * s)))
             img = cv2.resize(img, size, interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR)
         sb = {i: [c * s for c in inside[i]] for i in ids}
-        shown.images.append(annotate(img, [sb[i] for i in ids], ids))
+        shown.images.append(annotate(img, np.array([sb[i] for i in ids]).reshape(-1, 4), ids))
         shown.details.append(detail)
         shown.marked.append(set(ids))
         shown.boxes.append(sb)
@@ -160,47 +162,3 @@ def _grow(box: list[int], shape: tuple[int, int], min_side: int) -> list[int]:
             hi = lo + side
         out[a], out[a + 2] = int(lo), int(hi)
     return out
-
-
-def annotate(rgb: np.ndarray, boxes: list, ids: list[str]) -> np.ndarray:
-    """Boxes and id tags on a copy of an RGB image (the Level-1 marks when available)."""
-    try:
-        from ambinav.marks.draw import annotate as marks_annotate
-    except ImportError:
-        marks_annotate = None
-    if marks_annotate is not None:
-        return marks_annotate(rgb, np.asarray(boxes, dtype=float).reshape(-1, 4), list(ids))
-    out = np.ascontiguousarray(rgb.copy())
-    scale = max(0.4, min(out.shape[:2]) / 600.0)
-    thick = max(1, round(2 * scale))
-    for b, oid in zip(boxes, ids, strict=True):
-        x1, y1, x2, y2 = (round(float(c)) for c in b)
-        cv2.rectangle(out, (x1, y1), (x2 - 1, y2 - 1), RED, thick)
-        (tw, th), base = cv2.getTextSize(oid, cv2.FONT_HERSHEY_SIMPLEX, 0.5 * scale, thick)
-        ty = y1 - th - base - 2 if y1 - th - base - 2 >= 0 else y1
-        cv2.rectangle(out, (x1, ty), (x1 + tw + 4, ty + th + base + 2), RED, -1)
-        cv2.putText(out, oid, (x1 + 2, ty + th + 1), cv2.FONT_HERSHEY_SIMPLEX, 0.5 * scale,
-                    (255, 255, 255), thick, cv2.LINE_AA)
-    return out
-
-
-def _number(rgb: np.ndarray, k: int) -> np.ndarray:
-    """The panel number in the top-left corner, white on black."""
-    out = np.ascontiguousarray(rgb.copy())
-    s = max(0.6, min(out.shape[:2]) / 400.0)
-    (tw, th), base = cv2.getTextSize(str(k), cv2.FONT_HERSHEY_SIMPLEX, s, 2)
-    cv2.rectangle(out, (0, 0), (tw + 10, th + base + 10), (0, 0, 0), -1)
-    cv2.putText(out, str(k), (5, th + 5), cv2.FONT_HERSHEY_SIMPLEX, s, (255, 255, 255), 2, cv2.LINE_AA)
-    return out
-
-
-def compose(panels: list[np.ndarray], rows: int, cols: int) -> np.ndarray:
-    """Panels (same size) in reading order on a rows x cols canvas, black where none."""
-    h, w = panels[0].shape[:2]
-    canvas = np.zeros((rows * h, cols * w, 3), np.uint8)
-    for k, p in enumerate(panels):
-        r, c = divmod(k, cols)
-        if p.shape[:2] != (h, w):
-            p = cv2.resize(p, (w, h), interpolation=cv2.INTER_AREA)
-        canvas[r * h:(r + 1) * h, c * w:(c + 1) * w] = p
-    return canvas
