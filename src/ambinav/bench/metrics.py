@@ -134,7 +134,12 @@ def level1_errors(estimated: np.ndarray, truth: np.ndarray, n_truth: int | None 
     gt = np.asarray(truth, dtype=float).reshape(-1, 2)
     if est.shape != gt.shape:
         raise ValueError(f"estimated {est.shape} and truth {gt.shape} differ in shape")
-    err = np.linalg.norm(est - gt, axis=1)
+    return error_stats(np.linalg.norm(est - gt, axis=1), n_truth)
+
+
+def error_stats(errors, n_truth: int | None = None) -> dict:
+    """Mean, std, min, max, median of (n,) errors in metres and the share of ``n_truth`` found."""
+    err = np.asarray(errors, dtype=float).reshape(-1)
     n_truth = len(err) if n_truth is None else int(n_truth)
     found = len(err)
     stats = {"n": n_truth, "found": found,
