@@ -20,7 +20,7 @@ $(SYS_STAMP): scripts/setup-system.sh
 $(STAMP): pyproject.toml constraints.txt
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	@$(PY) -m pip install -q --upgrade pip
-	@$(PY) -m pip install -q -c constraints.txt -e '.[dev]'
+	@$(PY) -m pip install -q -c constraints.txt -e '.[dev,ros2]'
 	@touch $@
 
 # Model files come from package registries only, checked by hash (scripts/fetch-models.sh).
