@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -91,9 +92,10 @@ MEETING = [
 
 
 @pytest.fixture(scope="session")
-def world():
-    """Boxes of a small meeting room and a factory for its sweeps."""
-    return MEETING, make_sweep
+def synth():
+    """The analytic world: ``synth.MEETING`` boxes, ``synth.Box``, ``synth.make_sweep``."""
+    return SimpleNamespace(MEETING=MEETING, Box=Box, make_sweep=make_sweep, raycast=raycast,
+                           truth={b.scene_id: b for b in MEETING})
 
 
 @pytest.fixture(scope="session")

@@ -164,8 +164,8 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
 
     Greedy in order of decreasing weight (ties by view, detection: deterministic). An
     observation joins the closest cluster of its category whose best footprint it overlaps by
-    ``min_overlap`` of the smaller area, whose best footprint holds half of the observation's
-    seen points' footprint (a view cut by the image border completes its box poorly), or whose
+    ``min_overlap`` of the smaller area, whose best footprint holds the centre of the
+    observation's seen points (a view cut by the image border completes its box poorly), or whose
     centre lies within half the smaller footprint side, unless the cluster already holds a detection of the same image: one image never
     shows one object twice.
     """
@@ -184,7 +184,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
             if dist >= np.hypot(*obs.size[h, :2]) + np.hypot(*obs.size[i, :2]):
                 continue
             near = dist < 0.5 * min(obs.size[h, 0], obs.size[h, 1], obs.size[i, 0], obs.size[i, 1])
-            fits = near or overlap(fps[h], fps[i]) >= min_overlap or overlap(fps[h], obs.visible[i]) >= 0.5
+            fits = near or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], obs.visible[i])
             if fits and dist < best_d:
                 best, best_d = k, dist
         if best < 0:
@@ -195,6 +195,12 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
             members[best].add(int(obs.view[i]))
             labels[i] = best
     return labels
+
+
+def _holds(fp: np.ndarray, visible: np.ndarray, margin: float = 0.05) -> bool:
+    """Whether footprint ``fp`` (4, 2) contains the centre of a seen-points footprint (4, 2)."""
+    c = visible.mean(axis=0)
+    return cv2.pointPolygonTest(fp.astype(np.float32), (float(c[0]), float(c[1])), True) >= -margin
 
 
 def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:

@@ -38,7 +38,7 @@ from ambinav.mapping.fusion import (
 from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
 from ambinav.mapping.sweep import Sweep, clean_depth
 from ambinav.perception.base import Detections, make_detector, make_segmenter
-from ambinav.perception.boxes import clip_xyxy
+from ambinav.perception.boxes import box_iou, clip_xyxy
 
 
 def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
@@ -241,13 +241,15 @@ def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
     objects.sort(key=lambda o: (o.category, int(o.id[len(o.category):])))
 
 
-def _reproject_missed(objects, obs, flat, sweeps, cams, min_inside: float = 0.5,
+def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
                       min_agree: float = 0.25) -> None:
-    """Add the projected 3D box to the views that show an object its detector missed.
+    """Add the projected 3D box (clipped to the image) to the views that show an object its
+    detector missed.
 
-    A view shows the box when the box is in front of the camera, at least ``min_inside`` of its
-    projected area lies in the image, and ``min_agree`` of the valid depth inside the box lies
-    within the box's depth range (nothing nearer hides it, and it is not empty space).
+    A view shows the box when the box is in front of the camera, its part inside the image
+    covers ``min_area`` of the image (and 6 pixels each way), ``min_agree`` of the valid depth inside it lies
+    within the box's depth range (nothing nearer hides it, and it is not empty space), and no
+    detection of the same category covers the same place there.
     """
     if not objects:
         return
@@ -262,10 +264,14 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_inside: float = 0.5,
                 continue
             x1, y1 = uv[k].min(axis=0)
             x2, y2 = uv[k].max(axis=0)
-            area = (x2 - x1) * (y2 - y1)
             cx1, cy1, cx2, cy2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
-            if cx2 - cx1 < 6 or cy2 - cy1 < 6 or (cx2 - cx1) * (cy2 - cy1) < min_inside * area:
+            if cx2 - cx1 < 6 or cy2 - cy1 < 6 or (cx2 - cx1) * (cy2 - cy1) < min_area * w * h:
                 continue
+            box = np.array([cx1, cy1, cx2, cy2])
+            same = [r.bbox for other in objects if other.category == o.category
+                    for r in other.views if (r.sweep, r.view) == key]
+            if same and box_iou(box, np.array(same)).max() > 0.5:
+                continue  # the detector saw it there, as another object: no second box
             if depth is None:
                 depth = clean_depth(view.depth)
             crop = depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]

@@ -55,31 +55,53 @@ def annotate(rgb: np.ndarray, boxes, ids, highlight=None, font_scale: float | No
         return out
     h, w = out.shape[:2]
     hl = set(highlight or ())
-    scale = font_scale or max(0.35, 0.45 * min(h, w) / 480)
+    scale = font_scale or default_font_scale(h, w)
     base_thick = max(1, round(min(h, w) / 480))
     colors = [tuple(int(c) for c in color) if color is not None else id_color(i) for i in ids]
     clipped = np.clip(boxes, 0, [w - 1, h - 1, w - 1, h - 1]).round().astype(int)
-    # Highlighted tags are placed first so that they keep the best spots.
-    order = sorted(range(len(ids)), key=lambda k: (ids[k] not in hl, clipped[k, 1], clipped[k, 0], ids[k]))
+    tags, order = layout_tags(boxes, ids, (h, w), hl, scale)
     for k in order[::-1]:  # boxes under their tags; highlighted boxes drawn last, on top
         x1, y1, x2, y2 = clipped[k]
         t = base_thick * (2 if ids[k] in hl else 1)
         cv2.rectangle(out, (x1, y1), (x2, y2), colors[k], t, cv2.LINE_AA)
-    placed = np.zeros((0, 4), float)
     for k in order:
-        s = scale * (1.25 if ids[k] in hl else 1.0)
-        thick = max(1, round(s * 2.2))
-        (tw, th), base = cv2.getTextSize(ids[k], FONT, s, thick)
-        tw, th = tw + 6, th + base + 4
-        tag = _place(clipped[k], tw, th, w, h, placed)
-        placed = np.vstack([placed, tag])
-        tx1, ty1, tx2, ty2 = tag.astype(int)
+        s, thick = _font(scale, ids[k] in hl)
+        base = cv2.getTextSize(ids[k], FONT, s, thick)[1]
+        tx1, ty1, tx2, ty2 = tags[k].astype(int)
         bx1, by1 = clipped[k, :2]
-        if abs(ty2 - by1) > th or abs(tx1 - bx1) > tw:  # tag moved away: point back to the box
+        if abs(ty2 - by1) > ty2 - ty1 or abs(tx1 - bx1) > tx2 - tx1:  # moved away: point back to the box
             cv2.line(out, ((tx1 + tx2) // 2, (ty1 + ty2) // 2), (int(bx1), int(by1)), colors[k], 1, cv2.LINE_AA)
         cv2.rectangle(out, (tx1, ty1), (tx2, ty2), colors[k], -1)
         cv2.putText(out, ids[k], (tx1 + 3, ty2 - base - 2), FONT, s, text_color(colors[k]), thick, cv2.LINE_AA)
     return out
+
+
+def default_font_scale(h: int, w: int) -> float:
+    """An OpenCV font scale whose text reads well on an image of h x w pixels."""
+    return max(0.35, 0.45 * min(h, w) / 480)
+
+
+def _font(scale: float, highlighted: bool) -> tuple[float, int]:
+    s = scale * (1.25 if highlighted else 1.0)
+    return s, max(1, round(s * 2.2))
+
+
+def layout_tags(boxes, ids, shape: tuple[int, int], highlight=(), font_scale: float | None = None):
+    """Tag rectangles (n, 4) [x1, y1, x2, y2] inside an image of ``shape`` (H, W), one per box,
+    and the order they were placed in (highlighted first, then top to bottom, left to right)."""
+    h, w = shape
+    boxes = np.clip(np.asarray(boxes, float).reshape(-1, 4), 0, [w - 1, h - 1, w - 1, h - 1]).round()
+    scale = font_scale or default_font_scale(h, w)
+    hl = set(highlight or ())
+    order = sorted(range(len(ids)), key=lambda k: (ids[k] not in hl, boxes[k, 1], boxes[k, 0], ids[k]))
+    tags = np.zeros((len(ids), 4), float)
+    placed = np.zeros((0, 4), float)
+    for k in order:
+        s, thick = _font(scale, ids[k] in hl)
+        (tw, th), base = cv2.getTextSize(ids[k], FONT, s, thick)
+        tags[k] = _place(boxes[k], tw + 6, th + base + 4, w, h, placed)
+        placed = np.vstack([placed, tags[k]])
+    return tags, order
 
 
 def _place(box, tw: int, th: int, w: int, h: int, placed: np.ndarray) -> np.ndarray:
