@@ -64,14 +64,15 @@ def _recompute(room_spec, item):
     current = members
     sets = []
     for t in item.turns:
-        if t.relation is not None:
-            c = Constraint(t.relation["kind"], t.relation.get("anchor"), t.relation.get("value"))
-            if item.type == "B":
-                current = [g.pick(c, current)] if c.superlative else g.filter_set(c, current)
-            else:
-                kept = [g.pick(c, members)] if c.superlative else g.filter_set(c, members)
-                assert item.target in kept
-                current = [item.target]
+        scope = current if item.type == "B" else members
+        for r in t.relation:  # constraints said in one turn apply in order
+            c = Constraint(r["kind"], r.get("anchor"), r.get("value"))
+            scope = [g.pick(c, scope)] if c.superlative else g.filter_set(c, scope)
+        if item.type == "B":
+            current = scope
+        else:  # type A: D1 alone names the target; each later fact is true of it among all members
+            assert scope == [item.target] if t is item.turns[0] else item.target in scope
+            current = [item.target]
         sets.append(sorted(current))
     return sets
 
@@ -108,7 +109,7 @@ def test_unseen_objects_are_never_candidates(room_spec):
     for kind in "AB":
         for it in generate_items(room_spec, kind, 6, observable=seen):
             assert not hidden & {c for t in it.turns for c in t.candidates}
-            assert all((t.relation or {}).get("anchor") not in hidden for t in it.turns)
+            assert all(r.get("anchor") not in hidden for t in it.turns for r in t.relation)
             assert "whiteboard" not in " ".join(it.texts)
 
 

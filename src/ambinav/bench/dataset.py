@@ -25,7 +25,7 @@ class Turn:
     text: str
     candidates: list[str] | None  # scene ids the turn covers (cumulative), None when unknown
     count: int | None = None  # how many objects it covers, when only that is known
-    relation: dict | None = None  # how the generator derived it (for reading, not for resolvers)
+    relation: list[dict] | None = None  # the constraints the generator said (for reading, not for resolvers)
 
     def to_dict(self) -> dict:
         d: dict = {"text": self.text, "candidates": self.candidates}

@@ -43,6 +43,8 @@ SHORT = {"meeting-room-1": "mr1", "office": "off", "meeting-room-2": "mr2", "cla
 # Fraction of one view's pixels an object must cover in some view to count as seen.
 MIN_VISIBLE_SHARE = 0.0015
 NTH_MAX_SET = 6  # nobody counts "the fifth chair from the left" in a row of twelve
+MIN_ANCHOR_SIZE = 0.3  # m; smaller things (a mug, a book) are poor landmarks to steer by
+ADJECTIVE_KINDS = ("color", "tall", "big", "small")
 
 
 @dataclass
@@ -94,8 +96,12 @@ class ItemBuilder:
     def _anchors(self) -> dict[str, str]:
         """Objects a speaker can name without ambiguity -> their noun phrase ("the red sofa")."""
         out: dict[str, str] = {}
-        for cat, ids in self.members.items():
+        big = {o.id for o in self.scene.objects if max(o.size) >= MIN_ANCHOR_SIZE}
+        for cat, all_ids in self.members.items():
             word = phrases.category_word(cat)
+            ids = [i for i in all_ids if i in big]
+            if len(ids) != len(all_ids):
+                continue  # "the laptop" must not be mistaken for a smaller one
             if len(ids) == 1:
                 out[ids[0]] = f"the {word}"
                 continue
@@ -143,26 +149,46 @@ class ItemBuilder:
     def targets(self, min_members: int = 2) -> list[str]:
         return [i for cat, ids in self.members.items() if len(ids) >= min_members for i in ids]
 
+    def choose_target(self, min_members: int = 2) -> str | None:
+        """A target object, its category weighted by its count squared: mostly chairs, as in the paper."""
+        cats = [c for c, ids in self.members.items() if len(ids) >= min_members]
+        if not cats:
+            return None
+        cat = self.rng.choices(cats, weights=[len(self.members[c]) ** 2 for c in cats])[0]
+        return self.rng.choice(self.members[cat])
+
     def type_a(self, target: str, k: int) -> list[Turn] | None:
         """D1 names ``target`` uniquely; k - 1 more turns add facts that are also true of it."""
         cat = self.geo.category[self.geo.index[target]]
         members = self.members[cat]
         opts = self.options(target, members)
-        unique = [c for c, kept in opts if kept == [target]]
-        if not unique:
+        openings: list[list[Constraint]] = [[c] for c, kept in opts
+                                            if kept == [target] and c.kind not in ADJECTIVE_KINDS]
+        # "the black chair closest to the door": an adjective narrows, a relation picks
+        for adj, kept in opts:
+            if adj.kind in ADJECTIVE_KINDS and len(kept) > 1:
+                openings += [[adj, c] for c, k2 in self.options(target, kept)
+                             if c.superlative and k2 == [target]]
+        if not openings:
+            # a colour alone is too easy to be a type-A opening, but better than no item
+            openings = [[c] for c, kept in opts if kept == [target]]
+        if not openings:
             return None
-        # relations first: a colour alone is too easy to be a type-A opening
-        spatial = [c for c in unique if c.kind not in ("color", "tall", "big", "small")]
-        first = self.rng.choice(spatial or unique)
-        more = [c for c, _ in opts if c != first and (c.kind, c.anchor) != (first.kind, first.anchor)]
+        first = self.rng.choice(openings)
+        said = {(c.kind, c.anchor) for c in first}
+        more = [c for c, _ in opts if (c.kind, c.anchor) not in said]
         self.rng.shuffle(more)
-        chosen = [first] + more[: k - 1]
-        if len(chosen) < 2:
+        more = more[: k - 1]
+        if not more:
             return None
-        turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat)), [target], relation=first.to_dict())]
-        for i, c in enumerate(chosen[1:], start=2):
-            text = phrases.later_turn_a(self.rng, self._pred(c, cat), cat, last=i == len(chosen))
-            turns.append(Turn(text, [target], relation=c.to_dict()))
+        if len(first) == 2:
+            np_text = phrases.noun_phrase(self.rng, first[1], cat, self.anchors.get(first[1].anchor), adjective=first[0])
+        else:
+            np_text = self._np(first[0], cat)
+        turns = [Turn(phrases.first_turn(self.rng, np_text), [target], relation=[c.to_dict() for c in first])]
+        for i, c in enumerate(more, start=2):
+            text = phrases.later_turn_a(self.rng, self._pred(c, cat), cat, last=i == len(more) + 1)
+            turns.append(Turn(text, [target], relation=[c.to_dict()]))
         return turns
 
     def type_b(self, target: str, k: int) -> list[Turn] | None:
@@ -179,7 +205,7 @@ class ItemBuilder:
         if len(current) < 2:
             return None
         turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat)), list(current),
-                      relation=None if first is None else first.to_dict())]
+                      relation=[] if first is None else [first.to_dict()])]
         used = {first} if first else set()
         while len(current) > 1:
             opts = [(c, kept) for c, kept in self.options(target, current)
@@ -194,7 +220,7 @@ class ItemBuilder:
             used.add(c)
             current = kept
             turns.append(Turn(phrases.later_turn_b(self.rng, c, cat, self.anchors.get(c.anchor)),
-                              list(current), relation=c.to_dict()))
+                              list(current), relation=[c.to_dict()]))
             if len(turns) > k + 1:
                 return None
         return turns
@@ -225,10 +251,9 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
             raise InputError(f"scene {sc.name!r} (seed {seed}) gave only {len(items)} distinct type-{kind} "
                              f"items of {n}: too few similar objects or landmarks.")
         b = builders[len(items) % len(builders)]
-        targets = b.targets()
-        if not targets:
+        target = b.choose_target()
+        if target is None:
             continue
-        target = rng.choice(targets)
         k = rng.choice([2, 3, 3, 4, 4, 5]) if kind == "A" else rng.choice([2, 3, 3, 4])
         turns = b.type_a(target, k) if kind == "A" else b.type_b(target, k)
         if turns is None:

@@ -68,7 +68,7 @@ LAST_TURN_A = ["Finally, the {cat} should be {pred}.", "Last hint: it is {pred}.
 # Type B: the speaker narrows a set down.
 LATER_TURNS_B_NP = ["Hmm, I mean {np}.", "I mean {np}.", "Sorry, {np}.", "Actually, {np}.",
                     "No, {np}."]
-LATER_TURNS_B_PRED = ["The one that is {pred}.", "I think the {cat} I need is {pred}.",
+LATER_TURNS_B_PRED = ["I think the {cat} I need is {pred}.",
                       "It should be {pred}.", "The {cat} I want is {pred}."]
 
 
@@ -76,10 +76,10 @@ def category_word(category: str) -> str:
     return "TV" if category == "tv" else category
 
 
-def _fill(template: str, c: Constraint | None, cat: str, anchor: str | None) -> str:
+def _fill(template: str, c: Constraint | None, word: str, anchor: str | None) -> str:
     nth = ORDINALS[int(c.value) - 1] if c is not None and c.kind.startswith("nth") else ""
     color = str(c.value) if c is not None and c.kind == "color" else ""
-    return template.format(cat=category_word(cat), anchor=anchor or "", color=color, nth=nth)
+    return template.format(cat=word, anchor=anchor or "", color=color, nth=nth)
 
 
 def _key(c: Constraint | None) -> str:
@@ -90,14 +90,25 @@ def _key(c: Constraint | None) -> str:
     return c.kind
 
 
-def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str | None = None) -> str:
-    """"the chair closest to the whiteboard"; ``c`` None names the bare category."""
-    return _fill(rng.choice(NOUN_PHRASES[_key(c)]), c, cat, anchor)
+ADJECTIVES = {"tall": ["high", "tall"], "big": ["big", "large"], "small": ["small"]}
+
+
+def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str | None = None,
+                adjective: Constraint | None = None) -> str:
+    """"the chair closest to the whiteboard"; ``c`` None names the bare category.
+
+    ``adjective`` (a colour or size constraint) goes before the noun: "the red chair closest to ...".
+    """
+    word = category_word(cat)
+    if adjective is not None:
+        adj = str(adjective.value) if adjective.kind == "color" else rng.choice(ADJECTIVES[adjective.kind])
+        word = f"{adj} {word}"
+    return _fill(rng.choice(NOUN_PHRASES[_key(c)]), c, word, anchor)
 
 
 def predicate(rng: random.Random, c: Constraint, cat: str, anchor: str | None = None) -> str:
     """"to the left of the door"."""
-    return _fill(rng.choice(PREDICATES[_key(c)]), c, cat, anchor)
+    return _fill(rng.choice(PREDICATES[_key(c)]), c, category_word(cat), anchor)
 
 
 def first_turn(rng: random.Random, np_text: str) -> str:
