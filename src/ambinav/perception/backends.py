@@ -1,3 +1,6 @@
-"""Imports every built-in perception backend so that it registers its name."""
+"""Imports every built-in perception backend so that it registers its name.
 
-from ambinav.perception import depth, sim, ssd  # noqa: F401
+The ultralytics adapters (yolo, sam) import ultralytics only when one is made.
+"""
+
+from ambinav.perception import depth, sim, ssd, ultra  # noqa: F401

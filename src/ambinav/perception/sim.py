@@ -151,7 +151,7 @@ def _concat(a: Detections, b: Detections) -> Detections:
 
 
 class SimSegmenter:
-    """Instance masks for any boxes: the scene object with the most pixels inside each box."""
+    """Instance masks for any boxes: the scene object that best fills each box."""
 
     name = "sim"
 
@@ -163,17 +163,22 @@ class SimSegmenter:
         n = len(detections)
         masks = np.zeros((n, h, w), bool)
         values = np.asarray(detections.instance, np.int64).copy()
+        total = np.bincount(inst.ravel().astype(np.int64))
+        eligible = np.arange(len(total)) > 0
+        if known is not None:
+            eligible &= np.isin(np.arange(len(total)), known)
         for i in range(n):
             sl = crop_slices(detections.xyxy[i], w, h)
             if sl is None:
                 values[i] = -1
                 continue
             if values[i] <= 0:
-                counts = np.bincount(inst[sl].ravel().astype(np.int64))
-                counts[0] = 0
-                if known is not None:
-                    counts[~np.isin(np.arange(len(counts)), known)] = 0
-                values[i] = int(np.argmax(counts)) if counts.max(initial=0) > 0 else -1
+                # The object that lies inside the box and fills it: an occluder in front fills
+                # much of a box but spreads far beyond it; a cup on a table fills little of its box.
+                inside = np.bincount(inst[sl].ravel().astype(np.int64), minlength=len(total))
+                fit = np.where(eligible & (inside > 0),
+                               inside / np.maximum(total, 1) * np.sqrt(inside / inst[sl].size), 0.0)
+                values[i] = int(np.argmax(fit)) if fit.max(initial=0) > 0 else -1
             if values[i] > 0:
                 masks[i][sl] = inst[sl] == values[i]
         out = detections[np.arange(n)]
