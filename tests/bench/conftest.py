@@ -37,3 +37,25 @@ def meeting_room() -> dict:
 @pytest.fixture(scope="session")
 def room_spec() -> dict:
     return meeting_room()
+
+
+def room_factory(space: str, seed: int) -> dict:
+    """The hand-made room under another space name; seeds move the viewpoints a little."""
+    spec = meeting_room()
+    spec["name"], spec["seed"] = space, seed
+    for p in spec["snapshot_points"]:
+        p["pose"][0] += 0.2 * seed
+    return spec
+
+
+SMALL_PLAN = [("meeting-room-1", "A", 4), ("meeting-room-2", "B", 4)]
+
+
+@pytest.fixture(scope="session")
+def small_dataset(tmp_path_factory):
+    """A rendered two-space dataset at 160x120 (real MuJoCo renders), shared by the tests."""
+    from ambinav.bench.generate import generate_dataset
+
+    out = tmp_path_factory.mktemp("visdia")
+    generate_dataset(out, 1, width=160, height=120, plan=SMALL_PLAN, scene_factory=room_factory)
+    return out

@@ -23,19 +23,18 @@ def generate_cmd(
     height: int = typer.Option(480, help="Rendered image height (px)."),
 ) -> None:
     """Generate the VisDia-Sim dataset: scenes, rendered sweeps and maps, dialogue items."""
-    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from ambinav.bench.generate import STANDARD_PLAN, generate_dataset
+    from ambinav.bench.generate import generate_dataset
 
-    console = Console(stderr=True)
-    steps = len(STANDARD_PLAN) * scale
-    with console.status("generating") as status:
-        done = {"n": 0}
+    with Progress(TextColumn("rendering {task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TimeElapsedColumn()) as bar:
+        tasks: dict[str, int] = {}
 
-        def progress(msg: str) -> None:
-            if msg.endswith("scene"):
-                done["n"] += 1
-            status.update(f"[{done['n']}/{steps}] {msg}")
+        def progress(stem: str, done: int, total: int) -> None:
+            if stem not in tasks:
+                tasks[stem] = bar.add_task(stem, total=total)
+            bar.update(tasks[stem], completed=done)
 
         ds = generate_dataset(out, scale, width=width, height=height, progress=progress)
     kinds = {}

@@ -270,40 +270,39 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
 
 def generate_dataset(out: str | Path, scale: int = 1, *, width: int = 640, height: int = 480,
                      plan: list[tuple[str, str, int]] | None = None,
-                     progress: Callable[[str], None] | None = None) -> Dataset:
+                     scene_factory: Callable[[str, int], dict] | None = None,
+                     progress: Callable[[str, int, int], None] | None = None) -> Dataset:
     """Write the VisDia-Sim dataset to ``out``: scenes/, render/, dataset.json.
 
     ``scale`` N makes N times more items from scenes of other seeds (seeds 0..N-1).
     Rendering is skipped for a scene whose render folder is already complete.
+    ``progress(label, done, total)`` reports each rendered view of a scene.
+    ``scene_factory(space, seed)`` makes the scene spec (default: the simulator's generator).
     """
-    from ambinav.sim.generate import generate_scene
     from ambinav.sim.render import render_scene
     from ambinav.sim.scene import save_scene
 
     if scale < 1:
         raise InputError(f"--scale must be at least 1, got {scale}.")
+    if scene_factory is None:
+        from ambinav.sim.generate import generate_scene as scene_factory
     out = Path(out)
     plan = plan or STANDARD_PLAN
     items: list[Item] = []
     for space, kind, n in plan:
         for seed in range(scale):
             stem = space if seed == 0 else f"{space}-s{seed}"
-            if progress:
-                progress(f"{stem}: scene")
-            scene = as_scene(generate_scene(space, seed=seed))
+            scene = as_scene(scene_factory(space, seed))
             scene_rel = f"scenes/{stem}.json"
             save_scene(scene, out / scene_rel)
             render_rel = f"render/{stem}"
             render_dir = out / render_rel
             done = render_dir / "DONE"
             if not (done.is_file() and done.read_text() == f"{width}x{height}"):
-                if progress:
-                    progress(f"{stem}: rendering {len(scene.snapshot_points)} snapshot point(s)")
-                render_scene(scene, render_dir, width=width, height=height)
+                report = None if progress is None else (lambda d, t, _p, s=stem: progress(s, d, t))
+                render_scene(scene, render_dir, width=width, height=height, progress=report)
                 done.write_text(f"{width}x{height}")
             seen = visible_ids(render_dir / p.id for p in scene.snapshot_points)
-            if progress:
-                progress(f"{stem}: {n} type-{kind} dialogues")
             prefix = SHORT.get(space, space) + ("" if seed == 0 else f"-s{seed}")
             items += generate_items(scene, kind, n, seed=seed, observable=seen, prefix=prefix,
                                     scene_path=scene_rel, render_path=render_rel)
