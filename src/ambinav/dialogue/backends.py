@@ -1,2 +1,3 @@
 """Imports every built-in resolver so that it registers its name."""
-import ambinav.vlm.resolver  # noqa: F401  (vlm, hybrid)
+
+import ambinav.grounding.resolver  # noqa: F401  (map)

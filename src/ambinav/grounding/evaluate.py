@@ -1,0 +1,384 @@
+"""Evaluate a parsed noun phrase over the map: filters first, then selections, anchors recursively.
+
+    ev = Evaluator(ix)
+    ids = ev.select(query.np, pool)      # index array into ix, a subset of pool
+    ev.notes                             # what could not be used, one sentence each
+
+A constraint that cannot be used (its anchor is not in the map, the map lacks heights, there is
+no viewer) is skipped and reported, never raised: the rest of the turn still counts.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ambinav.grounding import relations as rel
+from ambinav.grounding.index import MapIndex
+from ambinav.language import lexicon as lx
+from ambinav.language.refexp import NP, Constraint
+
+TIE_M = 0.1  # m: distances this close count as equally close
+TIE_RAD = 0.035  # rad: bearings this close count as equally far left
+TIE_REL = 0.05  # relative: sizes this close count as equal
+
+
+class Evaluator:
+    """Evaluates NPs over one MapIndex; collects notes on what it could not use."""
+
+    def __init__(self, ix: MapIndex, listing: list[list[str]] | None = None):
+        self.ix = ix
+        self.listing = listing or []  # the groups the robot last offered, in order
+        self.notes: list[str] = []
+        self.used: list[Constraint] = []
+
+    def note(self, msg: str) -> None:
+        if msg not in self.notes:
+            self.notes.append(msg)
+
+    # -- noun phrases --------------------------------------------------------------------------
+    def base(self, np_: NP, pool: np.ndarray | None) -> np.ndarray | None:
+        """The objects an NP names before its constraints; None for the viewer; empty when absent."""
+        ix = self.ix
+        if np_.viewer:
+            return None
+        if np_.pronoun and np_.ref is not None:
+            return self.select(np_.ref, None)
+        if np_.ids:
+            return np.array([ix.pos[i] for i in np_.ids if i in ix.pos], int)
+        if np_.missing:
+            self.note(f"there is no {np_.missing} here")
+            return np.zeros(0, int)
+        if np_.bad_ids:
+            self.note(f"there is no object {np_.bad_ids[0]} in the map")
+            return np.zeros(0, int)
+        out = np.arange(ix.n) if pool is None else np.asarray(pool, int)
+        if np_.categories:
+            out = out[np.isin(ix.cat[out], np_.categories)]
+        return out
+
+    def select(self, np_: NP, pool: np.ndarray | None) -> np.ndarray:
+        """Objects of ``pool`` (all when None) that the NP describes: index array, may be empty."""
+        out = self.base(np_, pool)
+        if out is None:
+            return np.zeros(0, int)
+        return self.apply(np_.constraints, out, np_)
+
+    def apply(self, constraints: list[Constraint], S: np.ndarray, np_: NP | None = None) -> np.ndarray:
+        """Filters in the order said, then selections in the order said."""
+        for c in [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]:
+            S = self.apply_one(c, S, np_)
+        return S
+
+    def apply_one(self, c: Constraint, S: np.ndarray, np_: NP | None = None) -> np.ndarray:
+        if len(S) == 0:
+            return S
+        fn = getattr(self, f"c_{c.kind}")
+        if c.selects and c.count is None and np_ is not None and np_.count and np_.count > 1:
+            c.count = np_.count
+        try:
+            got = fn(c, S, plural=bool(np_ and np_.plural))
+        except rel.Unsupported as e:
+            self.note(f"{e} ({_said(c)})")
+            return S
+        if got is None:  # unusable: noted already
+            return S
+        if got.dtype == bool:
+            got = S[got]
+        self.used.append(c)
+        if c.negated:
+            return S[~np.isin(S, got)]
+        return got
+
+    # -- filters -----------------------------------------------------------------------------
+    def c_id(self, c, S, plural=False):
+        return S[np.asarray([self.ix.ids[i] == c.value for i in S], bool)]
+
+    def c_color(self, c, S, plural=False):
+        col = self.ix.color[S]
+        if not np.any(col != ""):
+            self.note(f"I do not know the colours of these objects ({_said(c)})")
+            return None
+        want = c.value
+        if want == "dark":
+            return np.isin(col, list(lx.DARK_COLORS))
+        if want == "light":
+            return np.isin(col, list(lx.LIGHT_COLORS))
+        return col == want
+
+    def c_style(self, c, S, plural=False):
+        return np.array([c.value in self.ix.styles[i] for i in S], bool)
+
+    def gradable(self, S: np.ndarray, dim: str) -> np.ndarray:
+        ix = self.ix
+        return {"size": ix.volume, "height": ix.top, "length": ix.length, "width": ix.width}[dim][S]
+
+    def classes(self, S: np.ndarray, dim: str) -> np.ndarray | None:
+        """+1 / -1 for the upper / lower class of each of S within its category, 0 = no clear split.
+
+        The comparison class is every map object of the same category ("a high chair" is high
+        for a chair); the split is the widest gap between sorted values, when it is clear.
+        """
+        ix = self.ix
+        if dim in ("size", "length", "width", "height") and not ix.has_size[S].any() and dim != "height":
+            return None
+        if dim == "height" and ix.flat:
+            return None
+        out = np.zeros(len(S), int)
+        for cat in np.unique(ix.cat[S].astype(str)):
+            members = ix.where([cat])
+            vals = self.gradable(members, dim)
+            v = np.sort(vals)
+            if len(v) < 2:
+                continue
+            gaps = np.diff(v)
+            k = int(np.argmax(gaps))
+            span = v[-1] - v[0]
+            if gaps[k] < max(0.15 * max(abs(v[-1]), 1e-6), 0.04 if dim != "size" else 0.0) or span <= 0:
+                continue
+            thr = (v[k] + v[k + 1]) / 2
+            sel = ix.cat[S] == cat
+            out[sel] = np.where(self.gradable(S[sel], dim) > thr, 1, -1)
+        return out
+
+    def c_adj(self, c, S, plural=False):
+        dim, direction = c.value
+        cls = self.classes(S, dim)
+        if cls is None:
+            self.note(f"the map does not give sizes, so I cannot use '{c.text}'")
+            return None
+        if not cls.any():
+            if len(S) > 1:
+                self.note(f"they all look about as {c.text} as each other")
+            return None
+        return cls == direction
+
+    def c_rel(self, c, S, plural=False):
+        name = c.value
+        if name in ("closest", "farthest"):
+            return self._extreme_distance(c, S, -1 if name == "closest" else 1, c.count or 1)
+        if name == "between":
+            return self._between(c, S)
+        if name == "middle_of":
+            return self._middle_of(c, S)
+        if name == "from":
+            return None
+        A, viewer = self.anchor_set(c)
+        if A is None and not viewer:
+            return None
+        if viewer:
+            d = self.ix.viewer_dist(S)
+            if d is None:
+                self.note("I do not know where you are")
+                return None
+            if name in ("near", "with", "facing"):
+                return d <= 1.5
+            if name == "far":
+                return d >= rel.FAR
+            return None
+        fn = rel.PREDICATES.get(name)
+        if fn is None:
+            return None
+        return fn(self.ix, S, A)
+
+    def anchor_set(self, c: Constraint) -> tuple[np.ndarray | None, bool]:
+        """Objects the constraint's (first) anchor names; (None, False) when unusable (noted)."""
+        if not c.anchors:
+            return None, False
+        a = c.anchors[0]
+        if a.viewer:
+            return None, True
+        if not a.has_head:
+            self.note(f"I did not catch what '{c.text}' refers to")
+            return None, False
+        if a.pronoun and a.ref is None:
+            self.note(f"I did not catch what '{c.text} it' refers to")
+            return None, False
+        if a.place:
+            self.note(f"I cannot place objects relative to the {a.place}")
+            return None, False
+        A = self.select(a, None)
+        if len(A) == 0:
+            if not a.missing and not a.bad_ids:
+                self.note(f"I found no {a.describe()[4:] if a.describe().startswith('the ') else a.describe()}"
+                          f" to use for '{c.text}'")
+            return None, False
+        return A, False
+
+    def _extreme_distance(self, c, S, direction, count):
+        A, viewer = self.anchor_set(c) if c.anchors else (None, True)
+        if A is None and not viewer:
+            return None
+        d = self.ix.viewer_dist(S) if viewer else rel.distance(self.ix, S, A)
+        if d is None:
+            self.note("I do not know where you are, so I cannot use 'closest to you'")
+            return None
+        return _pick(S, d * -direction, count, TIE_M)
+
+    def _between(self, c, S):
+        if not c.anchors:
+            return None
+        if len(c.anchors) == 1:
+            A, _ = self.anchor_set(c)
+            if A is None:
+                return None
+            if len(A) < 2:
+                self.note(f"between needs two things, and I found one {c.anchors[0].describe()[4:]}")
+                return None
+            return rel.between(self.ix, S, A, A)
+        A, _ = self.anchor_set(c)
+        B, _ = self.anchor_set(Constraint("rel", "between", anchors=[c.anchors[1]], text=c.text))
+        if A is None or B is None:
+            return None
+        return rel.between(self.ix, S, A, B)
+
+    def _middle_of(self, c, S):
+        a = c.anchors[0] if c.anchors else None
+        if a is not None and a.place:
+            return self.c_pos(Constraint("pos", "middle"), S, centroid=True)
+        A, _ = self.anchor_set(c)
+        if A is None:
+            return None
+        d = np.hypot(*(self.ix.xy[S] - self.ix.xy[A].mean(axis=0)).T)
+        return _pick(S, -d, 1, TIE_M)
+
+    # -- selections --------------------------------------------------------------------------
+    def c_super(self, c, S, plural=False):
+        dim, direction = c.value
+        count = c.count or 1
+        if dim == "distance":
+            return self._extreme_distance(c, S, direction, count)
+        if dim in ("lateral", "depth"):
+            return self.c_pos(Constraint("pos", {("lateral", 1): "left", ("lateral", -1): "right",
+                                                 ("depth", -1): "front", ("depth", 1): "back"}[(dim, direction)]),
+                              S, count=count)
+        if dim != "height" and not self.ix.has_size[S].any() or dim == "height" and self.ix.flat:
+            self.note(f"the map does not give sizes, so I cannot use '{c.text}'")
+            return None
+        v = self.gradable(S, dim)
+        tol = TIE_REL * max(np.abs(v).max(), 1e-9)
+        return _pick(S, v * direction, count, tol)
+
+    def order(self, c: Constraint, S: np.ndarray) -> np.ndarray | None:
+        """S sorted first-to-last for an ordinal; None when the order cannot be judged (noted)."""
+        ix = self.ix
+        o = c.order
+        if c.anchors:
+            A, viewer = self.anchor_set(c)
+            if viewer:
+                d = ix.viewer_dist(S)
+                return None if d is None else S[np.argsort(d, kind="stable")]
+            if A is None:
+                return None
+            sign = -1 if o == ("distance", 1) else 1
+            return S[np.argsort(sign * rel.distance(ix, S, A), kind="stable")]
+        if o == "listing":
+            if self.listing:
+                out = [ix.pos[i] for grp in self.listing for i in grp if i in ix.pos]
+                return np.array([i for i in dict.fromkeys(out) if i in set(S.tolist())], int)
+            o = "left"
+        if isinstance(o, tuple):
+            dim, direction = o
+            if dim == "distance":
+                d = ix.viewer_dist(S)
+                if d is None:
+                    self.note("I do not know where you are")
+                    return None
+                return S[np.argsort(d * direction, kind="stable")]
+            if dim in ("lateral", "depth"):
+                o = {("lateral", 1): "left", ("lateral", -1): "right", ("depth", -1): "front",
+                     ("depth", 1): "back"}[o]
+            else:
+                return S[np.argsort(-direction * self.gradable(S, dim), kind="stable")]
+        if o in ("left", "right"):
+            b = ix.bearing(S)
+            if b is None:
+                self.note("there is no viewpoint, so I do not know what is left or right")
+                return None
+            return S[np.argsort(-b if o == "left" else b, kind="stable")]
+        if o in ("front", "back", "end"):
+            d = ix.viewer_dist(S)
+            if d is None:
+                self.note("I do not know where you are")
+                return None
+            return S[np.argsort(d if o == "front" else -d, kind="stable")]
+        return None
+
+    def c_ord(self, c, S, plural=False):
+        n = int(c.value)
+        srt = self.order(c, S)
+        if srt is None:
+            return None
+        if c.order == "listing" and self.listing and c.anchors == []:
+            groups = [np.array([self.ix.pos[i] for i in g if i in self.ix.pos], int) for g in self.listing]
+            k = n - 1 if n > 0 else len(groups) + n
+            if 0 <= k < len(groups):
+                return groups[k][np.isin(groups[k], S)]
+        k = n - 1 if n > 0 else len(srt) + n
+        if not 0 <= k < len(srt):
+            self.note(f"there are only {len(srt)} to count, so I cannot take the {c.text} one")
+            return None
+        return srt[k:k + 1]
+
+    def c_pos(self, c, S, plural=False, count=1, centroid=False):
+        ix = self.ix
+        side = c.value
+        if side in ("corner", "end"):
+            return self._corner_or_end(side, S)
+        if centroid or ix.viewpoint is None and side == "middle":
+            d = np.hypot(*(ix.xy[S] - ix.xy.mean(axis=0)).T) if centroid else \
+                np.hypot(*(ix.xy[S] - ix.xy[S].mean(axis=0)).T)
+            return _pick(S, -d, 1, TIE_M)
+        if side in ("left", "right", "middle"):
+            b = ix.bearing(S)
+            if b is None:
+                self.note(f"there is no viewpoint, so I do not know what is {side}")
+                return None
+            if side == "middle":
+                srt = S[np.argsort(-b, kind="stable")]
+                m = len(srt)
+                return srt[(m - 1) // 2: m // 2 + 1]
+            v = b if side == "left" else -b
+            if plural:
+                return v > (v.max() + v.min()) / 2
+            return _pick(S, v, count, TIE_RAD)
+        if side in ("front", "back"):
+            d = ix.viewer_dist(S)
+            if d is None:
+                self.note("I do not know where you are")
+                return None
+            v = -d if side == "front" else d
+            if plural:
+                return v > (v.max() + v.min()) / 2
+            return _pick(S, v, count, TIE_M)
+        return None
+
+    def _corner_or_end(self, side, S):
+        ix = self.ix
+        if side == "corner":
+            lo, hi = ix.xy.min(axis=0), ix.xy.max(axis=0)
+            corners = np.array([[lo[0], lo[1]], [lo[0], hi[1]], [hi[0], lo[1]], [hi[0], hi[1]]])
+            d = np.linalg.norm(ix.xy[S][:, None] - corners[None], axis=-1).min(axis=1)
+            return d <= d.min() + 0.5
+        P = ix.xy[S] - ix.xy[S].mean(axis=0)
+        if len(S) < 3:
+            return np.ones(len(S), bool)
+        _, _, vt = np.linalg.svd(P, full_matrices=False)
+        u = P @ vt[0]
+        return (u <= u.min() + TIE_M) | (u >= u.max() - TIE_M)
+
+
+def _pick(S: np.ndarray, score: np.ndarray, count: int, tol: float) -> np.ndarray:
+    """The ``count`` highest-scoring of S, plus any tied with the last within ``tol``."""
+    if len(S) == 0:
+        return S
+    order = np.argsort(-score, kind="stable")
+    k = min(count, len(S))
+    cut = score[order[k - 1]] - tol
+    return S[score >= cut] if k == 1 else S[order[:k]]
+
+
+def _said(c: Constraint) -> str:
+    words = c.text
+    if c.anchors and c.anchors[0].has_head:
+        words = f"{words} {c.anchors[0].describe()}".strip()
+    return f"'{words}'" if words else "that"

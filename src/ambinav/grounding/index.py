@@ -1,0 +1,131 @@
+"""The object map as arrays, once per map, so every relation is a numpy expression over all objects.
+
+    ix = MapIndex.build(omap, viewpoint)
+    ix.center[ix.where(["chair"])]        # (k, 3) centres of the chairs, map frame
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ambinav.geometry.camera import Pose2D
+from ambinav.language import lexicon as lx
+from ambinav.mapping.objectmap import MapObject, ObjectMap
+
+
+@dataclass
+class MapIndex:
+    """Per-object arrays, object count first. Frames: map (x east, y north, z up), metres, radians."""
+
+    ids: list[str]
+    cat: np.ndarray  # (n,) category strings
+    center: np.ndarray  # (n, 3)
+    size: np.ndarray  # (n, 3) extents along the object's axes; 0 where unknown
+    has_size: np.ndarray  # (n,) bool
+    yaw: np.ndarray  # (n,) box yaw, 0 where unknown
+    front: np.ndarray  # (n,) facing yaw, NaN where unknown
+    color: np.ndarray  # (n,) canonical colour family, "" where unknown
+    styles: list[set[str]]
+    viewpoint: Pose2D | None
+    objects: list[MapObject]
+
+    @classmethod
+    def build(cls, omap: ObjectMap, viewpoint: Pose2D | None) -> MapIndex:
+        objs = omap.objects
+        n = len(objs)
+        size = np.zeros((n, 3))
+        has = np.zeros(n, bool)
+        for i, o in enumerate(objs):
+            if o.size is not None:
+                size[i], has[i] = np.abs(o.size), True
+        colors = []
+        styles = []
+        for o in objs:
+            c = o.color or o.attributes.get("color") or o.attributes.get("colour") or o.extra.get("color")
+            colors.append(lx.COLORS.get(str(c).lower(), str(c).lower()) if c else "")
+            st = set(o.category.split()[:-1])
+            for k, v in o.attributes.items():
+                for val in v if isinstance(v, list) else [v]:
+                    if isinstance(val, str) and k not in ("color", "colour"):
+                        st.add(val.lower())
+                    elif val is True:
+                        st.add(k.lower())
+            if isinstance(o.extra.get("style"), str):
+                st.add(o.extra["style"].lower())
+            styles.append(st)
+        return cls(
+            ids=[o.id for o in objs], cat=np.array([o.category for o in objs], dtype=object),
+            center=np.array([o.center for o in objs], float).reshape(n, 3), size=size, has_size=has,
+            yaw=np.array([o.yaw if o.yaw is not None else 0.0 for o in objs], float),
+            front=np.array([o.front if o.front is not None else math.nan for o in objs], float),
+            color=np.array(colors, dtype=object), styles=styles, viewpoint=viewpoint, objects=list(objs))
+
+    def __post_init__(self):
+        self.pos = {oid: i for i, oid in enumerate(self.ids)}
+        self.n = len(self.ids)
+        self.xy = self.center[:, :2]
+        self.half = self.size[:, :2] / 2.0  # (n, 2)
+        self.radius = self.half.min(axis=1)
+        self.top = np.where(self.has_size, self.center[:, 2] + self.size[:, 2] / 2, self.center[:, 2])
+        self.bottom = np.where(self.has_size, self.center[:, 2] - self.size[:, 2] / 2, self.center[:, 2])
+        area = self.size[:, 0] * self.size[:, 1]
+        self.volume = np.where(self.size[:, 2] > 0, area * self.size[:, 2], area)
+        self.length = self.size[:, :2].max(axis=1)
+        self.width = self.size[:, :2].min(axis=1)
+        self.flat = bool(np.all(self.center[:, 2] == 0) and not self.has_size.any())
+
+    def where(self, categories) -> np.ndarray:
+        """Indices of the objects whose category is one of ``categories``."""
+        return np.flatnonzero(np.isin(self.cat, list(categories)))
+
+    def counts(self) -> dict[str, int]:
+        cats, n = np.unique(self.cat.astype(str), return_counts=True) if self.n else ([], [])
+        return dict(zip(cats, (int(k) for k in n), strict=True))
+
+    # -- geometry --------------------------------------------------------------------------
+    def to_local(self, P: np.ndarray, anchors: np.ndarray, use_front: bool = False) -> np.ndarray:
+        """Points ``P (k, 2)`` in each anchor's frame: ``(k, m, 2)``; x along the anchor's yaw (or front)."""
+        ang = np.where(np.isnan(self.front[anchors]), self.yaw[anchors], self.front[anchors]) \
+            if use_front else self.yaw[anchors]
+        c, s = np.cos(ang), np.sin(ang)
+        d = P[:, None, :] - self.xy[anchors][None, :, :]
+        return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+    def gap(self, P: np.ndarray, A: np.ndarray) -> np.ndarray:
+        """Approximate free distance between footprints, ``(len(P), len(A))`` metres; inf for i == a."""
+        if len(P) == 0 or len(A) == 0:
+            return np.zeros((len(P), len(A)))
+        d_pa = _rect_dist(self.to_local(self.xy[P], A), self.half[A][None]) - self.radius[P][:, None]
+        d_ap = (_rect_dist(self.to_local(self.xy[A], P), self.half[P][None]) - self.radius[A][:, None]).T
+        g = np.maximum(np.minimum(d_pa, d_ap), 0.0)
+        g[P[:, None] == A[None, :]] = np.inf
+        return g
+
+    def viewer_frame(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """(forward, left) coordinates of objects ``P`` in the viewer's frame, or None with no viewer."""
+        vp = self.viewpoint
+        if vp is None:
+            return None
+        d = self.xy[P] - (vp.x, vp.y)
+        c, s = math.cos(vp.yaw), math.sin(vp.yaw)
+        return c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]
+
+    def bearing(self, P: np.ndarray) -> np.ndarray | None:
+        """Angle of each object left of the viewer's heading (rad, CCW positive), or None."""
+        f = self.viewer_frame(P)
+        return None if f is None else np.arctan2(f[1], f[0])
+
+    def viewer_dist(self, P: np.ndarray) -> np.ndarray | None:
+        vp = self.viewpoint
+        if vp is None:
+            return None
+        return np.maximum(np.hypot(self.xy[P, 0] - vp.x, self.xy[P, 1] - vp.y) - self.radius[P], 0)
+
+
+def _rect_dist(local: np.ndarray, half: np.ndarray) -> np.ndarray:
+    """Distance from local points ``(k, m, 2)`` to centred rectangles with half extents ``(1|k, m, 2)``."""
+    q = np.maximum(np.abs(local) - half, 0.0)
+    return np.hypot(q[..., 0], q[..., 1])

@@ -1,0 +1,227 @@
+"""Referring-expression generation and the robot's clarifying question.
+
+    descs = describe_each(ev, S)            # {index: "the black one by the door"}
+    text, choices = clarifying_question(ev, S, voc)
+    # "Do you mean the one by the window, the black one by the door, or the high one?"
+
+Each candidate gets the cheapest distinguishing description by Dale and Reiter's incremental
+algorithm: walk a fixed preference order of properties (category, colour, height, size, style,
+landmarks, then position as seen from the robot) and keep a property when it rules out some of
+the remaining distractors. Every description is checked by parsing it back and resolving it
+over the candidates, so what the robot offers is exactly what it understands when it is said
+back (or clicked). With many candidates the question splits them into groups instead.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ambinav.grounding.evaluate import Evaluator
+from ambinav.language import lexicon as lx
+from ambinav.language.refexp import NP, Constraint, parse
+from ambinav.language.vocab import Vocabulary
+
+MAX_LIST = 4  # candidates listed one by one in a question; more are split into groups
+MAX_LANDMARKS = 6
+_ADJ_WORDS = {("height", 1): "high", ("height", -1): "low", ("size", 1): "big", ("size", -1): "small"}
+
+
+def _cat_phrase(cats: np.ndarray) -> str:
+    return str(cats[0]) if len(set(cats.tolist())) == 1 else "one"
+
+
+def landmarks(ev: Evaluator, S: np.ndarray) -> list[str]:
+    """Categories to describe candidates by: not among the candidates, rare first, big first."""
+    ix = ev.ix
+    cand = set(ix.cat[S].tolist())
+    counts = ix.counts()
+    others = [c for c in counts if c not in cand]
+    size = {c: float(ix.volume[ix.where([c])].mean()) for c in others}
+    others.sort(key=lambda c: (counts[c] > 2, counts[c], -size[c], c))
+    return others[:MAX_LANDMARKS]
+
+
+def properties(ev: Evaluator, r: int, S: np.ndarray, marks: list[str]) -> list[Constraint]:
+    """The filter properties r has, in the incremental algorithm's preference order."""
+    ix = ev.ix
+    out: list[Constraint] = []
+    if len(set(ix.cat[S].tolist())) > 1:
+        out.append(Constraint("cat", str(ix.cat[r]), text=str(ix.cat[r])))
+    if ix.color[r]:
+        out.append(Constraint("color", ix.color[r], text=ix.color[r]))
+    for dim in ("height", "size"):
+        cls = ev.classes(np.array([r]), dim)
+        if cls is not None and cls[0]:
+            out.append(Constraint("adj", (dim, int(cls[0])), text=_ADJ_WORDS[(dim, int(cls[0]))]))
+    for st in sorted(ix.styles[r]):
+        out.append(Constraint("style", st, text=st))
+    gaps = {}
+    for lm in marks:
+        A = ix.where([lm])
+        g = ix.gap(np.array([r]), A)
+        if len(A) and g.min() <= 0.8:
+            gaps[lm] = float(g.min())
+    for lm in sorted(gaps, key=gaps.get):
+        out.append(Constraint("rel", "near", anchors=[NP(categories=[lm], noun=lm)], text="by"))
+    return out
+
+
+def _filter(ev: Evaluator, c: Constraint, S: np.ndarray) -> np.ndarray:
+    if c.kind == "cat":  # a said noun also covers categories ending in it ("chair" -> "office chair")
+        cats = ev.ix.cat[S].astype(str)
+        return S[(cats == c.value) | np.char.endswith(cats, " " + c.value)]
+    quiet = Evaluator(ev.ix, ev.listing)
+    return quiet.apply_one(c, S)
+
+
+def render(props: list[Constraint], selector: str | None, cats: np.ndarray, article: str = "the") -> str:
+    """'the black one by the door', 'the high sofa on the left'."""
+    noun = next((c.value for c in props if c.kind == "cat"), None) or "one"
+    adjs = [c.text for c in props if c.kind in ("color", "adj", "style")]
+    rels = [f"by the {c.anchors[0].noun}" for c in props if c.kind == "rel"]
+    words = [article] + adjs + [noun] + rels
+    if selector:
+        words.append(selector)
+    text = " ".join(words)
+    if article == "a" and text.startswith("a ") and text[2] in "aeiou":
+        text = "an " + text[2:]
+    if article == "" :
+        text = text.strip()
+    return text
+
+
+def describe(ev: Evaluator, r: int, S: np.ndarray, marks: list[str] | None = None) -> str:
+    """The cheapest distinguishing description of r among S (Dale and Reiter, incremental)."""
+    ix = ev.ix
+    marks = landmarks(ev, S) if marks is None else marks
+    R = S
+    chosen: list[Constraint] = []
+    for p in properties(ev, r, S, marks):
+        if len(R) == 1:
+            break
+        kept = _filter(ev, p, R)
+        if r in kept and len(kept) < len(R):
+            chosen.append(p)
+            R = kept
+    selector = None
+    if len(R) > 1:
+        selector = _position_phrase(ev, r, R)
+        if selector is None:
+            return ix.ids[r]
+    return render(chosen, selector, ix.cat[S])
+
+
+def _position_phrase(ev: Evaluator, r: int, R: np.ndarray) -> str | None:
+    ix = ev.ix
+    b = ix.bearing(R)
+    if b is not None:
+        order = R[np.argsort(-b, kind="stable")]
+        k = int(np.flatnonzero(order == r)[0])
+        bs = np.sort(b)[::-1]
+        distinct = len(bs) < 2 or np.min(np.abs(np.diff(bs))) > 0.035
+        if distinct:
+            if k == 0:
+                return "on the left"
+            if k == len(R) - 1:
+                return "on the right"
+            if len(R) == 3 and k == 1:
+                return "in the middle"
+            return f"{lx.ordinal_name(k + 1)} from the left"
+        d = ix.viewer_dist(R)
+        if d is not None and np.sort(d)[1] - np.sort(d)[0] > 0.1 and d[np.flatnonzero(R == r)[0]] == d.min():
+            return "closest to you"
+    return None
+
+
+def describe_each(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> dict[int, str]:
+    """A checked description per candidate: resolving it over S gives exactly that candidate."""
+    marks = landmarks(ev, S)
+    out = {}
+    for r in S:
+        text = describe(ev, int(r), S, marks)
+        if not _resolves_to(ev, text, S, [int(r)], voc):
+            text = ev.ix.ids[int(r)]
+        out[int(r)] = text
+    return out
+
+
+def _resolves_to(ev: Evaluator, text: str, S: np.ndarray, want: list[int], voc: Vocabulary) -> bool:
+    q = parse(text, voc)
+    check = Evaluator(ev.ix, ev.listing)
+    got = check.select(q.np, S)
+    return sorted(got.tolist()) == sorted(want) and not check.notes
+
+
+def _join_or(items: list[str]) -> str:
+    if len(items) == 1:
+        return items[0]
+    return ", ".join(items[:-1]) + ", or " + items[-1]
+
+
+def clarifying_question(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> tuple[str | None, list[dict]]:
+    """One question that splits the candidates best, and the choices for buttons."""
+    ix = ev.ix
+    if len(S) < 2:
+        return None, []
+    if len(S) <= MAX_LIST:
+        descs = describe_each(ev, S, voc)
+        order = _listing_order(ev, S)
+        choices = [{"id": ix.ids[r], "label": descs[r]} for r in order]
+        return f"Do you mean {_join_or([c['label'] for c in choices])}?", choices
+    groups = best_split(ev, S, voc)
+    if not groups:
+        return ("Which one do you mean? You can say where it is, like 'the second from the left', "
+                "or its label."), []
+    choices = [{"id": None, "ids": sorted(ix.ids[i] for i in g), "label": label} for label, g in groups]
+    noun = _cat_phrase(ix.cat[S])
+    many = lx.plural(noun) if noun != "one" else "of them"
+    return (f"There are {len(S)} {many}. Do you mean {_join_or([c['label'] for c in choices])}?",
+            choices)
+
+
+def _listing_order(ev: Evaluator, S: np.ndarray) -> list[int]:
+    """Candidates left to right as the robot sees them (by id without a viewer)."""
+    b = ev.ix.bearing(S)
+    if b is None:
+        return sorted(S.tolist(), key=lambda i: ev.ix.ids[i])
+    return [int(i) for i in S[np.argsort(-b, kind="stable")]]
+
+
+def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str, np.ndarray]]:
+    """Groups (label, members) of one property that leave the fewest candidates on average."""
+    ix = ev.ix
+    options: list[list[tuple[str, np.ndarray]]] = []
+    cats = ix.cat[S]
+    if len(set(cats.tolist())) > 1:
+        options.append([(f"a {c}" if c[0] not in "aeiou" else f"an {c}", S[cats == c])
+                        for c in sorted(set(cats.tolist()))])
+    col = ix.color[S]
+    if (col != "").any() and len(set(col.tolist()) - {""}) > 1:
+        options.append([(render([Constraint("color", c, text=c)], None, cats, "a"), S[col == c])
+                        for c in sorted(set(col.tolist()) - {""})])
+    for dim in ("height", "size"):
+        cls = ev.classes(S, dim)
+        if cls is not None and (cls == 1).any() and (cls == -1).any():
+            options.append([(render([Constraint("adj", (dim, d), text=_ADJ_WORDS[(dim, d)])], None, cats, "a"),
+                             S[cls == d]) for d in (1, -1)])
+    marks = landmarks(ev, S)
+    lm_groups = []
+    for lm in marks:
+        A = ix.where([lm])
+        inside = S[ix.gap(S, A).min(axis=1) <= 0.8] if len(A) else S[:0]
+        if 0 < len(inside) < len(S):
+            lm_groups.append((f"one by the {lm}", inside))
+    if len(lm_groups) >= 2:
+        lm_groups.sort(key=lambda g: -len(g[1]))
+        options.append(lm_groups[:MAX_LIST])
+    best, best_cost = [], float(len(S))
+    for opt in options:
+        opt = [(label, g) for label, g in opt if len(g)][:MAX_LIST]
+        if len(opt) < 2:
+            continue
+        covered = np.unique(np.concatenate([g for _, g in opt]))
+        rest = len(S) - len(covered)
+        cost = (sum(len(g) ** 2 for _, g in opt) + rest ** 2) / len(S)
+        if cost < best_cost and all(_resolves_to(ev, label, S, g.tolist(), voc) for label, g in opt):
+            best, best_cost = opt, cost
+    return best

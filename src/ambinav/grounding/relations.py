@@ -1,0 +1,284 @@
+"""Spatial relations as vectorised predicates: which of the objects ``P`` stand in a relation to anchors ``A``.
+
+    near(ix, P, A)        # (len(P),) bool: footprint gap to some anchor <= NEAR
+    closest(ix, P, A)     # values to minimise, (len(P),) metres
+
+Each predicate takes index arrays into a ``MapIndex`` and returns a boolean mask over ``P``
+(an object is related when it is so to *any* anchor), or raises ``Unsupported`` naming what the
+map lacks (no viewer, no facing direction).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ambinav.grounding.index import MapIndex
+
+NEAR = 0.8  # m of free space between footprints that still counts as "next to"
+FAR = 2.5
+TOUCH = 0.15  # m: how far a supported object's bottom may sit from its support's top
+FRONT_REACH = 3.0  # m: "in front of the whiteboard" stops somewhere
+
+
+class Unsupported(Exception):
+    """The relation cannot be judged on this map (the message says why, one sentence)."""
+
+
+def near(ix: MapIndex, P, A):
+    g = ix.gap(P, A)
+    return (g <= NEAR).any(axis=1)
+
+
+def far(ix: MapIndex, P, A):
+    g = ix.gap(P, A)
+    g[np.isinf(g)] = -1
+    return (g >= FAR).all(axis=1) if len(A) else np.ones(len(P), bool)
+
+
+def distance(ix: MapIndex, P, A):
+    """Smallest gap from each of P to the anchors (m), for closest/farthest/ordinals."""
+    g = ix.gap(P, A)
+    return g.min(axis=1) if len(A) else np.full(len(P), np.inf)
+
+
+def _inside(ix: MapIndex, P, A, margin: float):
+    local = ix.to_local(ix.xy[P], A)
+    half = np.maximum(ix.half[A], 0.25 * (~ix.has_size[A])[:, None])[None]
+    return np.all(np.abs(local) <= half + margin, axis=-1)  # (p, a)
+
+
+def on(ix: MapIndex, P, A):
+    return _on_matrix(ix, P, A).any(axis=1)
+
+
+def _on_matrix(ix: MapIndex, P, A):
+    """(p, a) True where P[i] rests on A[j]."""
+    if ix.flat:
+        raise Unsupported("the map has no heights, so I cannot tell what is on what")
+    inside = _inside(ix, P, A, 0.05)
+    touching = (np.abs(ix.bottom[P][:, None] - ix.top[A][None]) <= TOUCH) | \
+        ((ix.center[P, 2][:, None] > ix.center[A, 2][None]) & (ix.bottom[P][:, None] >= ix.top[A][None] - TOUCH))
+    out = inside & touching
+    out[P[:, None] == A[None]] = False
+    return out
+
+
+def supports(ix: MapIndex, P, A):
+    """P has one of A on it (the inverse of ``on``)."""
+    return _on_matrix(ix, A, P).any(axis=0) if len(A) else np.zeros(len(P), bool)
+
+
+def with_(ix: MapIndex, P, A):
+    """'the table with the laptop': something of A on it, or right by it."""
+    out = ix.gap(P, A).min(axis=1) <= 0.3 if len(A) else np.zeros(len(P), bool)
+    if not ix.flat:
+        out |= supports(ix, P, A)
+    return out
+
+
+def inside(ix: MapIndex, P, A):
+    return (_inside(ix, P, A, 0.0) & (ix.center[P, 2][:, None] >= ix.bottom[A][None] - 0.05)
+            & (ix.center[P, 2][:, None] <= ix.top[A][None] + 0.05)).any(axis=1) | on(ix, P, A) \
+        if not ix.flat else _inside(ix, P, A, 0.0).any(axis=1)
+
+
+def under(ix: MapIndex, P, A):
+    if ix.flat:
+        raise Unsupported("the map has no heights, so I cannot tell what is under what")
+    out = _inside(ix, P, A, 0.1) & (ix.top[P][:, None] <= ix.bottom[A][None] + 0.1) & \
+        (ix.center[P, 2][:, None] < ix.center[A, 2][None])
+    return out.any(axis=1)
+
+
+def above(ix: MapIndex, P, A):
+    if ix.flat:
+        raise Unsupported("the map has no heights, so I cannot tell what is above what")
+    out = _inside(ix, P, A, 0.3) & (ix.bottom[P][:, None] >= ix.top[A][None] - TOUCH)
+    out[P[:, None] == A[None]] = False
+    return out.any(axis=1)
+
+
+def below(ix: MapIndex, P, A):
+    if ix.flat:
+        raise Unsupported("the map has no heights, so I cannot tell what is below what")
+    out = _inside(ix, P, A, 0.3) & (ix.top[P][:, None] <= ix.bottom[A][None] + TOUCH)
+    out[P[:, None] == A[None]] = False
+    return out.any(axis=1)
+
+
+def _front_cone(ix: MapIndex, P, A, sign: float):
+    """P in front of (sign +1) or behind (-1) anchors with a known front, per anchor ``(p, a)``."""
+    local = ix.to_local(ix.xy[P], A, use_front=True)
+    # with no box yaw the facing direction is the box axis; the extents follow it
+    depth = np.where(np.isnan(ix.front[A]), ix.half[A, 0], _extent_along(ix, A))
+    fwd = sign * local[..., 0] - depth[None]
+    lat = np.abs(local[..., 1]) - _extent_across(ix, A)[None]
+    return (fwd > -0.05) & (fwd <= FRONT_REACH) & (lat <= np.maximum(0.4, 0.5 * fwd))
+
+
+def _extent_along(ix: MapIndex, A):
+    d = ix.front[A] - ix.yaw[A]
+    return np.abs(np.cos(d)) * ix.half[A, 0] + np.abs(np.sin(d)) * ix.half[A, 1]
+
+
+def _extent_across(ix: MapIndex, A):
+    d = np.where(np.isnan(ix.front[A]), 0.0, ix.front[A] - ix.yaw[A])
+    return np.abs(np.sin(d)) * ix.half[A, 0] + np.abs(np.cos(d)) * ix.half[A, 1]
+
+
+def _viewer_depth(ix: MapIndex, P, A, sign: float):
+    """P between the viewer and A (sign +1, 'in front of') or beyond A (-1), per anchor ``(p, a)``."""
+    fp, lp = ix.viewer_frame(P)
+    fa, la = ix.viewer_frame(A)
+    ahead = sign * (fa[None] - fp[:, None]) > 0.1 + ix.half[A].max(axis=1)[None] * 0.5
+    aligned = np.abs(lp[:, None] - la[None]) <= np.maximum(0.5, ix.half[A].max(axis=1)[None] + 0.2)
+    return ahead & aligned & (np.abs(fa[None] - fp[:, None]) <= FRONT_REACH + ix.half[A].max(axis=1)[None])
+
+
+def _depth_rel(ix: MapIndex, P, A, sign: float):
+    has_front = ~np.isnan(ix.front[A])
+    if not has_front.all() and ix.viewpoint is None:
+        raise Unsupported("I do not know which way it faces or where you look from")
+    out = np.zeros((len(P), len(A)), bool)
+    if has_front.any():
+        out[:, has_front] = _front_cone(ix, P, A[has_front], sign)
+    if (~has_front).any():
+        out[:, ~has_front] = _viewer_depth(ix, P, A[~has_front], sign)
+    out[P[:, None] == A[None]] = False
+    return out.any(axis=1)
+
+
+def front_of(ix: MapIndex, P, A):
+    return _depth_rel(ix, P, A, +1.0)
+
+
+def behind(ix: MapIndex, P, A):
+    return _depth_rel(ix, P, A, -1.0)
+
+
+def _side(ix: MapIndex, P, A, sign: float):
+    if ix.viewpoint is not None:
+        bp, ba = ix.bearing(P), ix.bearing(A)
+        d = (bp[:, None] - ba[None] + np.pi) % (2 * np.pi) - np.pi
+        out = sign * d > 0.03
+    else:
+        if np.isnan(ix.front[A]).all():
+            raise Unsupported("there is no viewpoint, so I do not know what is left or right")
+        ok = ~np.isnan(ix.front[A])
+        local = ix.to_local(ix.xy[P], A[ok], use_front=True)
+        out = np.zeros((len(P), len(A)), bool)
+        out[:, ok] = sign * local[..., 1] > 0.1
+    out[P[:, None] == A[None]] = False
+    return out.any(axis=1)
+
+
+def left_of(ix: MapIndex, P, A):
+    return _side(ix, P, A, +1.0)
+
+
+def right_of(ix: MapIndex, P, A):
+    return _side(ix, P, A, -1.0)
+
+
+def facing(ix: MapIndex, P, A, away: bool = False):
+    f = ix.front[P]
+    known = ~np.isnan(f)
+    if not known.any():
+        raise Unsupported("the map does not say which way the objects face")
+    d = ix.xy[A][None] - ix.xy[P][:, None]  # (p, a, 2)
+    ang = np.arctan2(d[..., 1], d[..., 0]) - np.nan_to_num(f)[:, None]
+    c = np.cos(ang)
+    ok = (c < -np.cos(np.radians(50))) if away else (c > np.cos(np.radians(50)))
+    ok &= known[:, None]
+    ok[P[:, None] == A[None]] = False
+    return ok.any(axis=1)
+
+
+def facing_away(ix: MapIndex, P, A):
+    return facing(ix, P, A, away=True)
+
+
+def opposite(ix: MapIndex, P, A):
+    """Across from A: in front of A when it faces somewhere, else facing it from a distance."""
+    try:
+        out = front_of(ix, P, A) & (ix.gap(P, A).min(axis=1) >= 0.8)
+    except Unsupported:
+        out = np.zeros(len(P), bool)
+    if not out.any():
+        try:
+            out = facing(ix, P, A) & (ix.gap(P, A).min(axis=1) >= 0.5)
+        except Unsupported:
+            out = far(ix, P, A)
+    return out
+
+
+def _along(ix: MapIndex, P, A):
+    """Coordinates of P along (u) and across (v) each anchor's long axis, and its half extents."""
+    local = ix.to_local(ix.xy[P], A)  # x along yaw
+    swap = ix.size[A, 1] > ix.size[A, 0]
+    u = np.where(swap[None], local[..., 1], local[..., 0])
+    v = np.where(swap[None], local[..., 0], local[..., 1])
+    hl = np.where(swap, ix.half[A, 1], ix.half[A, 0])[None]
+    hw = np.where(swap, ix.half[A, 0], ix.half[A, 1])[None]
+    return np.abs(u), np.abs(v), hl, hw
+
+
+def end_of(ix: MapIndex, P, A):
+    """At the head or foot (beyond a short side) of an elongated anchor."""
+    u, v, hl, hw = _along(ix, P, A)
+    g = ix.gap(P, A)
+    return ((u >= hl - 0.05) & (v <= hw + 0.1) & (g <= NEAR)).any(axis=1)
+
+
+def edge_of(ix: MapIndex, P, A):
+    """Toward the outer ends of an anchor: beyond a short side or along it near the end."""
+    u, v, hl, hw = _along(ix, P, A)
+    g = ix.gap(P, A)
+    return ((u >= hl - np.minimum(0.6, hl / 2)) & (g <= NEAR)).any(axis=1)
+
+
+def corner_of(ix: MapIndex, P, A):
+    u, v, hl, hw = _along(ix, P, A)
+    g = ix.gap(P, A)
+    return ((u >= hl - np.minimum(0.6, hl / 2)) & (v >= hw - 0.1) & (g <= NEAR)).any(axis=1)
+
+
+def side_of(ix: MapIndex, P, A):
+    """Along a long side of an anchor (not at its ends)."""
+    u, v, hl, hw = _along(ix, P, A)
+    g = ix.gap(P, A)
+    return ((u < hl - 0.05) & (v >= hw - 0.05) & (g <= NEAR)).any(axis=1)
+
+
+def far_end_of(ix: MapIndex, P, A):
+    ends = end_of(ix, P, A)
+    if ix.viewpoint is None or not ends.any():
+        return ends
+    vd = ix.viewer_dist(P)
+    va = ix.viewer_dist(A).min()
+    return ends & (vd > va)
+
+
+def between(ix: MapIndex, P, A, B):
+    """P lies between some a in A and some b in B (a != b): projects inside the segment, close to it."""
+    if len(A) == 0 or len(B) == 0:
+        return np.zeros(len(P), bool)
+    pa, pb = ix.xy[A], ix.xy[B]
+    seg = pb[None] - pa[:, None]  # (a, b, 2)
+    L2 = np.maximum((seg ** 2).sum(-1), 1e-9)
+    rel = ix.xy[P][:, None, None] - pa[None, :, None]  # (p, a, 1, 2)
+    t = (rel * seg[None]).sum(-1) / L2[None]  # (p, a, b)
+    perp = np.abs(rel[..., 0] * seg[None, ..., 1] - rel[..., 1] * seg[None, ..., 0]) / np.sqrt(L2)[None]
+    ok = (t > 0.05) & (t < 0.95) & (perp <= np.minimum(1.0, 0.35 * np.sqrt(L2))[None] + ix.radius[P][:, None, None])
+    ok &= (A[:, None] != B[None])[None]
+    ok &= (P[:, None, None] != A[None, :, None]) & (P[:, None, None] != B[None, None, :])
+    return ok.any(axis=(1, 2))
+
+
+PREDICATES = {
+    "near": near, "far": far, "on": on, "supports": supports, "with": with_, "in": inside,
+    "under": under, "above": above, "below": below, "front_of": front_of, "behind": behind,
+    "left_of": left_of, "right_of": right_of, "facing": facing, "facing_away": facing_away,
+    "opposite": opposite, "end_of": end_of, "edge_of": edge_of, "corner_of": corner_of,
+    "side_of": side_of, "far_end_of": far_end_of,
+}

@@ -1,0 +1,216 @@
+"""The offline map resolver (``map``): a turn's referring expression resolved over the object map.
+
+    r = make_resolver("map")
+    res = r.resolve("Please go to the chair.", DialogueContext(omap, omap.viewpoint()))
+    res.candidates, res.question    # ['chair1', 'chair4', 'chair9'], 'Do you mean ...?'
+
+No network, no model: parse the turn with the map's vocabulary, evaluate it over the current
+candidates (or over the whole map when it names another category), keep the previous set when
+a turn would leave nothing, and ask one question while more than one candidate remains.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ambinav.dialogue.base import DialogueContext, Resolution, register_resolver
+from ambinav.grounding.evaluate import Evaluator
+from ambinav.grounding.index import MapIndex
+from ambinav.grounding.refgen import clarifying_question
+from ambinav.language import lexicon as lx
+from ambinav.language.mission import split_mission
+from ambinav.language.refexp import parse
+from ambinav.language.vocab import Vocabulary, is_mostly_foreign, normalize
+from ambinav.mapping.objectmap import ObjectMap
+
+MAX_CHARS = 2000
+MAX_LINES = 8  # candidates spelled out in a reply
+
+
+class MapResolver:
+    """Relations over the ObjectMap; see the module docstring."""
+
+    name = "map"
+
+    def __init__(self, desk_is_table: bool = True):
+        self.desk_is_table = desk_is_table
+        self._cache: dict = {}
+
+    def prepare(self, omap: ObjectMap, viewpoint) -> tuple[MapIndex, Vocabulary]:
+        key = (id(omap), len(omap.objects), None if viewpoint is None else tuple(viewpoint.as_list()))
+        if key not in self._cache:
+            self._cache.clear()
+            self._cache[key] = (MapIndex.build(omap, viewpoint), Vocabulary.from_map(omap, self.desk_is_table))
+        return self._cache[key]
+
+    def resolve(self, text: str, ctx: DialogueContext) -> Resolution:
+        t0 = time.perf_counter()
+        res = self._resolve(text if isinstance(text, str) else str(text), ctx)
+        res.usage["ms"] = round(1000 * (time.perf_counter() - t0), 3)
+        return res
+
+    def _resolve(self, text: str, ctx: DialogueContext) -> Resolution:
+        omap = ctx.omap
+        cur = ctx.candidates
+        keep = list(cur) if cur is not None else []
+        if not omap.objects:
+            return Resolution([], "The map has no objects, so I cannot find anything yet; "
+                                  "please map the room first.", not_understood=[], confidence=0.0)
+        ix, voc = self.prepare(omap, ctx.viewpoint)
+        stripped = text.strip()
+        if not stripped:
+            return self._unchanged(ix, keep, "I did not hear anything; please tell me which object you mean.")
+        if len(stripped) > MAX_CHARS:
+            return self._unchanged(ix, keep, f"That turn is too long ({len(stripped)} characters); "
+                                             "please say it in a sentence or two.")
+        if not normalize(stripped).replace(",", "").strip():
+            return self._unchanged(ix, keep, "I can only read words, not symbols or emoji; "
+                                             "please say which object you mean.")
+        if is_mostly_foreign(stripped):
+            return self._unchanged(ix, keep, "I only understand English; please say it in English, "
+                                             "like 'the chair by the window'.", [stripped[:40]])
+        first = cur is None
+        mission = None
+        body = stripped
+        if first:
+            mission, body = split_mission(stripped, voc)
+        q = parse(body, voc)
+        np_ = q.np
+        listing = [c.get("ids") or [c["id"]] for c in ctx.resolutions[-1].choices] if ctx.resolutions else []
+        ev = Evaluator(ix, listing)
+        notes: list[str] = []
+
+        if q.n_known == 0 and q.unknown:
+            return self._unchanged(ix, keep, f"I did not understand '{' '.join(q.unknown[:8])}'. "
+                                   f"{self._inventory(ix)}", q.unknown, mission=mission)
+        # The pool: what this turn chooses from.
+        all_idx = np.arange(ix.n)
+        cur_idx = np.array([ix.pos[i] for i in keep if i in ix.pos], int)
+        prev = ctx.resolutions[-2].candidates if len(ctx.resolutions) >= 2 else None
+        correction = q.correction or ("not_that" if q.leading_no and len(keep) == 1 else None)
+        if correction and not first:
+            before = np.array([ix.pos[i] for i in (prev or []) if i in ix.pos], int)
+            if np_.constraints or np_.categories:
+                # "not that one, the red one": anything else of that kind
+                before = ix.where(np_.categories or sorted(set(ix.cat[cur_idx].tolist())))
+            if len(before) == 0 or np.isin(before, cur_idx).all():
+                cats = sorted(set(ix.cat[cur_idx].tolist()))
+                before = ix.where(cats)
+            pool = before[~np.isin(before, cur_idx)]
+            if len(pool) == 0:
+                return self._unchanged(ix, keep, "There is no other one to choose; "
+                                                 + self._lines(ix, cur_idx, ctx), q.unknown)
+        elif np_.ids:
+            pool = np.array([ix.pos[i] for i in np_.ids], int)
+        elif np_.bad_ids:
+            nm = np_.bad_ids[0]
+            return self._unchanged(ix, keep, f"There is no object {nm} in the map; the labels look like "
+                                             f"{', '.join(ix.ids[:3])}.", [nm], mission=mission)
+        elif np_.missing or (np_.place and not np_.categories):
+            said = np_.missing or np_.place
+            return self._unchanged(ix, keep, f"There is no {said} here; {self._inventory(ix)}",
+                                   [said], mission=mission)
+        elif np_.categories:
+            in_cur = cur_idx[np.isin(ix.cat[cur_idx], np_.categories)] if len(cur_idx) else cur_idx
+            if len(in_cur):
+                pool = in_cur
+            else:
+                pool = ix.where(np_.categories)
+                if not first:
+                    notes.append(f"Now looking for {lx.plural(np_.noun) if np_.plural else 'the ' + np_.noun}.")
+        else:
+            pool = cur_idx if not first else all_idx
+            if first and not np_.constraints:
+                return self._unchanged(ix, [], f"Which object do you mean? {self._inventory(ix)}",
+                                       q.unknown, mission=mission)
+
+        got = ev.apply(np_.constraints, pool, np_)
+        notes += [_sentence(n) for n in ev.notes]
+        if len(got) == 0:
+            said = _constraint_text(body)
+            if first or correction:
+                kept = pool
+                notes.append(f"I found nothing that is {said}, so I kept all {len(pool)} "
+                             f"{'of them' if len(pool) > 1 else ''}".rstrip() + ".")
+            else:
+                kept = cur_idx
+                notes.append(f"None of the candidates is {said}, so I kept "
+                             f"{'them' if len(cur_idx) > 1 else 'it'}.")
+            got = kept
+        got = np.array(sorted(set(got.tolist()), key=lambda i: ix.ids[i]), int)
+        if q.unknown:
+            notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
+        res = self._reply(ix, voc, ev, got, notes, ctx)
+        res.mission = mission
+        res.not_understood = list(q.unknown)
+        res.confidence = q.confidence * (0.8 if ev.notes else 1.0)
+        return res
+
+    # -- replies -------------------------------------------------------------------------------
+    def _reply(self, ix: MapIndex, voc: Vocabulary, ev: Evaluator, S: np.ndarray, notes: list[str],
+               ctx: DialogueContext) -> Resolution:
+        ids = [ix.ids[i] for i in S]
+        body = self._lines(ix, S, ctx)
+        question, choices = clarifying_question(Evaluator(ix), S, voc) if len(S) > 1 else (None, [])
+        reply = " ".join(notes + [body] + ([question] if question else []))
+        return Resolution(ids, reply, question=question, choices=choices)
+
+    def _lines(self, ix: MapIndex, S: np.ndarray, ctx: DialogueContext) -> str:
+        if len(S) == 0:
+            return "I have no candidates."
+        sweep = _viewpoint_sweep(ctx)
+        parts = [paper_line(ix.objects[i], sweep) for i in S[:MAX_LINES]]
+        if len(S) > MAX_LINES:
+            parts.append(f"There are {len(S) - MAX_LINES} more.")
+        return " ".join(parts)
+
+    def _unchanged(self, ix: MapIndex, keep: list[str], msg: str, unknown=None, mission=None) -> Resolution:
+        return Resolution(list(keep), msg, not_understood=list(unknown or []),
+                          confidence=0.0, mission=mission)
+
+    def _inventory(self, ix: MapIndex) -> str:
+        counts = ix.counts()
+        names = sorted(counts, key=lambda c: (-counts[c], c))[:6]
+        said = [lx.plural(c) if counts[c] > 1 else f"a {c}" if c[0] not in "aeiou" else f"an {c}" for c in names]
+        if len(said) > 1:
+            return f"I can see {', '.join(said[:-1])} and {said[-1]}."
+        return f"I can see {said[0]}."
+
+
+def paper_line(obj, sweep: str | None = None) -> str:
+    """'The chair is labeled as chair7 in the third image.' (the views it is marked in)."""
+    views = [v for v in obj.views if sweep is None or v.sweep == sweep] or obj.views
+    if not views:
+        return f"The {obj.category} is labeled as {obj.id}."
+    nums = sorted({v.view for v in views})
+    names = [lx.ordinal_name(n + 1) for n in nums]
+    where = names[0] + " image" if len(names) == 1 else \
+        ", ".join(names[:-1]) + " and " + names[-1] + " images"
+    sweeps = sorted({v.sweep for v in views})
+    suffix = f" of {sweeps[0]}" if sweep is None and len(sweeps) == 1 and len({v.sweep for v in obj.views}) > 1 else ""
+    return f"The {obj.category} is labeled as {obj.id} in the {where}{suffix}."
+
+
+def _viewpoint_sweep(ctx: DialogueContext) -> str | None:
+    vp = ctx.viewpoint
+    for sp in ctx.omap.snapshot_points:
+        if vp is not None and abs(sp.pose.x - vp.x) < 1e-3 and abs(sp.pose.y - vp.y) < 1e-3:
+            return sp.id
+    return None
+
+
+def _sentence(s: str) -> str:
+    s = s.strip()
+    return (s[0].upper() + s[1:] + ("" if s.endswith(".") else ".")) if s else s
+
+
+def _constraint_text(text: str) -> str:
+    t = normalize(text).replace(" , ", " ").strip()
+    return f"'{t[:60]}'"
+
+
+@register_resolver("map")
+def _make_map(**kwargs) -> MapResolver:
+    return MapResolver(**{k: v for k, v in kwargs.items() if k in ("desk_is_table",)})

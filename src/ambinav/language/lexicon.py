@@ -1,0 +1,302 @@
+"""The words the offline resolver knows: synonyms, plurals, numbers, colours, adjectives, relations.
+
+    >>> singular("shelves"), number_word("third")
+    ('shelf', (3, 'ordinal'))
+
+Everything here is data plus a few pure functions; the map's own categories and attribute
+values are added per map by ``ambinav.language.vocab.Vocabulary``.
+"""
+
+from __future__ import annotations
+
+import re
+
+# Said word -> categories it may mean, tried in order when the word itself is not a map category.
+# ``desk`` <-> ``table`` is the configurable pair (``Vocabulary(desk_is_table=False)`` turns it off).
+SYNONYMS: dict[str, tuple[str, ...]] = {
+    "seat": ("chair", "office chair", "stool", "armchair"),
+    "stool": ("bar stool", "chair"),
+    "couch": ("sofa",),
+    "settee": ("sofa",),
+    "sofa": ("couch",),
+    "bin": ("trash can",),
+    "trash": ("trash can",),
+    "trashcan": ("trash can",),
+    "garbage can": ("trash can",),
+    "rubbish bin": ("trash can",),
+    "waste bin": ("trash can",),
+    "wastebasket": ("trash can",),
+    "dustbin": ("trash can",),
+    "trash bin": ("trash can",),
+    "screen": ("tv", "monitor"),
+    "television": ("tv",),
+    "tv": ("monitor",),
+    "telly": ("tv",),
+    "display": ("monitor", "tv"),
+    "monitor": ("tv",),
+    "computer": ("laptop", "monitor"),
+    "notebook": ("laptop",),
+    "mug": ("cup",),
+    "cup": ("mug",),
+    "glass": ("cup",),
+    "plant": ("potted plant",),
+    "flower": ("potted plant",),
+    "flowers": ("potted plant",),
+    "board": ("whiteboard",),
+    "white board": ("whiteboard",),
+    "blackboard": ("whiteboard",),
+    "cupboard": ("cabinet",),
+    "closet": ("cabinet",),
+    "shelf": ("bookshelf", "cabinet"),
+    "bookcase": ("bookshelf",),
+    "fridge": ("refrigerator",),
+    "refrigerator": ("fridge",),
+    "lamp": ("floor lamp",),
+    "light": ("lamp", "floor lamp"),
+    "shade": ("blind", "curtain"),
+    "shades": ("blind", "curtain"),
+    "blinds": ("blind",),
+    "drape": ("curtain",),
+    "entrance": ("door",),
+    "exit": ("door",),
+    "doorway": ("door",),
+    "bag": ("backpack",),
+    "rucksack": ("backpack",),
+    "brolly": ("umbrella",),
+    "printer": ("copier",),
+    "projector screen": ("screen",),
+}
+DESK_TABLE = {"desk": ("table",), "table": ("desk",)}
+
+IRREGULAR_PLURALS = {
+    "shelves": "shelf", "people": "person", "men": "man", "women": "woman", "children": "child",
+    "knives": "knife", "leaves": "leaf", "feet": "foot", "teeth": "tooth", "mice": "mouse",
+    "couches": "couch", "benches": "bench", "boxes": "box", "glasses": "glass", "dishes": "dish",
+    "brushes": "brush", "sofas": "sofa", "bookshelves": "bookshelf", "cabinets": "cabinet",
+}
+_NOT_PLURAL = {"glass", "bus", "lens", "class", "grass", "blinds", "pants", "scissors", "is", "was",
+               "this", "its", "us", "yes", "across", "plus", "thus", "has", "does", "chassis"}
+
+
+def singular(word: str) -> str:
+    """The singular of an English noun ('chairs' -> 'chair'); words that are not plurals pass through."""
+    w = word.lower()
+    if w in IRREGULAR_PLURALS:
+        return IRREGULAR_PLURALS[w]
+    if w in _NOT_PLURAL or len(w) <= 3 or not w.endswith("s") or w.endswith("ss"):
+        return w
+    if w.endswith("ies") and len(w) > 4:
+        return w[:-3] + "y"
+    if re.search(r"(ches|shes|xes|sses|zes)$", w):
+        return w[:-2]
+    return w[:-1]
+
+
+def plural(word: str) -> str:
+    """The plural of a (possibly multi-word) category name: 'trash can' -> 'trash cans'."""
+    head, _, last = word.rpartition(" ")
+    for pl, sg in IRREGULAR_PLURALS.items():
+        if sg == last:
+            out = pl
+            break
+    else:
+        if re.search(r"(s|x|z|ch|sh)$", last):
+            out = last + "es"
+        elif re.search(r"[^aeiou]y$", last):
+            out = last[:-1] + "ies"
+        else:
+            out = last + "s"
+    return f"{head} {out}" if head else out
+
+
+NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+           "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "a couple of": 2, "both": 2,
+           "a pair of": 2, "several": 3, "a few": 3}
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+            "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1,
+            "final": -1, "second last": -2, "second to last": -2, "penultimate": -2,
+            "next to last": -2, "last but one": -2, "third last": -3, "third to last": -3}
+ORDINAL_NAMES = ["first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
+                 "ninth", "tenth", "eleventh", "twelfth"]
+
+
+def number_word(word: str) -> tuple[int, str] | None:
+    """``(value, 'cardinal'|'ordinal')`` for 'two', '2', 'third', '3rd', 'last'; None otherwise."""
+    w = word.lower()
+    if w in ORDINALS:
+        return ORDINALS[w], "ordinal"
+    if w in NUMBERS:
+        return NUMBERS[w], "cardinal"
+    m = re.fullmatch(r"(\d{1,3})(st|nd|rd|th)?", w)
+    if m:
+        return int(m.group(1)), "ordinal" if m.group(2) else "cardinal"
+    return None
+
+
+def ordinal_name(i: int) -> str:
+    """'first' for 1, ..., falling back to '9th'-style for large numbers."""
+    if 1 <= i <= len(ORDINAL_NAMES):
+        return ORDINAL_NAMES[i - 1]
+    suffix = "th" if 10 <= i % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(i % 10, "th")
+    return f"{i}{suffix}"
+
+
+# Colour words -> the canonical colour a map stores; several may share one family.
+COLORS = {
+    "black": "black", "white": "white", "grey": "gray", "gray": "gray", "silver": "gray",
+    "red": "red", "maroon": "red", "crimson": "red", "pink": "pink", "orange": "orange",
+    "yellow": "yellow", "gold": "yellow", "golden": "yellow", "green": "green", "olive": "green",
+    "blue": "blue", "navy": "blue", "teal": "blue", "cyan": "blue", "purple": "purple",
+    "violet": "purple", "brown": "brown", "beige": "beige", "tan": "beige", "cream": "beige",
+    "wooden": "brown", "wood": "brown", "dark": "dark", "light": "light", "light colored": "light", "dark colored": "dark",
+}
+DARK_COLORS = {"black", "gray", "brown", "blue", "purple", "red", "green"}
+LIGHT_COLORS = {"white", "beige", "yellow", "pink", "gray", "orange"}
+
+# Gradable adjectives: word -> (dimension, direction); +1 = the upper end of the dimension.
+ADJECTIVES = {
+    "big": ("size", 1), "large": ("size", 1), "huge": ("size", 1), "bigger": ("size", 1),
+    "larger": ("size", 1), "giant": ("size", 1), "long": ("length", 1), "longer": ("length", 1),
+    "small": ("size", -1), "little": ("size", -1), "tiny": ("size", -1), "smaller": ("size", -1),
+    "short": ("height", -1), "shorter": ("height", -1), "low": ("height", -1), "lower": ("height", -1),
+    "high": ("height", 1), "tall": ("height", 1), "higher": ("height", 1), "taller": ("height", 1),
+    "wide": ("width", 1), "wider": ("width", 1), "narrow": ("width", -1), "narrower": ("width", -1),
+}
+SUPERLATIVES = {
+    "biggest": ("size", 1), "largest": ("size", 1), "smallest": ("size", -1), "tiniest": ("size", -1),
+    "tallest": ("height", 1), "highest": ("height", 1), "lowest": ("height", -1),
+    "shortest": ("height", -1), "longest": ("length", 1), "widest": ("width", 1),
+    "narrowest": ("width", -1),
+    "closest": ("distance", -1), "nearest": ("distance", -1), "farthest": ("distance", 1),
+    "furthest": ("distance", 1), "most distant": ("distance", 1),
+    "leftmost": ("lateral", 1), "left most": ("lateral", 1), "rightmost": ("lateral", -1),
+    "right most": ("lateral", -1), "frontmost": ("depth", -1), "front most": ("depth", -1),
+    "backmost": ("depth", 1), "rearmost": ("depth", 1),
+}
+
+# Relation phrases -> relation name. Longest match wins, so "on the left of" beats "on the left".
+# "*_of" relations take an anchor; "pos_*" select among the candidates from the viewer.
+RELATIONS = {
+    "next to": "near", "right next to": "near", "beside": "near", "besides": "near", "by": "near",
+    "near": "near", "nearby": "near", "near to": "near", "close to": "near", "close by": "near",
+    "adjacent to": "near", "alongside": "near", "along": "near", "at": "near", "around": "near",
+    "by the side of": "near", "at the side of": "near", "neighbouring": "near", "neighboring": "near",
+    "beside of": "near", "sitting by": "near", "standing by": "near", "sits by": "near",
+    "not far from": "near", "just by": "near", "just next to": "near", "against": "near",
+    "closest to": "closest", "nearest to": "closest",
+    "the closest to": "closest", "the nearest to": "closest", "most close to": "closest",
+    "closer to": "closest", "nearer to": "closest",
+    "farthest from": "farthest", "furthest from": "farthest", "farthest away from": "farthest",
+    "furthest away from": "farthest", "the farthest from": "farthest", "most distant from": "farthest",
+    "farther from": "farthest", "further from": "farthest", "further away from": "farthest",
+    "farthest to": "farthest", "furthest to": "farthest",
+    "far from": "far", "far away from": "far", "away from": "far", "not near": "far",
+    "between": "between", "in between": "between", "in the middle of": "middle_of",
+    "betwixt": "between",
+    "on": "on", "on top of": "on", "upon": "on", "atop": "on", "resting on": "on", "lying on": "on",
+    "sitting on": "on", "standing on": "on", "placed on": "on", "that is on": "on", "onto": "on",
+    "sits on": "on", "is on": "on", "in": "in",
+    "under": "under", "underneath": "under", "beneath": "under", "below": "below", "under neath": "under",
+    "above": "above", "over": "above", "up above": "above",
+    "supporting": "supports", "holding": "supports", "carrying": "supports", "with": "with",
+    "that has": "with", "which has": "with", "having": "with",
+    "in front of": "front_of", "before": "front_of", "ahead of": "front_of", "facing away from": "facing_away",
+    "in the front of": "front_of", "right in front of": "front_of", "directly in front of": "front_of",
+    "just in front of": "front_of", "opposite": "opposite", "opposite to": "opposite",
+    "opposite of": "opposite", "across from": "opposite", "across the room from": "opposite",
+    "behind": "behind", "in back of": "behind", "at the back of": "behind", "back of": "behind",
+    "right behind": "behind", "directly behind": "behind", "just behind": "behind",
+    "left of": "left_of", "to the left of": "left_of", "on the left of": "left_of",
+    "on the left side of": "left_of", "to the left side of": "left_of", "at the left of": "left_of",
+    "on the lefthand side of": "left_of", "on the left hand side of": "left_of",
+    "right of": "right_of", "to the right of": "right_of", "on the right of": "right_of",
+    "on the right side of": "right_of", "to the right side of": "right_of", "at the right of": "right_of",
+    "on the righthand side of": "right_of", "on the right hand side of": "right_of",
+    "facing": "facing", "facing towards": "facing", "facing toward": "facing", "looking at": "facing",
+    "turned towards": "facing", "turned toward": "facing", "pointing at": "facing",
+    "that faces": "facing", "which faces": "facing", "faces": "facing", "oriented towards": "facing",
+    "at the end of": "end_of", "at the ends of": "end_of", "at the head of": "end_of",
+    "at the foot of": "end_of", "at the far end of": "far_end_of", "at the short side of": "end_of",
+    "on the end of": "end_of", "at either end of": "end_of", "at one end of": "end_of",
+    "at the corner of": "corner_of", "at a corner of": "corner_of", "on the corner of": "corner_of",
+    "at the corners of": "corner_of", "in the corner of": "corner_of",
+    "at the edge of": "edge_of", "on the edge of": "edge_of", "at the side of the": "near",
+    "along the side of": "side_of", "at the long side of": "side_of", "on the side of": "side_of",
+    "on the long side of": "side_of",
+}
+# Viewer-relative positions among the candidates (no anchor).
+POSITIONS = {
+    "on the left": "left", "to the left": "left", "at the left": "left", "on your left": "left",
+    "on the left side": "left", "on the left hand side": "left", "on the lefthand side": "left",
+    "left side": "left", "left one": "left", "on my left": "left", "to your left": "left",
+    "on the right": "right", "to the right": "right", "at the right": "right", "on your right": "right",
+    "on the right side": "right", "on the right hand side": "right", "on the righthand side": "right",
+    "right side": "right", "right one": "right", "on my right": "right", "to your right": "right",
+    "in the middle": "middle", "in the center": "middle", "in the centre": "middle",
+    "at the center": "middle", "at the centre": "middle", "middle": "middle", "center": "middle",
+    "centre": "middle", "central": "middle", "in between": "middle",
+    "in the front": "front", "at the front": "front", "in front": "front", "up front": "front",
+    "in the back": "back", "at the back": "back", "in the rear": "back", "at the rear": "back",
+    "in the corner": "corner", "in a corner": "corner", "in the corners": "corner",
+    "at the end": "end", "at the end of the row": "end", "at the edge": "end",
+}
+# Words for the viewer (the robot, and the speaker standing by it).
+VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the robot", "where you are",
+                "where i am", "where i stand", "where you stand"}
+NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather than", "instead of",
+             "excluding", "except for", "anything but", "isnt", "arent", "nor", "never", "no",
+             "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "without"}
+# Words that carry no constraint; knowing them keeps them out of "not understood".
+FILLERS = set("""
+a an the please go to get me my i im i'm we you your yours it its it's is are was were be been
+being do does did done can could would should will shall might may must want wanted wanna need
+needs needed like liked love mean meant means think thought guess believe suppose actually really
+just also too well so then now ok okay yes yeah yep hmm hm um uh er erm ah oh sorry hi hello hey
+robot thanks thank and or of one ones that this these those which who what where there here
+that's thats there's theres let lets let's us our ours help find look looking search see seen
+show tell take bring fetch grab carry move drive head walk navigate come came visit reach
+make sure kind sort bit little quite very rather some any other another same exactly precisely
+finally first also again still though however but either neither one's ones one's its' by
+towards toward into onto up down out about over for with at from as than if when while because
+since until till thing things object objects item items stuff piece spot place position location
+please, sir madam hmm, okay, right, correct yes, no, ah, cool great good fine sure alright
+something someone whatever whichever picked pick choose chose chosen select selected mentioned
+said say saying talk talking talked referring refer refers meaning spoke speaking regarding
+actual particular specific specifically exact right, i'd id i've ive you're youre he she they
+them him her his their theirs being have has had having located sitting standing placed put
+kept lying stands sits lies set positioned one, also, which, that, to, is, seems seem seemed
+looks looked appear appears appeared needs, should, must, also, so, really, definitely certainly
+probably maybe perhaps possibly hopefully surely obviously clearly literally basically
+clean wipe open close shut switch turn check inspect examine tidy bring fetch deliver give hand
+""".split())
+CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other": "other",
+               "other one": "other", "the others": "other", "the other ones": "other",
+               "not that one": "not_that", "not this one": "not_that", "not those": "not_that",
+               "not these": "not_that", "not that": "not_that", "not it": "not_that",
+               "wrong one": "not_that", "thats wrong": "not_that", "that's wrong": "not_that",
+               "not the one you said": "not_that", "not them": "not_that", "another one": "other"}
+
+# Everyday indoor nouns: a said noun from here that is not in the map is "not here", not "not understood".
+KNOWN_NOUNS = set("""
+chair office chair armchair stool bar stool bench sofa couch table desk coffee table dining table
+side table nightstand bed shelf bookshelf bookcase cabinet cupboard drawer dresser wardrobe closet
+door window wall floor ceiling corner whiteboard blackboard board screen tv television monitor
+laptop computer keyboard mouse phone printer copier projector speaker lamp light floor lamp
+plant potted plant flower vase clock picture painting poster mirror curtain blind shade rug carpet
+mat pillow cushion blanket towel trash can bin basket box bag backpack suitcase umbrella coat
+jacket hat helmet shoe bottle cup mug glass plate bowl kettle microwave oven stove fridge
+refrigerator sink toilet bathtub shower fan heater radiator air conditioner piano guitar book
+paper pen pencil marker eraser water dispenser vending machine coffee machine counter bar kitchen
+bathroom bedroom hallway corridor room stairs elevator lift pillar column podium lectern stage
+person man woman child dog cat ball toy bucket paint bucket fire extinguisher sign qr code
+locker partition divider railing handrail socket switch router cable tray cart trolley ladder
+""".split("\n"))
+KNOWN_NOUNS = {w.strip() for line in KNOWN_NOUNS for w in line.split() if w.strip()} | {
+    "office chair", "bar stool", "coffee table", "dining table", "side table", "floor lamp",
+    "potted plant", "trash can", "air conditioner", "water dispenser", "vending machine",
+    "coffee machine", "fire extinguisher", "paint bucket", "qr code"}
+# Places a robot is sent to ("to the kitchen") without being objects of the map.
+PLACES = {"kitchen", "bathroom", "bedroom", "hallway", "corridor", "office", "lobby", "entrance",
+          "reception", "hall", "room", "meeting room", "classroom", "cafeteria", "lab", "garage",
+          "living room", "dining room", "toilet", "restroom", "balcony", "elevator", "lift", "stairs",
+          "charging station", "dock", "home", "base"}

@@ -1,0 +1,137 @@
+"""Mission parsing: the paper's four components of the first turn (time, position, object, action).
+
+    >>> m = parse_mission("At 3 pm, take the cup on the table to the kitchen")
+    >>> m.action, m.category, m.position, m.destination, m.time_text
+    ('take', 'cup', 'on the table', 'kitchen', 'at 3 pm')
+
+Times go through dateparser ("in ten minutes", "tomorrow morning", "at 3 pm"); the object's
+category through the synonym table ("seat" -> chair, "bin" -> trash can).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import re
+from functools import lru_cache
+
+from ambinav.dialogue.base import MissionSpec
+from ambinav.language import lexicon as lx
+from ambinav.language.refexp import parse
+from ambinav.language.vocab import Vocabulary, normalize
+
+# Most specific first: a purpose clause ("go to the shade to close them") wins over "go to".
+ACTIONS: list[tuple[str, str]] = [
+    ("turn_on", r"\b(turn|switch|power)\s+on\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+on\b"),
+    ("turn_off", r"\b(turn|switch|power)\s+(off|out)\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+off\b"),
+    ("bring", r"\b(bring|fetch|grab|deliver|hand)\b|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
+    ("take", r"\b(take|carry|move|put|place)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)(?=.*\b(to|into|onto|in|on)\b)"),
+    ("clean", r"\b(clean|wipe|tidy|dust|mop|vacuum|sweep|wash)\w*\b"),
+    ("close", r"\b(close|shut|draw)\b"),
+    ("open", r"\bopen\b"),
+    ("check", r"\b(check|inspect|examine|look\s+at|have\s+a\s+look|take\s+a\s+look|verify|monitor)\b"),
+    ("find", r"\b(find|locate|search|look\s+for|where\s+is|where\s+s|show\s+me|point\s+to|spot)\b"),
+    ("go_to", r"\b(go|navigate|drive|head|move|come|walk|visit|approach|reach|get)\b"),
+]
+_TIME_CUE = re.compile(
+    r"\b(at|by|around|in|after|before|tomorrow|today|tonight|this|next|noon|midnight|morning|afternoon|"
+    r"evening|am|pm|a\.m|p\.m|o'?clock|minutes?|mins?|hours?|hrs?|seconds?|monday|tuesday|wednesday|"
+    r"thursday|friday|saturday|sunday|later|\d{1,2}:\d{2})\b", re.I)
+_PERIODS = {"morning": 9, "afternoon": 15, "evening": 19, "tonight": 20, "night": 21, "noon": 12,
+            "midday": 12, "lunchtime": 12}
+
+
+@lru_cache(maxsize=1)
+def default_vocabulary() -> Vocabulary:
+    """A vocabulary of everyday indoor nouns, for parsing a mission without a map."""
+    return Vocabulary(categories=sorted(lx.KNOWN_NOUNS))
+
+
+def parse_mission(text: str, voc: Vocabulary | None = None, now: dt.datetime | None = None) -> MissionSpec:
+    """The mission in a first turn. ``voc`` maps nouns to a map's categories; ``now`` anchors times."""
+    return split_mission(text, voc, now)[0]
+
+
+def split_mission(text: str, voc: Vocabulary | None = None,
+                  now: dt.datetime | None = None) -> tuple[MissionSpec, str]:
+    """The mission, and the rest of the text that describes the object (time and destination removed)."""
+    voc = voc or default_vocabulary()
+    raw = text if isinstance(text, str) else str(text)
+    spec = MissionSpec()
+    rest = raw
+    when, span = find_time(raw, now)
+    if when is not None:
+        spec.time, spec.time_text = when.isoformat(timespec="minutes"), span.lower()
+        rest = re.sub(re.escape(span), " ", rest, count=1, flags=re.I)
+    low = normalize(rest)
+    for name, pattern in ACTIONS:
+        if re.search(pattern, low):
+            spec.action = name
+            break
+    if spec.action in ("take", "bring"):
+        m = re.search(r"\b(?:to|into|over to|back to)\s+(?:the\s+|my\s+|our\s+)?([a-z][a-z ]*?)\s*[.!?]?\s*$", rest.lower())
+        if m and (m.group(1) in lx.PLACES or m.group(1) in ("me", "us", "him", "her") or spec.action == "take"):
+            spec.destination = m.group(1).strip()
+            rest = rest[: m.start()] + " "
+        elif spec.action == "bring":
+            spec.destination = "me"
+    # "go to the shade to close them": the purpose clause names the action, not the object
+    rest = re.sub(r"\bto\s+(close|open|clean|wipe|check|turn\s+\w+|switch\s+\w+|shut)\b.*$", " ", rest,
+                  flags=re.I)
+    q = parse(rest, voc)
+    np_ = q.np
+    if np_.categories:
+        spec.category = np_.categories[0] if len(np_.categories) == 1 else np_.noun
+    elif np_.missing:
+        spec.category = np_.missing
+    elif np_.ids:
+        spec.category = None
+    if np_.count:
+        spec.quantity = int(np_.count)
+    spec.position = _position(rest, np_.noun or np_.missing)
+    return spec, rest
+
+
+def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | None, str]:
+    """The first time expression and when it is, or (None, '') for "now"."""
+    if not isinstance(text, str) or not _TIME_CUE.search(text):
+        return None, ""
+    from dateparser.search import search_dates
+
+    now = now or dt.datetime.now().replace(second=0, microsecond=0)
+    cleaned = re.sub(r"\bhalf an hour\b", "30 minutes", text, flags=re.I)
+    cleaned = re.sub(r"\ba quarter of an hour\b", "15 minutes", cleaned, flags=re.I)
+    found = search_dates(cleaned, languages=["en"],
+                         settings={"RELATIVE_BASE": now, "PREFER_DATES_FROM": "future",
+                                   "RETURN_AS_TIMEZONE_AWARE": False})
+    for span, when in found or []:
+        words = span.lower().split()
+        # dateparser reads "to", "on", "second", "may" as dates; keep only spans with a real cue
+        if not _TIME_CUE.search(span) or words in (["on"], ["to"], ["at"], ["in"], ["this"], ["next"]):
+            continue
+        if re.fullmatch(r"(in|at|on|by)\s+(the\s+)?\w+", span.lower()) and not re.search(
+                r"\d|noon|midnight|morning|afternoon|evening|tonight|tomorrow|today|monday|tuesday|"
+                r"wednesday|thursday|friday|saturday|sunday", span.lower()):
+            continue
+        m = re.search(r"\b(morning|afternoon|evening|tonight|night|noon|midday|lunchtime)\b", span.lower())
+        if m and not re.search(r"\d", span):
+            when = when.replace(hour=_PERIODS[m.group(1)], minute=0)
+        if re.fullmatch(r"(tomorrow|today)\s+at\s+(\d{1,2})", span.lower().strip()):
+            h = int(span.split()[-1])
+            when = when.replace(hour=h if h >= 7 else h + 12, minute=0)
+        return when, span
+    return None, ""
+
+
+def _position(text: str, noun: str | None) -> str | None:
+    """The positional phrase after the object's noun, as said ('on the table')."""
+    if not noun:
+        return None
+    low = normalize(text).replace(" , ", " ")
+    words = low.split()
+    last = noun.split()[-1]
+    for i, w in enumerate(words):
+        if w == last or lx.singular(w) == last:
+            tail = " ".join(words[i + 1:]).strip()
+            tail = re.sub(r"^(please|that|which|who)\s+(is\s+)?", "", tail)
+            return tail or None
+    return None

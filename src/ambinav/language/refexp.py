@@ -1,0 +1,423 @@
+"""Referring-expression parsing: one turn -> a noun phrase tree of constraints, with anchors.
+
+    q = parse("the chair next to the table with the laptop on it", Vocabulary.from_map(omap))
+    q.np.categories, q.np.constraints[0].value, q.np.constraints[0].anchors[0].categories
+    # ['chair'], 'near', ['table']   (and the table carries 'supports' -> laptop)
+
+The parser is a tolerant left-to-right chunker, not a grammar: fillers are skipped, unknown
+words are collected (they lower the confidence), relations attach to the nearest noun phrase
+before them (right attachment) until "and" or a comma sends them back to the target.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ambinav.language.vocab import Token, Vocabulary
+
+_WEAK_PREPOSITIONS = {"at", "on", "in", "over", "around", "along", "with", "by", "before", "from",
+                      "upon", "onto", "against"}
+_SELECTING_RELS = {"closest", "farthest"}
+
+
+@dataclass
+class Constraint:
+    """One property a referent must have. ``kind``: color, adj, style, rel, super, ord, pos, id."""
+
+    kind: str
+    value: object
+    anchors: list[NP] = field(default_factory=list)
+    negated: bool = False
+    count: int | None = None
+    order: object = None  # for ord: "listing", a side ("left", "front"...), or a (dim, dir) pair
+    text: str = ""
+
+    @property
+    def selects(self) -> bool:
+        """True for constraints that pick among the candidates (superlatives, ordinals, positions)."""
+        return self.kind in ("super", "ord", "pos") or (self.kind == "rel" and self.value in _SELECTING_RELS)
+
+
+@dataclass
+class NP:
+    """A noun phrase: what it names (categories, ids, a pronoun, the viewer, a place) and its constraints."""
+
+    categories: list[str] | None = None
+    noun: str | None = None
+    plural: bool = False
+    missing: str | None = None  # a known noun the map does not have ("piano")
+    ids: list[str] = field(default_factory=list)
+    bad_ids: list[str] = field(default_factory=list)
+    pronoun: bool = False
+    ref: NP | None = None  # what a pronoun anchor refers to
+    viewer: bool = False
+    place: str | None = None
+    one: bool = False
+    count: int | None = None
+    constraints: list[Constraint] = field(default_factory=list)
+
+    @property
+    def has_head(self) -> bool:
+        return bool(self.categories or self.ids or self.bad_ids or self.pronoun or self.viewer
+                    or self.place or self.one or self.missing)
+
+    def describe(self) -> str:
+        """The phrase roughly as said: 'the table', 'you'."""
+        if self.viewer:
+            return "you"
+        if self.ids:
+            return " and ".join(self.ids)
+        name = self.noun or self.missing or self.place or (self.ref.describe() if self.ref else "it")
+        if self.ref is not None and self.pronoun:
+            return self.ref.describe()
+        return f"the {name}"
+
+
+@dataclass
+class Query:
+    """A parsed turn."""
+
+    text: str
+    np: NP
+    correction: str | None = None  # "other" | "not_that"
+    leading_no: bool = False
+    unknown: list[str] = field(default_factory=list)
+    n_known: int = 0
+
+    @property
+    def confidence(self) -> float:
+        """Share of content words understood (fillers excluded)."""
+        total = self.n_known + len(self.unknown)
+        return 1.0 if total == 0 else round(self.n_known / total, 3)
+
+
+def parse(text: str, voc: Vocabulary) -> Query:
+    """Parse one turn with the map's vocabulary. Never raises on any text."""
+    return _Parser(voc.tokenize(text), text).run()
+
+
+class _Parser:
+    def __init__(self, tokens: list[Token], text: str):
+        self.toks = tokens
+        self.q = Query(text, NP())
+        self.head = self.q.np
+        self.anchor: NP | None = None  # the anchor NP being read
+        self.open: Constraint | None = None  # the constraint the anchor belongs to
+        self.pending: list[Constraint] = []
+        self.neg: str | None = None
+        self.last_anchor: NP | None = None
+        self.prev_word = ""
+        self.prev_sig = ""
+        self.prep: str | None = None
+        self.fronted: Constraint | None = None
+
+    # -- helpers ---------------------------------------------------------------------------
+    def cur(self) -> NP:
+        return self.anchor if self.anchor is not None else self.head
+
+    def owner(self) -> NP:
+        """Who the next relation attaches to: the anchor just read (right attachment), else the target."""
+        if self.anchor is not None and self.anchor.has_head:
+            return self.anchor
+        return self.head
+
+    def add(self, c: Constraint, np: NP | None = None) -> None:
+        if self.neg:
+            c.negated, self.neg = True, None
+        np = np or self.cur()
+        if np.has_head:
+            np.constraints.append(c)
+        else:
+            self.pending.append(c)
+
+    def flush(self, np: NP) -> None:
+        np.constraints.extend(self.pending)
+        self.pending = []
+
+    def next_kind(self, i: int) -> str | None:
+        for t in self.toks[i + 1:]:
+            if t.kind != "filler":
+                return t.kind
+        return None
+
+    # -- main loop -------------------------------------------------------------------------
+    def run(self) -> Query:
+        q = self.q
+        for i, t in enumerate(self.toks):
+            k = t.kind
+            if k not in ("filler", "unknown", "comma"):
+                q.n_known += 1
+            handler = getattr(self, f"on_{k}", None)
+            if handler is not None:
+                handler(t, i)
+            elif k == "unknown":
+                q.unknown.append(t.text)
+            self.prev_word = t.text
+            if k != "filler":
+                self.prev_sig = t.text
+                self.prep = None
+            elif t.text in ("to", "from"):
+                self.prep = t.text
+        target = self.head
+        if self.pending:
+            # Modifiers with no noun after them ("the red", "closest to it") belong to the target.
+            self.flush(self.anchor if self.anchor is not None and self.anchor.has_head else target)
+        if self.fronted is not None and not target.has_head:
+            target.one = True
+        _rewrite_with(target)
+        return q
+
+    def on_comma(self, t: Token, i: int) -> None:
+        if self.neg == "no" and not self.cur().constraints and not self.pending:
+            self.q.leading_no, self.neg = True, None
+        self.close_anchor()
+
+    def on_and(self, t: Token, i: int) -> None:
+        if (self.open is not None and self.open.value == "between" and len(self.open.anchors) == 1
+                and self.anchor is not None and self.anchor.has_head):
+            self.anchor = NP()
+            self.open.anchors.append(self.anchor)
+            return
+        self.close_anchor()
+
+    def close_anchor(self) -> None:
+        if self.anchor is not None and self.pending:
+            self.flush(self.anchor if self.anchor.has_head else self.head)
+        if self.fronted is None:
+            self.anchor, self.open = None, None
+
+    def on_neg(self, t: Token, i: int) -> None:
+        self.neg = "no" if t.text == "no" else "not"
+
+    def on_corr(self, t: Token, i: int) -> None:
+        self.q.correction = t.value
+        if t.value == "not_that":
+            self.neg = None
+
+    def on_color(self, t: Token, i: int) -> None:
+        if t.value == "light" and self.next_kind(i) not in ("cat", "one", "color", "adj", "noun"):
+            self.on_noun(Token("noun", t.text, ("light", False)), i)
+            return
+        self.add(Constraint("color", t.value, text=t.text))
+
+    def on_adj(self, t: Token, i: int) -> None:
+        self.add(Constraint("adj", t.value, text=t.text))
+
+    def on_style(self, t: Token, i: int) -> None:
+        self.add(Constraint("style", t.value, text=t.text))
+
+    def on_ord(self, t: Token, i: int) -> None:
+        self.add(Constraint("ord", t.value, order="listing", text=t.text))
+
+    def on_num(self, t: Token, i: int) -> None:
+        nk = self.next_kind(i)
+        if nk == "super":
+            self.pending_count = t.value
+        self._count = t.value
+        np = self.cur()
+        if not np.has_head:
+            np.count = t.value
+
+    def on_pos(self, t: Token, i: int) -> None:
+        self.add(Constraint("pos", t.value, text=t.text), self.owner() if self.anchor is not None else None)
+
+    def on_side(self, t: Token, i: int) -> None:
+        last = self._last_unanchored()
+        if self.prev_sig == "from" and last is not None:
+            last.order = t.text if t.text != "rear" else "back"
+            return
+        if self.next_kind(i) in ("cat", "one", "color", "adj", "style"):
+            self.add(Constraint("pos", {"rear": "back"}.get(t.text, t.text), text=t.text))
+
+    def _last_unanchored(self) -> Constraint | None:
+        np = self.cur()
+        for c in reversed(self.pending + np.constraints + self.head.constraints):
+            if c.kind in ("ord", "super") and not c.anchors:
+                return c
+        return None
+
+    def on_from(self, t: Token, i: int) -> None:
+        last = self._last_unanchored()
+        if t.text == "from" and last is not None and self.next_kind(i) in ("cat", "noun", "id", "viewer", "pron"):
+            self.open_anchor(last, ordinal=True)
+
+    def on_super(self, t: Token, i: int) -> None:
+        dim, direction = t.value
+        count = getattr(self, "pending_count", None)
+        self.pending_count = None
+        last = self.pending[-1] if self.pending else (self.cur().constraints[-1] if self.cur().constraints else None)
+        if last is not None and last.kind == "ord" and last.order == "listing":
+            last.order = (dim, direction)  # "the second closest to ..."
+            if dim == "distance" and self.cur().has_head:
+                self._maybe_anchor(last, i)
+            return
+        c = Constraint("super", (dim, direction), count=count, text=t.text)
+        if dim == "distance" and self.cur().has_head:
+            self.add(c, self.owner())
+            self._maybe_anchor(c, i)
+            return
+        self.add(c)
+        if dim == "distance" and self.next_kind(i) in ("id", "viewer", "pron", "noun", "place"):
+            self._maybe_anchor(c, i)
+
+    def _maybe_anchor(self, c: Constraint, i: int) -> None:
+        if self.next_kind(i) in ("cat", "noun", "id", "viewer", "pron", "place", "color", "adj", "style", "filler"):
+            self.open_anchor(c, ordinal=True)
+
+    def open_anchor(self, c: Constraint, ordinal: bool = False) -> None:
+        self.anchor = NP()
+        c.anchors.append(self.anchor)
+        self.open = c
+
+    def on_rel(self, t: Token, i: int) -> None:
+        head = self.head
+        if not head.has_head and not self.pending and self.anchor is None and " " not in t.text \
+                and t.text in _WEAK_PREPOSITIONS:
+            return  # "look at the chair", "go over to the sofa": not a relation yet
+        if not head.has_head and self.anchor is None and " " in t.text and not self.pending:
+            # Fronted: "next to the window, there is a chair ..." -> the target comes later.
+            c = Constraint("rel", t.value, negated=bool(self.neg), text=t.text)
+            self.neg = None
+            self.fronted = c
+            head.constraints.append(c)
+            self.open_anchor(c)
+            return
+        owner = self.owner()
+        if self.pending:
+            self.flush(owner if owner.has_head else head)
+        last = owner.constraints[-1] if owner.constraints else None
+        if t.value in _SELECTING_RELS and last is not None and last.kind == "ord" and last.order == "listing":
+            last.order = ("distance", -1 if t.value == "closest" else 1)
+            self.open_anchor(last)
+            return
+        if t.value == "from":
+            lu = self._last_unanchored()
+            if lu is not None:
+                self.open_anchor(lu)
+            return
+        c = Constraint("rel", t.value, text=t.text)
+        if self.neg:
+            c.negated, self.neg = True, None
+        owner.constraints.append(c)
+        self.open_anchor(c)
+
+    # -- heads -----------------------------------------------------------------------------
+    def set_head(self, np: NP, t: Token) -> None:
+        if np is self.anchor:
+            self.last_anchor = np
+        self.flush(np)
+        if self.fronted is not None and np is self.anchor and np.has_head:
+            pass
+        if np is not self.head and self.fronted is not None and self.open is self.fronted and np.has_head:
+            # the fronted anchor is complete; what follows is the target
+            self.anchor, self.open, self.fronted = None, None, None
+
+    def target_for_head(self) -> NP | None:
+        """The NP a new head word fills, or None when both are full."""
+        np = self.cur()
+        if self.fronted is not None and self.anchor is not None and self.anchor.has_head:
+            self.anchor, self.open, self.fronted = None, None, None
+            np = self.head
+        return np
+
+    def on_cat(self, t: Token, i: int) -> None:
+        cats, noun, plural = t.value
+        if self.prep is not None and self.anchor is None and \
+                (c := self._last_unanchored()) is not None and (c.kind == "ord" or c.value[0] == "distance"):
+            self.open_anchor(c)  # "the closest one to the door"
+        np = self.target_for_head()
+        if np.has_head and (np.one or np.pronoun) and not np.categories and np.ref is None:
+            np.categories, np.noun, np.plural = cats, noun, plural or np.plural
+            self.flush(np)
+            return
+        if np.has_head and np.categories:
+            if self.prev_word == np.noun.split()[-1] if np.noun else False:
+                # Noun-noun compound "the window seat": the first noun is a 'near' anchor.
+                first = NP(categories=np.categories, noun=np.noun, plural=np.plural)
+                np.categories, np.noun, np.plural = cats, noun, plural
+                np.constraints.append(Constraint("rel", "near", anchors=[first], text=first.noun))
+                return
+            if np is self.head and self.prev_word in ("of",):
+                return
+            # A second noun with no relation between: treat it as a new anchor of 'near'.
+            c = Constraint("rel", "near", text="")
+            self.owner().constraints.append(c)
+            self.open_anchor(c)
+            np = self.anchor
+        if np.has_head and (np.viewer or np.ids):
+            return
+        np.categories, np.noun, np.plural = cats, noun, plural
+        if self.neg and np is self.head:
+            self.neg = None
+        self.set_head(np, t)
+
+    def on_noun(self, t: Token, i: int) -> None:
+        noun, plural = t.value
+        np = self.target_for_head()
+        if np.has_head and np is self.head:
+            c = Constraint("rel", "near", text="")
+            self.owner().constraints.append(c)
+            self.open_anchor(c)
+            np = self.anchor
+        if not np.has_head:
+            np.missing, np.plural = noun, plural
+            self.set_head(np, t)
+
+    def on_place(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if not np.has_head:
+            np.place = t.text
+            self.set_head(np, t)
+
+    def on_id(self, t: Token, i: int) -> None:
+        np = self.target_for_head()
+        if self.neg and np is self.head:
+            self.neg = None
+            self.head.constraints.append(Constraint("id", t.value, negated=True, text=t.text))
+            return
+        if np.categories and np.has_head and np is self.head and not np.ids:
+            np.categories = None
+        np.ids.append(t.value)
+        self.set_head(np, t)
+
+    def on_badid(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if t.value and len(t.value) == 1:
+            np.ids.append(t.value[0])
+        else:
+            np.bad_ids.append(t.text)
+        self.set_head(np, t)
+
+    def on_viewer(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if np is self.anchor and not np.has_head:
+            np.viewer = True
+            self.set_head(np, t)
+
+    def on_pron(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if np is self.anchor and not np.has_head:
+            np.pronoun, np.ref = True, self.last_anchor
+            self.set_head(np, t)
+        elif not np.has_head and np is self.head:
+            np.pronoun = True
+            self.flush(np)
+
+    def on_one(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if not np.has_head:
+            np.one, np.plural = True, bool(t.value)
+            self.flush(np)
+
+
+def _rewrite_with(np: NP) -> None:
+    """'the table with the laptop on it' -> table supports laptop; recursive over anchors."""
+    for c in np.constraints:
+        for a in c.anchors:
+            _rewrite_with(a)
+        if c.kind == "rel" and c.value == "with" and c.anchors:
+            inner = c.anchors[0]
+            for ic in list(inner.constraints):
+                if ic.kind == "rel" and ic.value in ("on", "above") and ic.anchors and ic.anchors[0].pronoun:
+                    inner.constraints.remove(ic)
+                    c.value = "supports"

@@ -1,0 +1,220 @@
+"""A map's vocabulary and the tokenizer that reads a turn with it.
+
+    voc = Vocabulary.from_map(omap)
+    [t.kind for t in voc.tokenize("the red chair next to chair7")]
+    # ['filler', 'color', 'cat', 'rel', 'id']
+
+Tokens are found by longest match over n-grams, so "trash can", "on top of" and
+"to the left of" are single tokens. Words no table knows come out as ``unknown``: they never
+break a parse, they lower its confidence and are reported.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from ambinav.language import lexicon as lx
+from ambinav.mapping.objectmap import ObjectMap
+
+MAX_NGRAM = 6
+
+
+@dataclass
+class Token:
+    kind: str  # id cat noun place color adj super rel pos ord num neg corr viewer pron one and comma from filler unknown
+    text: str
+    value: object = None
+
+
+def _norm_id(s: str) -> str:
+    return re.sub(r"[\s_\-#]+", "", s.lower())
+
+
+@dataclass
+class Vocabulary:
+    """Which said words mean which map categories, attribute values and ids."""
+
+    categories: list[str] = field(default_factory=list)
+    ids: dict[str, str] = field(default_factory=dict)  # normalised id -> id
+    styles: dict[str, str] = field(default_factory=dict)  # said word -> attribute value
+    desk_is_table: bool = True
+
+    @classmethod
+    def from_map(cls, omap: ObjectMap, desk_is_table: bool = True) -> Vocabulary:
+        styles: dict[str, str] = {}
+        for o in omap.objects:
+            for k, v in o.attributes.items():
+                for val in v if isinstance(v, list) else [v]:
+                    if isinstance(val, str) and k not in ("color", "colour"):
+                        styles[val.lower()] = val.lower()
+                    elif val is True:
+                        styles[k.lower()] = k.lower()
+            if isinstance(o.extra.get("style"), str):
+                styles[o.extra["style"].lower()] = o.extra["style"].lower()
+        cats = sorted({o.category for o in omap.objects})
+        # A category's modifier ("office" of "office chair") is a style word when said alone.
+        for c in cats:
+            words = c.split()
+            for w in words[:-1]:
+                styles.setdefault(w, w)
+        return cls(cats, {_norm_id(o.id): o.id for o in omap.objects}, styles, desk_is_table)
+
+    def category_for(self, noun: str) -> list[str]:
+        """Map categories a said (singular) noun names: itself, categories ending in it, synonyms."""
+        noun = noun.lower()
+        if noun in self.categories:
+            heads = [c for c in self.categories if c.endswith(" " + noun)]
+            return [noun] + heads
+        heads = [c for c in self.categories if c.endswith(" " + noun)]
+        if heads:
+            return heads
+        syn = dict(lx.SYNONYMS)
+        if self.desk_is_table:
+            syn.update(lx.DESK_TABLE)
+        for alt in syn.get(noun, ()):
+            found = [c for c in self.categories if c == alt or c.endswith(" " + alt)]
+            if found:
+                return found
+        return []
+
+    def tokenize(self, text: str) -> list[Token]:
+        words = normalize(text).split()
+        out: list[Token] = []
+        i = 0
+        while i < len(words):
+            tok, n = self._longest(words, i)
+            out.append(tok)
+            i += n
+        return _merge_ids(out, self)
+
+    def _longest(self, words: list[str], i: int) -> tuple[Token, int]:
+        for n in range(min(MAX_NGRAM, len(words) - i), 0, -1):
+            phrase = " ".join(words[i:i + n])
+            tok = self._lookup(phrase, n)
+            if tok is not None:
+                return tok, n
+        return Token("unknown", words[i]), 1
+
+    def _lookup(self, p: str, n: int) -> Token | None:
+        if p == ",":
+            return Token("comma", p)
+        if _norm_id(p) in self.ids and (n == 1 or re.search(r"\d", p)):
+            return Token("id", p, self.ids[_norm_id(p)])
+        if p in lx.CORRECTIONS:
+            return Token("corr", p, lx.CORRECTIONS[p])
+        if p in lx.RELATIONS and n > 1:
+            return Token("rel", p, lx.RELATIONS[p])
+        if p in lx.POSITIONS and n > 1:
+            return Token("pos", p, lx.POSITIONS[p])
+        if p in lx.SUPERLATIVES:
+            return Token("super", p, lx.SUPERLATIVES[p])
+        for form, is_plural in ((p, False), (_singular_phrase(p), True)):
+            cats = self.category_for(form)
+            if cats:
+                return Token("cat", p, (cats, form, is_plural and form != p))
+        if p in self.styles:
+            return Token("style", p, self.styles[p])
+        if p in lx.COLORS:
+            return Token("color", p, lx.COLORS[p])
+        if p in lx.ADJECTIVES:
+            return Token("adj", p, lx.ADJECTIVES[p])
+        if p in lx.VIEWER_WORDS:
+            return Token("viewer", p)
+        if p in lx.PLACES:
+            return Token("place", p)
+        sp = _singular_phrase(p)
+        if p in lx.KNOWN_NOUNS or sp in lx.KNOWN_NOUNS:
+            return Token("noun", p, (sp if sp in lx.KNOWN_NOUNS else p, sp != p))
+        if p in lx.ORDINALS:
+            return Token("ord", p, lx.ORDINALS[p])
+        if p in lx.NEGATIONS:
+            return Token("neg", p)
+        if p in lx.RELATIONS:
+            return Token("rel", p, lx.RELATIONS[p])
+        if p in lx.POSITIONS:
+            return Token("pos", p, lx.POSITIONS[p])
+        if n == 1:
+            if p in ("one", "ones"):
+                return Token("one", p, p == "ones")
+            num = lx.number_word(p)
+            if num is not None:
+                return Token("ord" if num[1] == "ordinal" else "num", p, num[0])
+            if p in ("it", "that", "this", "them", "those", "these", "there"):
+                return Token("pron", p)
+            if p in ("one", "ones"):
+                return Token("one", p, p == "ones")
+            if p in ("and", "plus", "also", "but"):
+                return Token("and", p)
+            if p in ("from", "of"):
+                return Token("from", p)
+            if p in ("left", "right", "front", "back", "middle", "end", "rear", "door", "entrance"):
+                return Token("side", p)
+            if p in lx.FILLERS or re.fullmatch(r"[a-z]", p):
+                return Token("filler", p)
+        elif p in lx.NUMBERS:
+            return Token("num", p, lx.NUMBERS[p])
+        return None
+
+
+def _singular_phrase(p: str) -> str:
+    head, _, last = p.rpartition(" ")
+    s = lx.singular(last)
+    return f"{head} {s}" if head else s
+
+
+def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
+    """'chair 7' -> the id chair7 when the map has it; '#7', 'number 7' -> an id ending in 7."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        if nxt is not None and nxt.kind in ("num", "unknown") and re.fullmatch(r"\d+[a-z]?", nxt.text):
+            key = _norm_id(t.text + nxt.text)
+            if key in voc.ids:
+                out.append(Token("id", f"{t.text} {nxt.text}", voc.ids[key]))
+                i += 2
+                continue
+            if t.kind in ("cat", "noun", "unknown") or t.text in ("number", "no", "id", "label", "labeled",
+                                                                  "labelled", "tag", "tagged", "marked"):
+                # An id-shaped word the map does not have: report it instead of guessing.
+                out.append(Token("badid", f"{t.text}{nxt.text}", _suffix_ids(voc, nxt.text)
+                                 if t.kind not in ("cat", "noun", "unknown") else []))
+                i += 2
+                continue
+        if t.kind == "unknown" and re.fullmatch(r"[a-z]+[_\-]?\d+[a-z]?", t.text):
+            out.append(Token("badid", t.text, []))
+            i += 1
+            continue
+        out.append(t)
+        i += 1
+    return out
+
+
+def _suffix_ids(voc: Vocabulary, digits: str) -> list[str]:
+    return [oid for key, oid in voc.ids.items() if re.sub(r"^\D+", "", key) == digits]
+
+
+_EMOJI = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\u2B00-\u2BFF\uFE0F\u200D]")
+
+
+def normalize(text: str) -> str:
+    """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
+
+    Hyphens join words apart ("left-hand" -> "left hand") except before digits ("chair-7").
+    """
+    t = unicodedata.normalize("NFKC", text).lower()
+    t = _EMOJI.sub(" ", t)
+    t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
+    t = re.sub(r"-(?!\d)", " ", t)
+    t = re.sub(r"[,;:]", " , ", t)
+    t = re.sub(r"[^\w\s,#\-]", " ", t)
+    return re.sub(r"\s+", " ", t).strip()
+
+
+def is_mostly_foreign(text: str) -> bool:
+    """True when most letters are outside ASCII (another script) - we only read English."""
+    letters = [c for c in text if c.isalpha()]
+    return bool(letters) and sum(not c.isascii() for c in letters) > 0.5 * len(letters)
