@@ -53,7 +53,9 @@ from ambinav.vlm.prompts import MISSION_SCHEMA, answer_sentences, mission_messag
 from ambinav.vlm.tokens import add_usage, request_tokens, tokenizer_name
 from ambinav.vlm.views import STRATEGIES, Shown, show
 
-MODEL_ENV = "AMBINAV_VLM_MODEL"
+MODEL_ENV = "AMBINAV_VLM_MODEL"  # defaults for callers that only pass a resolver name
+STRATEGY_ENV = "AMBINAV_VLM_STRATEGY"
+DETAIL_ENV = "AMBINAV_VLM_DETAIL"
 
 
 class VLMResolver:
@@ -61,10 +63,12 @@ class VLMResolver:
 
     name = "vlm"
 
-    def __init__(self, model: str | None = None, *, strategy: str = "multi", detail: str = "high",
+    def __init__(self, model: str | None = None, *, strategy: str | None = None, detail: str | None = None,
                  sweeps=None, client=None, timeout: float = 60.0, retries: int = 3,
                  turn_deadline: float = 180.0, max_tokens: int = 300, image_format: str = "jpeg",
                  llm_mission: bool = True, backoff: float = 1.0, **_unused):
+        strategy = strategy or os.environ.get(STRATEGY_ENV) or "multi"
+        detail = detail or os.environ.get(DETAIL_ENV) or "high"
         if strategy not in STRATEGIES:
             raise InputError(f"unknown image strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}.")
         if detail not in ("low", "high", "auto"):
@@ -155,7 +159,7 @@ class VLMResolver:
         msgs = [{"role": "system", "content": system}]
         parts = [self._part(sweep, shown, i) for i in range(len(shown.images))]
         if self.strategy == "sequential":
-            msgs += self._rounds(parts, ctx, deadline, usage)
+            msgs += self._rounds(msgs[0], parts, ctx, deadline, usage)
         turns = list(ctx.turns) + [text]
         for j, t in enumerate(turns):
             content = self._turn_text(j, t, ctx, shown, allowed, expect_one, last=j == len(turns) - 1)
@@ -167,7 +171,7 @@ class VLMResolver:
                 msgs.append({"role": "assistant", "content": self._past_answer(ctx, j, shown)})
         return msgs
 
-    def _rounds(self, parts, ctx, deadline, usage) -> list[dict]:
+    def _rounds(self, system: dict, parts, ctx, deadline, usage) -> list[dict]:
         """The sequential strategy's image rounds. Played for real before the first VLM turn;
         on later turns rebuilt with OK answers (what the model said then is not kept)."""
         n = len(parts)
@@ -177,7 +181,6 @@ class VLMResolver:
             msgs.append({"role": "user", "content": [{"type": "text", "text": f"Image {k + 1} of {n}."}, part]})
             answer = "OK."
             if live:
-                system = {"role": "system", "content": setup_text("sequential", n)[0]}
                 reply = self._send([system] + msgs, usage, deadline, max_tokens=10)
                 answer = (reply.text or "OK.").strip()[:200]
             msgs.append({"role": "assistant", "content": answer})
@@ -270,8 +273,9 @@ class HybridResolver:
 
     name = "hybrid"
 
-    def __init__(self, model: str | None = None, *, map_resolver="map", strategy: str = "focused",
+    def __init__(self, model: str | None = None, *, map_resolver="map", strategy: str | None = None,
                  **kwargs):
+        strategy = strategy or os.environ.get(STRATEGY_ENV) or "focused"
         self.map = make_resolver(map_resolver) if isinstance(map_resolver, str) else map_resolver
         self.vlm = VLMResolver(model, strategy=strategy, llm_mission=False, **kwargs)
         self.vlm.name = "hybrid"
