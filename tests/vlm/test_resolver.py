@@ -331,3 +331,21 @@ def test_hybrid_skips_the_vlm_when_the_map_is_sure(chat, room, kit):
     h = HybridResolver(model, map_resolver=ColourFilter(), sweeps=[room[1]], **kit.FAST)
     r = h.resolve("The red chair.", DialogueContext(room[0], None))
     assert r.candidates == ["chair2"] and script.requests == []
+
+
+def test_hybrid_with_the_map_resolver_in_a_session(chat, room, kit):
+    from ambinav.dialogue.session import DialogueSession
+
+    script, model = chat
+    script.add(" ".join(f"The chair is labeled as {c} in the {w} image." for c, w in
+                        [("chair1", "first"), ("chair2", "first"), ("chair3", "second"), ("chair4", "third")]),
+               "The chair is labeled as chair4 in the second image.")
+    s = DialogueSession(room[0], resolver=HybridResolver(model, sweeps=[room[1]], **kit.FAST))
+    r1 = s.turn("Please go to the chair.")
+    assert r1.candidates == ["chair1", "chair2", "chair3", "chair4"] and r1.usage["decided_by"] == "vlm"
+    r2 = s.turn("The black one.")
+    assert r2.candidates == ["chair4"] and s.target == "chair4"
+    assert len(script.requests) == 2  # the map parsed the mission: no LLM request
+    assert [len(image_parts(q)) for q in script.requests] == [3, 2]
+    assert "Only these objects can be meant: chair1, chair4." in \
+        script.requests[1]["json"]["messages"][-1]["content"][-1]["text"]
