@@ -211,15 +211,15 @@ def coffee_table(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
 
 def cabinet(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
     parts = [box((0, 0, 0.05), (sx / 2 - 0.02, sy / 2 - 0.02, 0.05), shade(c, 0.4)),
-             box((-0.01, 0, 0.05 + (sz - 0.05) / 2), (sx / 2 - 0.01, sy / 2, (sz - 0.05) / 2), c)]
+             box((-0.025, 0, 0.05 + (sz - 0.05) / 2), (sx / 2 - 0.025, sy / 2, (sz - 0.05) / 2), c)]
     n = 2 if sy > 0.6 else 1
     w = sy / n
     for k in range(n):  # doors with a gap and a handle each
         y = -sy / 2 + w * (k + 0.5)
-        parts.append(box((sx / 2 - 0.005, y, 0.1 + (sz - 0.13) / 2), (0.01, w / 2 - 0.008, (sz - 0.13) / 2),
+        parts.append(box((sx / 2 - 0.04, y, 0.1 + (sz - 0.13) / 2), (0.01, w / 2 - 0.008, (sz - 0.13) / 2),
                          shade(c, 1.06)))
         hy = y + (w / 2 - 0.06) * (1 if k == 0 and n == 2 else -1)
-        parts.append(box((sx / 2 + 0.02, hy, 0.6 * sz), (0.012, 0.008, 0.08), METAL, shiny=0.9))
+        parts.append(box((sx / 2 - 0.012, hy, 0.6 * sz), (0.012, 0.008, 0.08), METAL, shiny=0.9))
     return parts
 
 
@@ -258,13 +258,13 @@ def decal_color(seed: int, k: int) -> RGB:
 def counter(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
     top = (0.25, 0.25, 0.27) if o.color in ("white", "wood", "beige", "cream") else (0.85, 0.85, 0.82)
     parts = [box((-0.02, 0, 0.05), (sx / 2 - 0.06, sy / 2 - 0.02, 0.05), (0.08, 0.08, 0.08)),
-             box((0, 0, 0.1 + (sz - 0.14) / 2), (sx / 2 - 0.03, sy / 2, (sz - 0.14) / 2), c),
-             box((0.01, 0, sz - 0.02), (sx / 2 + 0.01, sy / 2 + 0.01, 0.02), top, shiny=0.6)]
+             box((-0.02, 0, 0.1 + (sz - 0.14) / 2), (sx / 2 - 0.04, sy / 2 - 0.01, (sz - 0.14) / 2), c),
+             box((0, 0, sz - 0.02), (sx / 2, sy / 2, 0.02), top, shiny=0.6)]
     n = max(1, round(sy / 0.6))
     w = sy / n
     for k in range(n):
         y = -sy / 2 + w * (k + 0.5)
-        parts.append(box((sx / 2 - 0.025, y, 0.1 + (sz - 0.16) / 2), (0.006, w / 2 - 0.01, (sz - 0.16) / 2 - 0.01),
+        parts.append(box((sx / 2 - 0.055, y, 0.1 + (sz - 0.16) / 2), (0.006, w / 2 - 0.01, (sz - 0.16) / 2 - 0.01),
                          shade(c, 0.92)))
     return parts
 
@@ -276,13 +276,14 @@ def whiteboard(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
     stand = o.style == "stand"
     bz0 = 0.75 if stand else 0.0  # board bottom in the object frame
     bh = sz - bz0 if stand else sz
-    bx = 0.0 if stand else -sx / 2 + 0.015
+    bx = 0.0 if stand else -sx / 2 + 0.014
     parts = [box((bx, 0, bz0 + bh / 2), (0.012, sy / 2 - 0.02, bh / 2 - 0.02), (0.97, 0.97, 0.97), shiny=0.5)]
     for side in (-1, 1):
         parts.append(box((bx + 0.004, side * (sy / 2 - 0.01), bz0 + bh / 2), (0.018, 0.012, bh / 2), frame))
         parts.append(box((bx + 0.004, 0, bz0 + bh / 2 + side * (bh / 2 - 0.01)), (0.018, sy / 2, 0.012), frame))
-    parts.append(box((bx + 0.045, 0, bz0 + 0.02), (0.035, 0.3 * sy, 0.008), frame))  # marker tray
-    parts.append(box((bx + 0.07, 0.12 * sy, bz0 + 0.035), (0.008, 0.06, 0.008), COLORS["blue"]))
+    tray = min(0.04, (sx / 2 - bx - 0.024) / 2) if not stand else 0.035
+    parts.append(box((bx + 0.022 + tray, 0, bz0 + 0.02), (tray, 0.3 * sy, 0.008), frame))  # marker tray
+    parts.append(box((bx + 0.022 + tray, 0.12 * sy, bz0 + 0.035), (0.008, 0.06, 0.008), COLORS["blue"]))
     if _has_writing(o):
         parts.append(decal((bx + 0.0125, 0, bz0 + bh / 2), sy / 2 - 0.04, bh / 2 - 0.04,
                            f"board{zlib.crc32(o.id.encode()) % 3}"))
@@ -302,30 +303,38 @@ def _has_writing(o: SceneObject) -> bool:
 
 
 def window(sx, sy, sz, c: RGB, o: SceneObject, wall_t: float = 0.15) -> list[Part]:
-    """A window in a wall opening; the object frame's x = 0 is the room side of the wall."""
+    """A window in a wall opening. The object frame's x = 0 is the wall's room-side surface;
+    the frame, glass and sill stay inside the box [-sx/2, sx/2] (the wall's reveal beyond it
+    belongs to the wall)."""
     f = 0.05
-    d = wall_t + 0.03
+    back, front = -sx / 2, min(sx / 2, 0.02)
+    d, xc = front - back, (front + back) / 2
     parts = []
     for side in (-1, 1):
-        parts.append(box((-d / 2 + 0.015, side * (sy / 2 - f / 2), sz / 2), (d / 2, f / 2, sz / 2), c))
-        parts.append(box((-d / 2 + 0.015, 0, sz / 2 + side * (sz / 2 - f / 2)), (d / 2, sy / 2, f / 2), c))
-    parts.append(box((-d / 2 + 0.015, 0, sz / 2), (0.025, 0.02, sz / 2 - f), c))  # mullion
-    parts.append(box((0.05, 0, -0.015), (0.065, sy / 2 + 0.05, 0.015), c))  # sill
-    parts.append(decal((-wall_t / 2, 0, sz / 2), sy / 2 - f, sz / 2 - f, "outside"))
+        parts.append(box((xc, side * (sy / 2 - f / 2), sz / 2), (d / 2, f / 2, sz / 2), c))
+        parts.append(box((xc, 0, sz / 2 + side * (sz / 2 - f / 2)), (d / 2, sy / 2, f / 2), c))
+    parts.append(box((back + 0.03, 0, sz / 2), (0.025, 0.02, sz / 2 - f), c))  # mullion
+    parts.append(box((sx / 4, 0, f / 2), (sx / 4, sy / 2, f / 2), c))  # sill
+    parts.append(decal((back + 0.004, 0, sz / 2), sy / 2 - f, sz / 2 - f, "outside"))
     return parts
 
 
 def door(sx, sy, sz, c: RGB, o: SceneObject, wall_t: float = 0.15) -> list[Part]:
+    """A closed door in a wall opening with its casing; all inside the box [-sx/2, sx/2]."""
     casing = (0.93, 0.93, 0.9) if o.color not in ("white", "cream") else (0.55, 0.45, 0.35)
-    parts = [box((-wall_t / 2, 0, sz / 2), (0.022, sy / 2 - 0.01, sz / 2 - 0.005), c)]
+    cw = 0.06  # casing width
+    panel_x = -sx / 2 + 0.022
+    parts = [box((panel_x, 0, (sz - cw) / 2), (0.02, sy / 2 - cw, (sz - cw) / 2), c)]
     for side in (-1, 1):
-        parts.append(box((0.01, side * (sy / 2 + 0.03), sz / 2 + 0.03), (0.012, 0.04, sz / 2 + 0.03), casing))
-    parts.append(box((0.01, 0, sz + 0.03), (0.012, sy / 2 + 0.07, 0.03), casing))
-    hy = sy / 2 - 0.08
-    parts.append(cyl((-wall_t / 2 + 0.05, hy, 1.0), 0.025, 0.03, METAL, euler=(0, math.pi / 2, 0), shiny=0.9))
-    parts.append(box((-wall_t / 2 + 0.075, hy - 0.05, 1.0), (0.01, 0.06, 0.01), METAL, shiny=0.9))
+        parts.append(box((0.0, side * (sy / 2 - cw / 2), sz / 2), (sx / 2, cw / 2, sz / 2), casing))
+    parts.append(box((0.0, 0, sz - cw / 2), (sx / 2, sy / 2, cw / 2), casing))
+    hy = sy / 2 - cw - 0.08
+    knob = min(0.05, sx / 2 - panel_x - 0.02)
+    parts.append(cyl((panel_x + 0.02 + knob / 2, hy, 1.0), 0.022, knob / 2, METAL, euler=(0, math.pi / 2, 0),
+                     shiny=0.9))
+    parts.append(box((panel_x + 0.02 + knob - 0.006, hy - 0.05, 1.0), (0.006, 0.06, 0.01), METAL, shiny=0.9))
     for z in (0.3 * sz, 0.72 * sz):  # recessed panels
-        parts.append(box((-wall_t / 2 + 0.024, 0, z), (0.003, sy / 2 - 0.1, 0.18 * sz), shade(c, 0.9)))
+        parts.append(box((panel_x + 0.021, 0, z), (0.002, sy / 2 - cw - 0.1, 0.17 * sz), shade(c, 0.9)))
     return parts
 
 
@@ -357,10 +366,11 @@ def laptop(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
     lid = sz - base_t
     tilt = 0.3  # lid leans back from vertical
     # the lid hinges at the back edge of the base and leans back by `tilt`
-    hx = -sx / 2 + 0.01
+    hx = -sx / 2 + math.sin(tilt) * lid + 0.006
     cx, cz = hx - math.sin(tilt) * lid / 2, base_t + math.cos(tilt) * lid / 2
-    return [box((0.02, 0, base_t / 2), (sx / 2 - 0.02, sy / 2, base_t / 2), c, shiny=0.6),
-            box((0.04, 0, base_t + 0.0005), (0.08, sy / 2 - 0.03, 0.001), (0.1, 0.1, 0.1)),
+    return [box(((hx + sx / 2) / 2, 0, base_t / 2), ((sx / 2 - hx) / 2, sy / 2, base_t / 2), c, shiny=0.6),
+            box(((hx + sx / 2) / 2 + 0.01, 0, base_t + 0.0005), ((sx / 2 - hx) / 2 - 0.03, sy / 2 - 0.03, 0.001),
+                (0.1, 0.1, 0.1)),
             box((cx, 0, cz), (0.005, sy / 2, lid / 2), c, euler=(0, -tilt, 0), shiny=0.6),
             decal((cx + 0.0055 * math.cos(tilt), 0, cz + 0.0055 * math.sin(tilt)), sy / 2 - 0.015, lid / 2 - 0.015,
                   "screen", up=(-math.sin(tilt), 0.0, math.cos(tilt)))]

@@ -14,7 +14,8 @@ Conventions (map frame, metres, radians):
 - ``elevation`` lifts the object's bottom above its floor or support (a window's sill, a
   wall-mounted whiteboard); it defaults per category.
 - Windows and doors sit in a wall: their ``position`` is a point on the room's boundary
-  (within 0.2 m) and the builder aligns them with that wall.
+  (within 0.2 m); validation moves it onto the wall and sets ``yaw`` to face into the room,
+  and the box ``size[0]`` deep is centred on the wall's inner surface.
 
 Validation raises ``InputError`` with one sentence naming the object and field at fault.
 """
@@ -37,6 +38,7 @@ ROBOT_RADIUS = 0.25  # m; a snapshot point needs this much free space around it
 ROBOT_HEIGHT = 1.3  # m; objects whose bottom is higher do not block the robot
 WALL_TOLERANCE = 0.2  # m; how far a window or door may sit from the boundary
 OVERLAP_TOLERANCE = 0.005  # m; touching is allowed, interpenetration is not
+IN_WALL = ("window", "door")  # openings in a wall; snapped onto it, facing into the room
 
 # Named colours (linear-ish RGB in [0, 1]); dialogues use these words ("the red chair").
 COLORS: dict[str, tuple[float, float, float]] = {
@@ -87,10 +89,10 @@ CATEGORIES: dict[str, Category] = {
     "cabinet": Category((0.45, 0.90, 1.00), ("white", "gray", "wood", "light gray"), surface=1.0),
     "shelf": Category((0.35, 0.90, 1.80), ("wood", "white", "dark wood"), surface=1.0),
     "counter": Category((0.70, 2.40, 0.95), ("white", "gray", "wood", "dark wood"), surface=1.0),
-    "whiteboard": Category((0.05, 1.80, 1.20), ("white",), ("wall", "stand"), wall=True,
+    "whiteboard": Category((0.06, 1.80, 1.20), ("white",), ("wall", "stand"), wall=True,
                            elevation=0.85, style_sizes={"stand": (0.55, 1.60, 1.90)}),
-    "window": Category((0.10, 1.40, 1.40), ("white", "gray", "black"), wall=True, elevation=0.90),
-    "door": Category((0.05, 0.90, 2.10), ("wood", "white", "gray", "dark wood"), wall=True),
+    "window": Category((0.12, 1.40, 1.40), ("white", "gray", "black"), wall=True, elevation=0.90),
+    "door": Category((0.08, 1.00, 2.15), ("wood", "white", "gray", "dark wood"), wall=True),
     "tv": Category((0.08, 1.20, 0.70), ("black",), ("wall", "stand"), wall=True, elevation=1.20,
                    style_sizes={"stand": (0.45, 1.20, 1.45)}),
     "umbrella": Category((0.30, 0.30, 0.95), ("black", "blue", "red", "navy", "green", "yellow")),
@@ -381,6 +383,20 @@ def _check_scene(scene: SceneSpec) -> None:
                                  "that nothing can stand on.")
     for o in scene.objects:
         base_height(scene, o)  # cycles
+    ccw = poly if _signed_area(poly) > 0 else poly[::-1]
+    for o in scene.objects:
+        if o.category in IN_WALL:
+            d = _dist_to_boundary(np.asarray(o.position)[None], poly)[0]
+            if d > WALL_TOLERANCE or not _points_in_polygon(np.asarray(o.position)[None], poly, 0.25)[0]:
+                raise InputError(f"object {o.id!r}: a {o.category} must stand on a wall, but its "
+                                 f"position {list(o.position)} is {d:.2f} m from the nearest wall.")
+            # Snap onto the wall and face into the room, so its box is where it is drawn.
+            edge, t = snap_to_wall(ccw, o.position)
+            a, b = ccw[edge], ccw[(edge + 1) % len(ccw)]
+            u = (b - a) / np.linalg.norm(b - a)
+            p = a + u * t
+            o.position = (round(float(p[0]), 6), round(float(p[1]), 6))
+            o.yaw = round(math.atan2(u[0], -u[1]), 6)
     n = len(scene.objects)
     if n == 0:
         _check_points(scene, poly, np.zeros((0, 4, 2)), [])
@@ -388,14 +404,10 @@ def _check_scene(scene: SceneSpec) -> None:
     fps = np.stack([footprint(o) for o in scene.objects])  # (n, 4, 2)
     z0 = np.array([base_height(scene, o) for o in scene.objects])
     z1 = z0 + np.array([o.size[2] for o in scene.objects])
-    in_wall = np.array([o.category in ("window", "door") for o in scene.objects])
+    in_wall = np.array([o.category in IN_WALL for o in scene.objects])
 
     for i, o in enumerate(scene.objects):
         if in_wall[i]:
-            d = _dist_to_boundary(np.asarray(o.position)[None], poly)[0]
-            if d > WALL_TOLERANCE or not _points_in_polygon(np.asarray(o.position)[None], poly, 0.25)[0]:
-                raise InputError(f"object {o.id!r}: a {o.category} must stand on a wall, but its "
-                                 f"position {list(o.position)} is {d:.2f} m from the nearest wall.")
             continue
         if o.on is not None:
             sup = by_id[o.on]
@@ -446,6 +458,17 @@ def _check_points(scene: SceneSpec, poly: np.ndarray, fps: np.ndarray, blocks: l
                 where = "inside" if d <= 0 else f"{d:.2f} m from"
                 raise InputError(f"snapshot point {p.id!r}: pose {list(p.pose)} is {where} object "
                                  f"{o.id!r} ({o.category}); the robot needs {ROBOT_RADIUS} m of free space.")
+
+
+def snap_to_wall(poly: np.ndarray, xy) -> tuple[int, float]:
+    """Nearest edge of a polygon (m, 2) to a point: (edge index, distance along it from its start)."""
+    a, b = poly, np.roll(poly, -1, axis=0)
+    ab = b - a
+    L2 = np.maximum((ab ** 2).sum(1), 1e-12)
+    t = np.clip(((np.asarray(xy, float) - a) * ab).sum(1) / L2, 0, 1)
+    d = np.linalg.norm(a + t[:, None] * ab - np.asarray(xy, float), axis=1)
+    i = int(np.argmin(d))
+    return i, float(t[i] * math.sqrt(L2[i]))
 
 
 def _signed_area(poly: np.ndarray) -> float:

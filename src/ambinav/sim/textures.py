@@ -31,15 +31,16 @@ def wood() -> bytes:
     img = np.zeros((h, w, 3), np.float32)
     ph = h // 10
     for k in range(10):
-        base = np.array([168, 122, 78]) * rng.uniform(0.82, 1.1)
+        base = np.array([176, 132, 88]) * rng.uniform(0.85, 1.08)
         off = rng.integers(0, w)
         y0 = k * ph
+        # grain: thin streaks along the plank (vary across rows, stretched along columns)
+        streaks = cv2.resize(rng.random((ph, 6)).astype(np.float32), (w, ph), interpolation=cv2.INTER_LINEAR)
+        band = (0.94 + 0.10 * streaks + 0.04 * (_noise(rng, ph, w, 16) - 0.5))[..., None] * base
         xs = np.arange(w)
-        grain = 0.08 * np.sin(xs[None, :] / rng.uniform(6, 14) + _noise(rng, ph, w, 24) * 9)
-        band = (1 + grain + 0.06 * (_noise(rng, ph, w, 8) - 0.5))[..., None] * base
         seam = (xs + off) % (w // 2) < 2  # plank ends
-        band[:, seam] *= 0.6
-        band[:2] *= 0.55
+        band[:, seam] *= 0.7
+        band[:1] *= 0.7
         img[y0:y0 + ph] = band
     return _png(img.clip(0, 255))
 

@@ -19,14 +19,21 @@ import mujoco
 import numpy as np
 
 from ambinav.sim.objects import Part, object_parts
-from ambinav.sim.scene import SceneObject, SceneSpec, _signed_area, base_height, color_rgb
+from ambinav.sim.scene import (
+    IN_WALL,
+    SceneObject,
+    SceneSpec,
+    _signed_area,
+    base_height,
+    color_rgb,
+    snap_to_wall,
+)
 from ambinav.sim.textures import TEXTURES
 
 WALL_T = 0.15  # wall thickness, m (outside the room polygon)
 # Geom groups: all three are drawn (MuJoCo shows groups 0-2 by default); the LiDAR sees solids only.
 GROUP_SOLID, GROUP_FLOOR, GROUP_DECAL = 0, 1, 2
 LIDAR_GROUPS = np.array([1, 0, 0, 0, 0, 0], np.uint8)
-IN_WALL = ("window", "door")
 
 
 @dataclass
@@ -68,17 +75,6 @@ def _geom_xml(p: Part, group: int | None = None) -> str:
 
 def _ccw(poly: np.ndarray) -> np.ndarray:
     return poly if _signed_area(poly) > 0 else poly[::-1].copy()
-
-
-def snap_to_wall(poly: np.ndarray, xy) -> tuple[int, float]:
-    """Nearest edge of a counter-clockwise polygon to a point: (edge index, distance along it)."""
-    a, b = poly, np.roll(poly, -1, axis=0)
-    ab = b - a
-    L2 = np.maximum((ab ** 2).sum(1), 1e-12)
-    t = np.clip(((np.asarray(xy) - a) * ab).sum(1) / L2, 0, 1)
-    d = np.linalg.norm(a + t[:, None] * ab - xy, axis=1)
-    i = int(np.argmin(d))
-    return i, float(t[i] * math.sqrt(L2[i]))
 
 
 def _walls(scene: SceneSpec, poly: np.ndarray, openings: dict[int, list[tuple[float, float, float, float]]]) -> list[str]:
@@ -135,11 +131,7 @@ def _object_pose(scene: SceneSpec, o: SceneObject, poly: np.ndarray) -> tuple[np
     """Body position (3,), yaw, and for windows/doors the wall edge and offset along it."""
     if o.category in IN_WALL:
         i, t = snap_to_wall(poly, np.asarray(o.position, float))
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        d = (b - a) / np.linalg.norm(b - a)
-        p = a + d * t
-        inward = math.atan2(d[0], -d[1])  # left normal of the edge direction
-        return np.array([p[0], p[1], o.elevation or 0.0]), inward, i, t
+        return np.array([o.position[0], o.position[1], o.elevation or 0.0]), o.yaw, i, t
     return np.array([o.position[0], o.position[1], base_height(scene, o)]), o.yaw, None, 0.0
 
 
@@ -200,7 +192,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
  </visual>
  <asset>
   {textures}
-  <material name="floor" texture="{floor_tex}" texuniform="true" texrepeat="{floor_rep} {floor_rep}" specular="0.25" shininess="0.35" reflectance="0.04"/>
+  <material name="floor" texture="{floor_tex}" texuniform="true" texrepeat="{floor_rep} {floor_rep}" specular="0.25" shininess="0.35"/>
   <material name="wall" texture="wall" texuniform="true" texrepeat="0.5 0.5" rgba="{_f(wall_rgb)} 1" specular="0.05" shininess="0.05"/>
   <material name="ceiling" texture="ceiling" texuniform="true" texrepeat="0.83 0.83" specular="0" shininess="0"/>
   <material name="lamp" rgba="1 1 0.97 1" emission="1"/>
