@@ -117,3 +117,16 @@ def test_bad_input_gets_one_sentence(tmp_path, visdia):
         "Question,First Dialogue Turn,Object Count (1st Turn)\n1,Go to the chair.,many\n")
     with pytest.raises(InputError, match="not a whole number"):
         import_visdia(visdia / "Meeting_room_I", tmp_path / "out")
+
+
+def test_an_imported_dataset_runs_with_counts_marked(visdia, tmp_path):
+    from ambinav.bench.runner import RunConfig, run_benchmark
+
+    import_visdia(visdia, tmp_path / "ds")
+    report = run_benchmark(tmp_path / "ds", tmp_path / "run", RunConfig("map"))
+    a, b = report["spaces"]["meeting-room-1"], report["spaces"]["meeting-room-2"]
+    assert a["n"] == 2 and a["T"] is not None
+    assert b["n"] == 1 and b["T"] is None and b["not_computable"] == 1
+    row = next(r for r in report["items"] if r["type"] == "B")
+    assert row["truth"] is None and row["metrics"]["not_computable"] == ["AR", "NS", "T"]
+    assert len(row["predictions"]) == 2

@@ -27,7 +27,7 @@ from ambinav.bench import metrics
 from ambinav.bench.dataset import Dataset, Item, load_dataset
 from ambinav.errors import AmbinavError, InputError
 from ambinav.geometry.camera import Pose2D
-from ambinav.mapping.objectmap import ObjectMap
+from ambinav.mapping.objectmap import MapObject, ObjectMap
 
 MATCH_RADIUS = 0.5  # m: a map object without instance ids is the scene object this close
 UNMATCHED = "?"  # prefix of a predicted id that matches no scene object (a false detection)
@@ -99,6 +99,10 @@ class Space:
     idmap: dict[str, str]
     level1: dict | None
     seconds: float = 0.0
+    # Ground truth for the simulated user: the scene's objects at their true places, named by
+    # the pipeline id they were matched to (so the robot's choices and the user's words agree)
+    truth_map: ObjectMap | None = None
+    truth_ids: dict[str, str] = field(default_factory=dict)  # scene id -> id in truth_map
 
 
 def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
@@ -106,14 +110,15 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     t0 = time.perf_counter()
     if item.map is not None:  # imported data: the map is the ground truth, ids are scene ids
         omap = ObjectMap.load(ds.resolve(item.map))
-        return Space(item.map, omap, {o.id: o.id for o in omap.objects}, None)
+        return Space(item.map, omap, {o.id: o.id for o in omap.objects}, None, truth_map=omap,
+                     truth_ids={o.id: o.id for o in omap.objects})
     if item.scene is None or item.render is None:
         raise InputError(f"item {item.id!r} names neither a map nor a scene with its render folder.")
     from ambinav.bench.generate import visible_ids
     from ambinav.mapping.error import TruthObject, match
     from ambinav.mapping.level1 import build_object_map
     from ambinav.mapping.sweep import load_sweep
-    from ambinav.sim.scene import load_scene
+    from ambinav.sim.scene import load_scene, object_box
 
     scene = load_scene(ds.resolve(item.scene))
     render = ds.resolve(item.render)
@@ -137,7 +142,16 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     gt = np.array([truth[j].xy for _, j in pairs]).reshape(-1, 2)
     level1 = metrics.level1_errors(est, gt, n_truth=len(truth))
     level1["false_objects"] = len(omap.objects) - len(pairs)
-    return Space(item.render, omap, idmap, level1, time.perf_counter() - t0)
+    names = {truth[j].id: omap.objects[i].id for i, j in pairs}
+    truth_objs = []
+    for o in scene.objects:
+        if o.id in seen:
+            center, size, yaw = object_box(scene, o.id)
+            truth_objs.append(MapObject(names.get(o.id, o.id), o.category, center, size,
+                                        yaw, color=o.color))
+    truth_map = ObjectMap(truth_objs, omap.snapshot_points)
+    truth_ids = {o.id: names.get(o.id, o.id) for o in scene.objects if o.id in seen}
+    return Space(item.render, omap, idmap, level1, time.perf_counter() - t0, truth_map, truth_ids)
 
 
 # --- playing ------------------------------------------------------------------------------
@@ -167,14 +181,13 @@ def play_interactive(item: Item, space: Space, resolver: str, max_turns: int) ->
     from ambinav.dialogue.session import DialogueSession
     from ambinav.dialogue.simuser import SimulatedUser
 
-    pipeline_targets = [pid for pid, sid in space.idmap.items() if sid == item.target]
-    if not pipeline_targets:
+    target = space.truth_ids.get(item.target)
+    if target is None or space.truth_map is None:
         return {"predictions": [], "texts": [], "success": False, "turns": None,
-                "note": "the target is not in the object map"}
-    # the user knows the room (ground truth) and answers about the target as the map shows it
-    target = max(pipeline_targets, key=lambda p: space.omap.get(p).score or 0.0)
-    user = SimulatedUser(space.omap, target)
-    session = DialogueSession(space.omap, resolver=_resolver(resolver, space), viewpoint=_viewpoint(item, space.omap))
+                "note": "the target is not among the objects the robot could see"}
+    viewpoint = _viewpoint(item, space.omap)
+    user = SimulatedUser(space.truth_map, target, viewpoint)
+    session = DialogueSession(space.omap, resolver=_resolver(resolver, space), viewpoint=viewpoint)
     text, texts, preds = item.texts[0], [], []
     for _ in range(max_turns):
         res = session.turn(text)
