@@ -283,9 +283,8 @@ def test_the_key_never_leaks(chat, room, kit):
 
 def test_no_views_is_a_failed_turn_not_a_crash(chat, room, kit):
     script, model = chat
-    script.add(MISSION)
     r = VLMResolver(model, **kit.FAST).resolve("Go to the chair.", DialogueContext(room[0], None))
-    assert r.failed and "sweeps" in r.error
+    assert r.failed and "sweeps" in r.error and script.requests == []
 
 
 def test_registered_by_name(chat, room, kit):

@@ -56,6 +56,7 @@ from ambinav.vlm.views import STRATEGIES, Shown, show
 MODEL_ENV = "AMBINAV_VLM_MODEL"  # defaults for callers that only pass a resolver name
 STRATEGY_ENV = "AMBINAV_VLM_STRATEGY"
 DETAIL_ENV = "AMBINAV_VLM_DETAIL"
+SWEEPS_ENV = "AMBINAV_VLM_SWEEPS"  # sweep directories (or folders of them), os.pathsep-separated
 
 
 class VLMResolver:
@@ -102,10 +103,10 @@ class VLMResolver:
         mission = mission or ctx.mission or _first_mission(ctx)
         pool = None
         try:
+            sweep = self._sweep(ctx)  # before any request: without views there is nothing to ask
             if mission is None:
                 mission = self._parse_mission(text, ctx, deadline, usage)
             pool = allowed or _pool(ctx, mission)
-            sweep = self._sweep(ctx)
             shown = show(self.strategy, ctx.omap, sweep,
                          candidates=pool if self.strategy == "focused" else None, detail=self.detail)
             self.last_shown = shown
@@ -246,8 +247,8 @@ class VLMResolver:
     def _sweep(self, ctx: DialogueContext) -> Sweep:
         sweeps = self._load_sweeps(ctx.omap)
         if not sweeps:
-            raise InputError("no camera views to show the model: give the resolver sweeps= "
-                             "(sweep directories or a folder of them).")
+            raise InputError("no camera views to show the model: give the resolver sweeps= (sweep "
+                             f"directories or a folder of them) or set {SWEEPS_ENV}.")
         if ctx.viewpoint is not None:
             return min(sweeps.values(), key=lambda s: math.hypot(s.pose.x - ctx.viewpoint.x,
                                                                  s.pose.y - ctx.viewpoint.y))
@@ -259,6 +260,8 @@ class VLMResolver:
     def _load_sweeps(self, omap: ObjectMap) -> dict[str, Sweep]:
         if self._sweeps is None:
             arg = self._sweep_arg if self._sweep_arg is not None else omap.extra.get("sweeps")
+            if arg is None and os.environ.get(SWEEPS_ENV):
+                arg = [p for p in os.environ[SWEEPS_ENV].split(os.pathsep) if p]
             self._sweeps = {s.id: s for s in _sweeps_from(arg)}
         return self._sweeps
 
