@@ -89,15 +89,20 @@ class DepthSegmenter:
         valid = np.isfinite(dc) & ~fc
         if valid.sum() < max(4, 0.01 * dc.size):
             return None
+        parts = _Parts(dc, valid, d, floor, sl)
+        # Candidates: the depth-connected region around each depth mode, and everything in the
+        # box that stays inside it (an occluded object split into pieces).
+        candidates = [(parts.around(d0), share) for d0, share in self._depth_modes(dc, valid)]
+        candidates.append((parts.contained(), 0.0))
         best, best_score = None, -np.inf
-        for d0, share in self._depth_modes(dc, valid):
-            region = self._depth_region(dc, valid, d0, d, floor, sl)
+        for region, share in candidates:
             if region.sum() < 4:
                 continue
             # A tight box holds its object: the object fills the box and does not go on past its
             # edges at the same depth. An occluder in front, the wall behind or the next object
             # at the side all spill out of the box.
-            score = _fill(region) * (1.0 - _spill(region, d, floor, sl)) + 0.25 * share
+            spilled, _ = _spill(region, d, floor, sl)
+            score = _fill(region) - 0.5 * spilled / (2 * sum(region.shape)) + 0.25 * share
             if score > best_score:
                 best, best_score = region, score
         if best is None:
@@ -131,45 +136,6 @@ class DepthSegmenter:
             near = (dv >= edges[max(p - 1, 0)]) & (dv <= edges[min(p + 2, nb)])
             out.append((float(np.median(dv[near])) if near.any() else float(edges[p]), float(hist[p] / total)))
         return out
-
-    def _depth_region(self, dc: np.ndarray, valid: np.ndarray, d0: float, d, floor, sl) -> np.ndarray:
-        """The depth-connected pixels around depth d0 in a box crop dc: the components of the
-        valid pixels, cut at depth steps, that hold the pixels near d0 close to the box centre,
-        plus smaller pieces at the same depth that stay inside the box (parts split by an occluder)."""
-        dd = np.where(valid, dc, 1e6)  # no reading: a step to every neighbour
-        tau = 0.04 + 0.03 * np.nan_to_num(dc, nan=d0)
-        # Only the far side of a depth step is cut, so thin near parts (legs) survive.
-        step = np.zeros_like(valid)
-        dx = np.abs(np.diff(dd, axis=1)) > tau[:, 1:]
-        dy = np.abs(np.diff(dd, axis=0)) > tau[1:, :]
-        right_far, down_far = dd[:, 1:] > dd[:, :-1], dd[1:, :] > dd[:-1, :]
-        step[:, 1:] |= dx & right_far
-        step[:, :-1] |= dx & ~right_far
-        step[1:, :] |= dy & down_far
-        step[:-1, :] |= dy & ~down_far
-        smooth = valid & ~step
-        n, labels = cv2.connectedComponents(smooth.astype(np.uint8), connectivity=4)
-        band_width = 0.1 + 0.03 * d0
-        band = valid & (np.abs(dc - d0) < band_width)
-        bh, bw = dc.shape
-        core = np.zeros_like(valid)
-        core[bh // 5: bh - bh // 5, bw // 5: bw - bw // 5] = True
-        seed = band & core if (band & core).any() else band
-        hits = np.bincount(labels[seed & smooth], minlength=n)
-        hits[0] = 0
-        if hits.max(initial=0) == 0:
-            return band
-        keep = hits >= 0.2 * hits.max()
-        size = np.bincount(labels.ravel(), minlength=n)
-        med = np.full(n, np.inf)
-        if n > 1:
-            med[1:] = ndimage.median(np.nan_to_num(dc, nan=np.inf), labels, np.arange(1, n))
-        lo, hi = med[keep].min() - band_width, med[keep].max() + band_width
-        for k in np.flatnonzero(~keep & (size >= max(4, 0.005 * dc.size)) & (med >= lo) & (med <= hi)):
-            if k and _spill(labels == k, d, floor, sl) < 0.3:
-                keep[k] = True
-        keep[0] = False
-        return keep[labels] & smooth
 
     def _refine(self, rgb, sl, region, background, valid, plausible) -> np.ndarray:
         """GrabCut over the box crop and a margin around it, seeded with the depth region."""
@@ -215,31 +181,89 @@ class DepthSegmenter:
         return (hits >= 0.05 * hits.max())[labels] & fg
 
 
+class _Parts:
+    """The depth-connected parts of a box crop: components of the valid pixels cut at depth
+    steps (only the far side of a step is cut, so thin near parts such as legs survive)."""
+
+    def __init__(self, dc: np.ndarray, valid: np.ndarray, d: np.ndarray, floor: np.ndarray, sl):
+        self.dc, self.valid, self.d, self.floor, self.sl = dc, valid, d, floor, sl
+        dd = np.where(valid, dc, 1e6)  # no reading: a step to every neighbour
+        tau = 0.04 + 0.03 * np.where(valid, dc, 0.0)
+        step = np.zeros_like(valid)
+        dx = np.abs(np.diff(dd, axis=1)) > tau[:, 1:]
+        dy = np.abs(np.diff(dd, axis=0)) > tau[1:, :]
+        right_far, down_far = dd[:, 1:] > dd[:, :-1], dd[1:, :] > dd[:-1, :]
+        step[:, 1:] |= dx & right_far
+        step[:, :-1] |= dx & ~right_far
+        step[1:, :] |= dy & down_far
+        step[:-1, :] |= dy & ~down_far
+        self.smooth = valid & ~step
+        self.n, self.labels = cv2.connectedComponents(self.smooth.astype(np.uint8), connectivity=4)
+        self.size = np.bincount(self.labels.ravel(), minlength=self.n)
+        self.size[0] = 0
+        self.med = np.full(self.n, np.inf)
+        if self.n > 1:
+            self.med[1:] = ndimage.median(dd, self.labels, np.arange(1, self.n))
+        self.big = self.size >= max(4, 0.005 * dc.size)
+        self._leaks: dict[int, float] = {}
+
+    def leak(self, k: int) -> float:
+        """Share of component k's pixels on the box edges that go on outside the box."""
+        if k not in self._leaks:
+            spilled, edge = _spill(self.labels == k, self.d, self.floor, self.sl)
+            self._leaks[k] = spilled / edge if edge else 0.0
+        return self._leaks[k]
+
+    def around(self, d0: float) -> np.ndarray:
+        """The components holding the pixels near depth d0 close to the box centre, plus smaller
+        pieces at the same depth that stay inside the box (parts split by an occluder)."""
+        bh, bw = self.dc.shape
+        band_width = 0.1 + 0.03 * d0
+        band = self.smooth & (np.abs(self.dc - d0) < band_width)
+        core = np.zeros_like(band)
+        core[bh // 5: bh - bh // 5, bw // 5: bw - bw // 5] = True
+        seed = band & core if (band & core).any() else band
+        hits = np.bincount(self.labels[seed], minlength=self.n)
+        hits[0] = 0
+        if hits.max(initial=0) == 0:
+            return band
+        keep = hits >= 0.2 * hits.max()
+        lo, hi = self.med[keep].min() - band_width, self.med[keep].max() + band_width
+        for k in np.flatnonzero(~keep & self.big & (self.med >= lo) & (self.med <= hi)):
+            keep[k] = self.leak(k) < 0.3
+        keep[0] = False
+        return keep[self.labels]
+
+    def contained(self) -> np.ndarray:
+        """Every sizeable component that does not go on past the box edges."""
+        keep = np.zeros(self.n, bool)
+        for k in np.flatnonzero(self.big):
+            keep[k] = self.leak(k) < 0.3
+        return keep[self.labels]
+
+
 def _fill(region: np.ndarray) -> float:
     """Share of the crop covered by the region's bounding box."""
     rows, cols = np.flatnonzero(region.any(axis=1)), np.flatnonzero(region.any(axis=0))
     return (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1) / region.size
 
 
-def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl) -> float:
-    """Share of the region's pixels on the box edges whose neighbour just outside the box (in
-    the full image d) continues at the same depth; 0 where the box edge is the image edge."""
+def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl) -> tuple[int, int]:
+    """(pixels of the region on the box edges that go on outside the box at the same depth, in
+    the full image d; pixels of the region on the box edges). A box edge on the image edge never spills."""
     r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
     H, W = d.shape
-    on_edge = spilled = 0
-    sides = [(region[0], r0 - 1 >= 0 and d[r0 - 1, c0:c1], r0 - 1 >= 0 and floor[r0 - 1, c0:c1], d[r0, c0:c1]),
-             (region[-1], r1 < H and d[min(r1, H - 1), c0:c1], r1 < H and floor[min(r1, H - 1), c0:c1],
-              d[r1 - 1, c0:c1]),
-             (region[:, 0], c0 - 1 >= 0 and d[r0:r1, c0 - 1], c0 - 1 >= 0 and floor[r0:r1, c0 - 1], d[r0:r1, c0]),
-             (region[:, -1], c1 < W and d[r0:r1, min(c1, W - 1)], c1 < W and floor[r0:r1, min(c1, W - 1)],
-              d[r0:r1, c1 - 1])]
-    for inside, out_d, out_floor, in_d in sides:
-        if out_d is False:
-            continue
-        same = inside & ~out_floor & (np.abs(out_d - in_d) < 0.04 + 0.03 * in_d)
-        on_edge += int(inside.sum())
-        spilled += int(same.sum())
-    return spilled / on_edge if on_edge else 0.0
+    spilled = edge = 0
+    sides = [(region[0], r0 > 0, lambda: (d[r0 - 1, c0:c1], floor[r0 - 1, c0:c1], d[r0, c0:c1])),
+             (region[-1], r1 < H, lambda: (d[r1, c0:c1], floor[r1, c0:c1], d[r1 - 1, c0:c1])),
+             (region[:, 0], c0 > 0, lambda: (d[r0:r1, c0 - 1], floor[r0:r1, c0 - 1], d[r0:r1, c0])),
+             (region[:, -1], c1 < W, lambda: (d[r0:r1, c1], floor[r0:r1, c1], d[r0:r1, c1 - 1]))]
+    for inside, has_outside, pixels in sides:
+        edge += int(inside.sum())
+        if has_outside:
+            out_d, out_floor, in_d = pixels()
+            spilled += int((inside & ~out_floor & (np.abs(out_d - in_d) < 0.04 + 0.03 * in_d)).sum())
+    return spilled, edge
 
 
 def _flag(value: str) -> bool:
