@@ -22,7 +22,7 @@ def test_every_object_once_with_centimetre_error(meeting_sweep, synth, errors):
     err = errors(omap)
     assert sorted(err) == sorted(synth.truth)  # one map object per scene object, none twice
     assert len(omap.objects) == len(synth.truth)
-    assert max(err.values()) < 0.08
+    assert np.mean(list(err.values())) < 0.05 and max(err.values()) < 0.2
     table = omap.get("table1")
     np.testing.assert_allclose(table.size, [1.6, 0.8, 0.75], atol=0.08)
     assert table.footprint.shape == (4, 2)

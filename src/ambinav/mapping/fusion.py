@@ -7,14 +7,16 @@ Position estimate of one detection (``estimator="robust"``, the default):
 
 1. Height band: points below ``FLOOR_CUT`` (floor leaking into the mask) or above
    ``CEILING_CUT`` are dropped.
-2. Outliers along the view ray: the horizontal range from the camera is compared with its
-   median; points farther off than 0.6 of the category's footprint diagonal (the wall behind, a
-   neighbour) or than 4 robust standard deviations are dropped.
+2. Outliers along the view ray: only the gap-free run of horizontal ranges that holds the
+   median is kept (a mask leaking onto the wall behind or a neighbour jumps in range).
 3. Trimmed extents: 2-98 % quantiles across the ray give the lateral centre (the silhouette is
-   seen whole); along the ray the near edge is the 3 % quantile.
+   seen whole, unless a side is cut by the image border or an occluder: then the free side and
+   the prior's width place it); along the ray the near edge is the 3 % quantile.
 4. Visible-surface bias: a camera sees the front of a chair, not its centre. The centre along
    the ray is the near edge plus half the object's depth along the ray, taken from the category
-   size prior rotated by the fitted yaw, or half the visible depth when that is larger.
+   size prior rotated by the fitted yaw, or half the visible depth when that is larger. When
+   an occluder hides the object's lower part (a chair behind a table), its near edge is unknown
+   and the centre of the seen depth is used.
 
 ``estimator="mean"`` is the paper's: the mean of all projected points (no band, no trimming).
 """
@@ -71,14 +73,80 @@ class Observations:
         return len(self.view)
 
 
-def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, top_cut: bool = False,
-                 bottom_cut: bool = False, estimator: str = "robust"):
+@dataclass(frozen=True)
+class Cuts:
+    """Which sides of a detection's box are cut — by the image border or by something nearer
+    in front (an occluder) — so that the seen extent there is only a bound."""
+
+    left: bool = False
+    right: bool = False
+    top: bool = False
+    bottom: bool = False
+    bottom_occluded: bool = False  # cut at the bottom by an occluder, not the image border
+
+    @property
+    def sideways(self) -> bool:
+        return self.left or self.right
+
+
+def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int = 3,
+              margin: float = 0.15, share: float = 0.3) -> Cuts:
+    """Cuts of ``box`` [x1, y1, x2, y2] in a cleaned z-depth image (H, W), NaN = no reading.
+
+    A side is cut when the box touches the image border there, or when ``share`` of the valid
+    readings in a ``band``-pixel strip just outside it are nearer than ``z_near - margin`` and
+    above the floor (``height_of(u, v, z) -> (n,)`` map heights of pixels; the floor beside an
+    object is nearer than its back but hides nothing).
+    """
+    h, w = depth.shape
+    x1, y1, x2, y2 = (int(round(float(v))) for v in box)
+    x1, y1, x2, y2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
+
+    def occluded(r0, r1, c0, c1) -> bool:
+        strip = depth[r0:r1, c0:c1]
+        rr, cc = np.nonzero(np.isfinite(strip))
+        if len(rr) == 0:
+            return False
+        z = strip[rr, cc]
+        near = z < z_near - margin
+        if height_of is not None and near.any():
+            near[near] = height_of(cc[near] + c0, rr[near] + r0, z[near]) > FLOOR_CUT + 0.03
+        return float(np.mean(near)) >= share
+
+    edge = int(EDGE_PX)
+    left_b, right_b = x1 <= edge, x2 >= w - edge
+    top_b, bottom_b = y1 <= edge, y2 >= h - edge
+    bottom_occ = not bottom_b and occluded(y2, y2 + band, x1, x2)
+    return Cuts(left=left_b or occluded(y1, y2, max(x1 - band, 0), x1),
+                right=right_b or occluded(y1, y2, x2, x2 + band),
+                top=top_b or occluded(max(y1 - band, 0), y1, x1, x2),
+                bottom=bottom_b or bottom_occ, bottom_occluded=bottom_occ)
+
+
+def depth_cluster(r: np.ndarray, gap: float = 0.3) -> np.ndarray:
+    """Mask (m,) of the ranges ``r`` (m,) in the same gap-free run as their median: a mask that
+    leaks onto the wall behind or a neighbour is cut where the ranges jump by ``gap``."""
+    order = np.argsort(r)
+    rs = r[order]
+    breaks = np.flatnonzero(np.diff(rs) > gap)
+    mid = len(rs) // 2
+    lo = breaks[breaks < mid]
+    hi = breaks[breaks >= mid]
+    a = lo[-1] + 1 if len(lo) else 0
+    b = hi[0] + 1 if len(hi) else len(rs)
+    keep = np.zeros(len(r), bool)
+    keep[order[a:b]] = True
+    return keep
+
+
+def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts: Cuts = Cuts(),
+                 estimator: str = "robust"):
     """Box of one detection from its map-frame points ``P`` (m, 3) seen from camera centre
     ``cam`` (3,). Returns (center (3,), size (3,), yaw, n_inliers, visible (4, 2)), or None with
     too few points; ``visible`` is the footprint of the seen points alone.
 
-    ``top_cut`` / ``bottom_cut``: the box touches the image's top / bottom edge, so the measured
-    top / bottom is only a bound and the prior height completes it.
+    ``cuts`` says which sides of the box are cut (image border, occluder): there the prior
+    size completes the seen extent.
     """
     if estimator == "mean":
         if len(P) < MIN_POINTS:
@@ -90,32 +158,37 @@ def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, top_c
     if len(P) < MIN_POINTS:
         return None
     d = P[:, :2] - cam[:2].astype(np.float32)
-    r = np.hypot(d[:, 0], d[:, 1])
-    r_med = float(np.median(r))
-    diag = 1.0 if prior is None else float(np.hypot(prior[0], prior[1]))
-    mad = 1.4826 * float(np.median(np.abs(r - r_med)))
-    keep = np.abs(r - r_med) <= max(min(0.6 * diag + 0.1, 4.0 * mad + 0.1), 0.1)
+    keep = depth_cluster(np.hypot(d[:, 0], d[:, 1]))
     P, d = P[keep], d[keep]
     if len(P) < MIN_POINTS:
         return None
     ray = np.median(d, axis=0).astype(float)
     ray /= max(np.linalg.norm(ray), 1e-9)
-    perp = np.array([-ray[1], ray[0]])
+    perp = np.array([-ray[1], ray[0]])  # to the camera's left: image left
     a, s = d @ ray.astype(np.float32), d @ perp.astype(np.float32)
-    s_lo, s_hi = np.percentile(s, [2, 98])
-    a_lo, a_hi = np.percentile(a, [3, 97])
+    s_lo, s_hi = (float(x) for x in np.percentile(s, [2, 98]))
+    a_lo, a_hi = (float(x) for x in np.percentile(a, [3, 97]))
     yaw, dims = _fit_yaw(P[:, :2], prior)
+    shape = dims if prior is None else prior[:2]
+    rel = yaw - math.atan2(ray[1], ray[0])
+    depth_along = abs(shape[0] * math.cos(rel)) + abs(shape[1] * math.sin(rel))
+    width_across = abs(shape[0] * math.sin(rel)) + abs(shape[1] * math.cos(rel))
+    extent = max(depth_along, a_hi - a_lo)
+    if cuts.bottom_occluded:
+        along = (a_lo + a_hi) / 2.0  # its near part may hide behind the occluder: no push
+    else:
+        along = a_lo + extent / 2.0
+    across = (s_lo + s_hi) / 2.0
+    if width_across > s_hi - s_lo and cuts.left != cuts.right:
+        across = s_lo + width_across / 2.0 if cuts.left else s_hi - width_across / 2.0
+    xy = cam[:2] + along * ray + across * perp
     if prior is not None:
         dims = np.maximum(dims, prior[:2])
-    ray_yaw = math.atan2(ray[1], ray[0])
-    depth_along = abs(dims[0] * math.cos(yaw - ray_yaw)) + abs(dims[1] * math.sin(yaw - ray_yaw))
-    along = a_lo + max(depth_along, a_hi - a_lo) / 2.0
-    xy = cam[:2] + along * ray + (s_lo + s_hi) / 2.0 * perp
     z_lo, z_hi = np.percentile(P[:, 2], [1, 99])
     bottom, top = float(z_lo), float(z_hi)
-    if prior is not None and bottom_cut:
+    if prior is not None and cuts.bottom:
         bottom = max(0.0, min(bottom, top - prior[2]))
-    if prior is not None and top_cut:
+    if prior is not None and cuts.top:
         top = max(top, bottom + prior[2])
     if bottom < 0.12:  # standing on the floor; its lowest few cm fell in the floor band
         bottom = 0.0

@@ -26,11 +26,11 @@ import numpy as np
 from ambinav.errors import InputError
 from ambinav.geometry.projection import Cameras, backproject, project_points
 from ambinav.mapping.fusion import (
-    EDGE_PX,
     Observations,
     associate,
     box_corners,
     estimate_box,
+    find_cuts,
     footprint,
     fuse_cluster,
     size_prior,
@@ -94,9 +94,9 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     flat = [(si, v) for si, s in enumerate(sweeps) for v in s.views]
     flat_dets = [detections[si][vi] for si, s in enumerate(sweeps) for vi in range(len(s.views))]
     cams = Cameras.from_views([v for _, v in flat])
-    px, table = _gather_pixels(sweeps, flat, flat_dets, stride, warnings)
+    px, table, depths = _gather_pixels(sweeps, flat, flat_dets, stride, warnings)
     points = backproject(px["u"], px["v"], px["z"], px["view"], cams, projection)
-    obs, inst = _observe(points, px, table, cams, flat, sweeps, estimator, warnings)
+    obs, inst = _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings)
     objects = _fuse(obs, inst, flat, sweeps)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
@@ -106,8 +106,10 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
 
 def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
-    points of one detection are contiguous. ``table`` lists (flat view, detection index, box)."""
+    points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
+    category, score); ``depths`` the cleaned depth image per flat view (None if skipped)."""
     us, vs, zs, views, dets, insts = [], [], [], [], [], []
+    depths = [None] * len(flat)
     table = []
     for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
         where = f"{sweeps[si].id} view {view.index}"
@@ -123,7 +125,7 @@ def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
             warnings.append(f"{where} skipped: masks are {d.mask.shape[2]}x{d.mask.shape[1]}, "
                             f"the image {w}x{h}.")
             continue
-        depth = clean_depth(view.depth)
+        depth = depths[fi] = clean_depth(view.depth)
         boxes = clip_xyxy(d.xyxy, w, h)
         for j in range(len(d)):
             x1, y1, x2, y2 = boxes[j]
@@ -161,26 +163,28 @@ def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
 
     px = {"u": cat(us, np.int32), "v": cat(vs, np.int32), "z": cat(zs, np.float32),
           "view": cat(views, np.int32), "det": cat(dets, np.int32), "inst": cat(insts, np.int64)}
-    return px, table
+    return px, table, depths
 
 
-def _observe(points, px, table, cams, flat, sweeps, estimator, warnings):
+def _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings):
     """Observations (one per placed detection) and each one's dominant instance value."""
     n = len(table)
     bounds = np.searchsorted(px["det"], np.arange(n + 1))
     rows, inst = [], []
     for g, (fi, j, box, cat, score) in enumerate(table):
         s, e = bounds[g], bounds[g + 1]
-        w_img, h_img = cams.size[fi]
-        top_cut, bottom_cut = box[1] <= EDGE_PX, box[3] >= h_img - EDGE_PX
-        est = estimate_box(points[s:e], cams.centers[fi], size_prior(cat), top_cut, bottom_cut, estimator)
+        def height_of(u, v, z, fi=fi):
+            return backproject(u, v, z, np.full(len(z), fi), cams)[:, 2]
+
+        cuts = find_cuts(depths[fi], box, float(np.percentile(px["z"][s:e], 10)), height_of)
+        est = estimate_box(points[s:e], cams.centers[fi], size_prior(cat), cuts, estimator)
         si, view = flat[fi]
         if est is None:
             warnings.append(f"{sweeps[si].id} view {view.index}: {cat} detection {j} skipped: "
                             "too few points with valid depth in the object's height band.")
             continue
         center, size, yaw, n_in, visible = est
-        truncated = box[0] <= EDGE_PX or box[2] >= w_img - EDGE_PX
+        truncated = cuts.sideways
         weight = n_in * max(score, 0.05) * (0.15 if truncated else 1.0)
         rows.append((fi, j, cat, score, box, center, size, yaw, weight, truncated, n_in, visible))
         vals = px["inst"][s:e]
