@@ -1,7 +1,162 @@
-"""Commands of ambinav.grounding (registered on the main app by ambinav.cli)."""
+"""Commands of ambinav.grounding: batch grounding of dialogues and a terminal chat.
+
+    ambinav ground --map out/objects.json --queries queries.jsonl --out results.jsonl
+    ambinav chat --map out/objects.json --viewpoint 4,3.2,0 --save transcript.json
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
 
 import typer
+
+from ambinav.errors import InputError, NotFoundError
 
 
 def register(app: typer.Typer) -> None:
     """Add this package's commands to the main app."""
+    app.command("ground")(ground)
+    app.command("chat")(chat)
+
+
+def _pose(text: str | None, where: str):
+    from ambinav.geometry.camera import Pose2D
+
+    if text is None:
+        return None
+    try:
+        vals = [float(v) for v in text.replace(" ", "").split(",")]
+    except ValueError:
+        raise InputError(f"{where}: expected x,y,yaw numbers, got {text!r}.") from None
+    return Pose2D.parse(vals, where)
+
+
+def ground(
+    map_path: Path = typer.Option(None, "--map", help="objects.json (lines may name their own 'map')."),
+    queries: Path = typer.Option(..., "--queries", help="Dialogue batch, one JSON object a line."),
+    out: Path = typer.Option(..., "--out", help="Results, one JSON object a line."),
+    resolver: str = typer.Option("map", "--resolver", help="map, vlm or hybrid (vlm:MODEL)."),
+) -> None:
+    """Resolve every dialogue of a batch (DESIGN.md format); turns are cumulative."""
+    from ambinav.dialogue.base import make_resolver
+    from ambinav.dialogue.session import DialogueSession
+    from ambinav.geometry.camera import Pose2D
+    from ambinav.mapping.objectmap import ObjectMap
+
+    if not queries.is_file():
+        raise NotFoundError(f"{queries}: no such queries file.")
+    items = read_batch(queries)
+    maps: dict[Path, ObjectMap] = {}
+    default = ObjectMap.load(map_path) if map_path is not None else None
+    res = make_resolver(resolver)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    n_target = 0
+    with out.open("w", encoding="utf-8") as f:
+        for lineno, item in items:
+            where = f"{queries}:{lineno}"
+            if item.get("map") is not None:
+                p = (queries.parent / str(item["map"])).resolve()
+                if p not in maps:
+                    maps[p] = ObjectMap.load(p)
+                omap = maps[p]
+            elif default is not None:
+                omap = default
+            else:
+                raise InputError(f"{where}: no 'map' on the line and no --map given.")
+            vp = Pose2D.parse(item["viewpoint"], f"{where}.viewpoint") if item.get("viewpoint") is not None else None
+            session = DialogueSession(omap, res, viewpoint=vp)
+            turns = [session.turn(t).to_dict() for t in item["turns"]]
+            n_target += session.target is not None
+            f.write(json.dumps({"id": item["id"], "turns": turns, "target": session.target}) + "\n")
+    print(f"{len(items)} dialogues, {n_target} resolved to one object -> {out}", file=sys.stderr)
+
+
+def read_batch(path: Path) -> list[tuple[int, dict]]:
+    """(line number, item) for each non-empty line; a clear error naming the line otherwise."""
+    items = []
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not UTF-8 text.") from None
+    for i, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            item = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise InputError(f"{path}:{i}: not valid JSON ({e.msg}).") from None
+        if not isinstance(item, dict) or not isinstance(item.get("turns"), list) or \
+                not all(isinstance(t, str) for t in item["turns"]):
+            raise InputError(f"{path}:{i}: expected an object with 'turns', a list of strings.")
+        item.setdefault("id", f"line{i}")
+        item["id"] = str(item["id"])
+        items.append((i, item))
+    return items
+
+
+def chat(
+    map_path: Path = typer.Option(..., "--map", help="objects.json"),
+    viewpoint: str = typer.Option(None, "--viewpoint", help="x,y,yaw of the viewer (default: first snapshot point)."),
+    save: Path = typer.Option(None, "--save", help="Write the transcript as JSON here at the end."),
+    resolver: str = typer.Option("map", "--resolver", help="map, vlm or hybrid."),
+    max_turns: int = typer.Option(None, "--max-turns", help="Give up after this many turns."),
+) -> None:
+    """Talk to the robot in the terminal: candidates, its question, and the mission once resolved.
+
+    Type a choice's number to pick it, 'new' to start over, 'quit' (or Ctrl-D) to stop.
+    """
+    from rich.console import Console
+
+    from ambinav.dialogue.session import DialogueSession
+    from ambinav.mapping.objectmap import ObjectMap
+
+    console = Console(highlight=False)
+    omap = ObjectMap.load(map_path)
+    vp = _pose(viewpoint, "--viewpoint")
+    session = DialogueSession(omap, resolver, viewpoint=vp, max_turns=max_turns)
+    transcripts = []
+    console.print(f"[bold]{len(omap.objects)} objects[/bold] in {map_path}. Say what you want, e.g. "
+                  "'Please go to the chair.' ('quit' to stop)")
+    choices: list[dict] = []
+    while True:
+        try:
+            text = input("you> ")
+        except EOFError:
+            break
+        cmd = text.strip().lower()
+        if cmd in ("quit", "exit", "bye", "q"):
+            break
+        if cmd in ("new", "reset", "start over"):
+            transcripts.append(session.transcript())
+            session = DialogueSession(omap, resolver, viewpoint=vp, max_turns=max_turns)
+            choices = []
+            console.print("[dim]New request.[/dim]")
+            continue
+        if cmd.isdigit() and choices and 1 <= int(cmd) <= len(choices):
+            text = choices[int(cmd) - 1]["label"]
+            console.print(f"[dim]you chose: {text}[/dim]")
+        res = session.turn(text)
+        choices = res.choices
+        show = res.reply.replace(res.question, "").strip() if res.question else res.reply
+        console.print(f"robot> {show}")
+        console.print(f"[cyan]candidates ({len(res.candidates)}):[/cyan] {', '.join(res.candidates[:20])}"
+                      + (" ..." if len(res.candidates) > 20 else ""))
+        if res.question:
+            console.print(f"[yellow]robot asks:[/yellow] {res.question}")
+            for i, c in enumerate(choices, 1):
+                console.print(f"  [{i}] {c['label']}")
+        if session.target is not None and session.mission is not None:
+            m = session.mission
+            console.print(f"[green]mission:[/green] action={m.action} target={session.target} "
+                          f"time={m.time or 'now'}" + (f" destination={m.destination}" if m.destination else ""))
+        if session.done:
+            console.print("[red]No turns left.[/red]")
+            break
+    transcripts.append(session.transcript())
+    if save is not None:
+        save.parent.mkdir(parents=True, exist_ok=True)
+        data = transcripts[0] if len(transcripts) == 1 else {"dialogues": transcripts}
+        save.write_text(json.dumps(data, indent=1), encoding="utf-8")
+        console.print(f"transcript -> {save}")

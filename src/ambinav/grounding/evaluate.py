@@ -30,6 +30,7 @@ class Evaluator:
         self.listing = listing or []  # the groups the robot last offered, in order
         self.notes: list[str] = []
         self.used: list[Constraint] = []
+        self.before_selection: np.ndarray | None = None
 
     def note(self, msg: str) -> None:
         if msg not in self.notes:
@@ -66,6 +67,8 @@ class Evaluator:
     def apply(self, constraints: list[Constraint], S: np.ndarray, np_: NP | None = None) -> np.ndarray:
         """Filters in the order said, then selections in the order said."""
         for c in [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]:
+            if c.selects and self.before_selection is None and np_ is not None:
+                self.before_selection = S  # what "the other one" may mean afterwards
             S = self.apply_one(c, S, np_)
         return S
 
@@ -138,6 +141,14 @@ class Evaluator:
             thr = (v[k] + v[k + 1]) / 2
             sel = ix.cat[S] == cat
             out[sel] = np.where(self.gradable(S[sel], dim) > thr, 1, -1)
+        if not out.any() and len(set(ix.cat[S].tolist())) > 1:
+            # one of each kind ("the small table" of a table and a coffee table): compare the pool
+            v = self.gradable(S, dim)
+            srt = np.sort(v)
+            gaps = np.diff(srt)
+            k = int(np.argmax(gaps))
+            if gaps[k] >= 0.15 * max(abs(srt[-1]), 1e-6):
+                out = np.where(v > (srt[k] + srt[k + 1]) / 2, 1, -1)
         return out
 
     def c_adj(self, c, S, plural=False):
@@ -196,6 +207,9 @@ class Evaluator:
         if a.place:
             self.note(f"I cannot place objects relative to the {a.place}")
             return None, False
+        if a.categories and len(a.categories) > 1 and a.categories[0] == a.noun:
+            # an anchor named exactly ("the table") means that category, not "coffee table" too
+            a = NP(**{**a.__dict__, "categories": [a.noun]})
         A = self.select(a, None)
         if len(A) == 0:
             if not a.missing and not a.bad_ids:
@@ -212,7 +226,7 @@ class Evaluator:
         if d is None:
             self.note("I do not know where you are, so I cannot use 'closest to you'")
             return None
-        return _pick(S, d * -direction, count, TIE_M)
+        return _pick(S, d * direction, count, TIE_M)
 
     def _between(self, c, S):
         if not c.anchors:
@@ -339,7 +353,7 @@ class Evaluator:
                 return srt[(m - 1) // 2: m // 2 + 1]
             v = b if side == "left" else -b
             if plural:
-                return v > (v.max() + v.min()) / 2
+                return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)
         if side in ("front", "back"):
             d = ix.viewer_dist(S)

@@ -155,6 +155,8 @@ def _resolves_to(ev: Evaluator, text: str, S: np.ndarray, want: list[int], voc: 
 def _join_or(items: list[str]) -> str:
     if len(items) == 1:
         return items[0]
+    if len(items) == 2:
+        return f"{items[0]} or {items[1]}"
     return ", ".join(items[:-1]) + ", or " + items[-1]
 
 

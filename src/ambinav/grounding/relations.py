@@ -113,7 +113,7 @@ def _front_cone(ix: MapIndex, P, A, sign: float):
     depth = np.where(np.isnan(ix.front[A]), ix.half[A, 0], _extent_along(ix, A))
     fwd = sign * local[..., 0] - depth[None]
     lat = np.abs(local[..., 1]) - _extent_across(ix, A)[None]
-    return (fwd > -0.05) & (fwd <= FRONT_REACH) & (lat <= np.maximum(0.4, 0.5 * fwd))
+    return (fwd > -0.05) & (fwd <= FRONT_REACH) & (lat <= 0.5)
 
 
 def _extent_along(ix: MapIndex, A):

@@ -92,6 +92,9 @@ class MapResolver:
         correction = q.correction or ("not_that" if q.leading_no and len(keep) == 1 else None)
         if correction and not first:
             before = np.array([ix.pos[i] for i in (prev or []) if i in ix.pos], int)
+            alt = getattr(ctx.resolutions[-1], "alternatives", None) if ctx.resolutions else None
+            if alt and not np.isin([ix.pos[i] for i in alt if i in ix.pos], cur_idx).all():
+                before = np.array([ix.pos[i] for i in alt if i in ix.pos], int)
             if np_.constraints or np_.categories:
                 # "not that one, the red one": anything else of that kind
                 before = ix.where(np_.categories or sorted(set(ix.cat[cur_idx].tolist())))
@@ -132,8 +135,8 @@ class MapResolver:
             said = _constraint_text(body)
             if first or correction:
                 kept = pool
-                notes.append(f"I found nothing that is {said}, so I kept all {len(pool)} "
-                             f"{'of them' if len(pool) > 1 else ''}".rstrip() + ".")
+                notes.append(f"I found nothing that is {said}, so I kept "
+                             + (f"all {len(pool)} candidates." if len(pool) > 1 else "the one candidate."))
             else:
                 kept = cur_idx
                 notes.append(f"None of the candidates is {said}, so I kept "
@@ -144,6 +147,8 @@ class MapResolver:
             notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
         res = self._reply(ix, voc, ev, got, notes, ctx)
         res.mission = mission
+        if ev.before_selection is not None and len(ev.before_selection) > len(got):
+            res.alternatives = [ix.ids[i] for i in ev.before_selection]
         res.not_understood = list(q.unknown)
         res.confidence = q.confidence * (0.8 if ev.notes else 1.0)
         return res

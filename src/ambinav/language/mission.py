@@ -23,6 +23,7 @@ from ambinav.language.vocab import Vocabulary, normalize
 ACTIONS: list[tuple[str, str]] = [
     ("turn_on", r"\b(turn|switch|power)\s+on\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+on\b"),
     ("turn_off", r"\b(turn|switch|power)\s+(off|out)\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+off\b"),
+    ("go_to", r"\b(take|bring|lead|walk|guide)\s+(me|us)\s+(over\s+)?to\b"),
     ("bring", r"\b(bring|fetch|grab|deliver|hand)\b|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
     ("take", r"\b(take|carry|move|put|place)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)(?=.*\b(to|into|onto|in|on)\b)"),
     ("clean", r"\b(clean|wipe|tidy|dust|mop|vacuum|sweep|wash)\w*\b"),
@@ -69,7 +70,8 @@ def split_mission(text: str, voc: Vocabulary | None = None,
             break
     if spec.action in ("take", "bring"):
         m = re.search(r"\b(?:to|into|over to|back to)\s+(?:the\s+|my\s+|our\s+)?([a-z][a-z ]*?)\s*[.!?]?\s*$", rest.lower())
-        if m and (m.group(1) in lx.PLACES or m.group(1) in ("me", "us", "him", "her") or spec.action == "take"):
+        has_object = m is not None and bool(parse(rest[: m.start()], voc).np.has_head)
+        if m and has_object and (m.group(1) in lx.PLACES or m.group(1) in ("me", "us", "him", "her") or spec.action == "take"):
             spec.destination = m.group(1).strip()
             rest = rest[: m.start()] + " "
         elif spec.action == "bring":

@@ -219,7 +219,15 @@ class _Parser:
             np.count = t.value
 
     def on_pos(self, t: Token, i: int) -> None:
-        self.add(Constraint("pos", t.value, text=t.text), self.owner() if self.anchor is not None else None)
+        for c in self.pending + self.head.constraints:
+            if c.kind == "ord" and c.order == "listing" and not c.anchors and t.value in ("left", "right", "front", "back"):
+                c.order = t.value  # "the second one on the left"
+                return
+        # viewer positions describe the target, not an anchor ("the chair at the head of the table on the left")
+        c = Constraint("pos", t.value, text=t.text)
+        if self.neg:
+            c.negated, self.neg = True, None
+        (self.head.constraints if self.head.has_head else self.pending).append(c)
 
     def on_side(self, t: Token, i: int) -> None:
         last = self._last_unanchored()
