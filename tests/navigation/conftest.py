@@ -37,3 +37,22 @@ def meeting_room():
                MapObject("tv1", "tv", np.array([7.95, 3.0, 1.55]), np.array([0.08, 1.2, 0.7]), yaw=math.pi)]
     omap = ObjectMap(objects, [SnapshotPoint("p1", Pose2D(1.5, 1.5, 0.0))])
     return omap, grid
+
+
+def _load_fake():
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("fake_rosbridge", Path(__file__).with_name("fake_rosbridge.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+FakeRosbridge = _load_fake().FakeRosbridge
+
+
+@pytest.fixture
+def fake_bridge():
+    """A factory: ``with fake_bridge(nav2="abort") as b: ...``."""
+    return FakeRosbridge

@@ -1,0 +1,197 @@
+"""A fake rosbridge v2 server on 127.0.0.1 that answers like Nav2 and move_base would.
+
+    with FakeRosbridge(nav2="succeed") as bridge:
+        ...  # connect to ws://127.0.0.1:{bridge.port}
+        bridge.received        # every JSON message the client sent, in order
+
+Behaviours (``nav2`` for the ROS 2 action, ``move_base`` for ROS 1 actionlib):
+``succeed``, ``abort``, ``reject`` (move_base) / ``refuse`` (rosbridge does not know the action
+type), ``hang`` (accepted, never finishes until cancelled), ``drop_once`` (the first goal gets
+one feedback, then the server drops the connection; later goals succeed), ``drop_forever``
+(drops and stops listening), ``silent`` (never answers the goal at all).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import threading
+
+import websockets
+
+NAV2_TYPE = "nav2_msgs/action/NavigateToPose"
+
+
+def _pose_stamped(x: float, y: float, ros: int = 2) -> dict:
+    stamp = {"sec": 0, "nanosec": 0} if ros == 2 else {"secs": 0, "nsecs": 0}
+    header = {"stamp": stamp, "frame_id": "map"}
+    if ros == 1:
+        header = {"seq": 0, **header}
+    return {"header": header, "pose": {"position": {"x": x, "y": y, "z": 0.0},
+                                       "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}}
+
+
+class FakeRosbridge:
+    def __init__(self, nav2: str = "succeed", move_base: str = "succeed", *, steps: int = 3,
+                 step_delay: float = 0.05):
+        self.nav2, self.move_base = nav2, move_base
+        self.steps, self.step_delay = steps, step_delay
+        self.received: list[dict] = []
+        self.goals: list[dict] = []  # goal messages (send_action_goal or /move_base/goal publishes)
+        self.connections = 0
+        self._loop = asyncio.new_event_loop()
+        self._thread = threading.Thread(target=self._loop.run_forever, daemon=True)
+        self._server = None
+        self._clients: set = set()
+        self._cancelled: set[str] = set()
+        self._goal_count = 0
+        self.port = 0
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def __enter__(self) -> FakeRosbridge:
+        self._thread.start()
+        asyncio.run_coroutine_threadsafe(self._start(), self._loop).result(5)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        asyncio.run_coroutine_threadsafe(self._stop(), self._loop).result(5)
+        self._loop.call_soon_threadsafe(self._loop.stop)
+        self._thread.join(5)
+
+    async def _start(self) -> None:
+        self._server = await websockets.serve(self._handle, "127.0.0.1", self.port or 0)
+        self.port = self._server.sockets[0].getsockname()[1]
+
+    async def _stop(self) -> None:
+        if self._server is not None:
+            self._server.close()
+            for ws in list(self._clients):
+                await ws.close()
+            await self._server.wait_closed()
+            self._server = None
+
+    def ops(self, op: str) -> list[dict]:
+        return [m for m in self.received if m.get("op") == op]
+
+    # -- protocol ----------------------------------------------------------------------------
+    async def _handle(self, ws) -> None:
+        self.connections += 1
+        self._clients.add(ws)
+        tasks = []
+        try:
+            async for raw in ws:
+                msg = json.loads(raw)
+                self.received.append(msg)
+                op = msg.get("op")
+                if op == "subscribe":
+                    tasks.append(asyncio.ensure_future(self._on_subscribe(ws, msg)))
+                elif op == "send_action_goal":
+                    tasks.append(asyncio.ensure_future(self._nav2_goal(ws, msg)))
+                elif op == "cancel_action_goal":
+                    self._cancelled.add(msg["id"])
+                elif op == "publish" and msg["topic"] == "/move_base/goal":
+                    tasks.append(asyncio.ensure_future(self._move_base_goal(ws, msg["msg"])))
+                elif op == "publish" and msg["topic"] == "/move_base/cancel":
+                    self._cancelled.add(msg["msg"].get("id", ""))
+        except websockets.ConnectionClosed:
+            pass
+        finally:
+            self._clients.discard(ws)
+            for t in tasks:
+                t.cancel()
+
+    async def _send(self, ws, msg: dict) -> None:
+        await ws.send(json.dumps(msg))
+
+    async def _drop(self, ws, forever: bool) -> None:
+        if forever:
+            self._server.close()
+        await ws.close()
+
+    async def _on_subscribe(self, ws, msg: dict) -> None:
+        topic = msg["topic"]
+        if topic == "/amcl_pose":
+            pose = _pose_stamped(1.0, 1.0)
+            pose["pose"] = {"pose": pose["pose"], "covariance": [0.0] * 36}
+            await self._send(ws, {"op": "publish", "topic": topic, "msg": pose})
+        elif topic == "/move_base/status":
+            while True:  # actionlib servers publish their status list continuously
+                await self._send(ws, {"op": "publish", "topic": topic,
+                                      "msg": {"header": {}, "status_list": self._status_list}})
+                await asyncio.sleep(0.1)
+
+    _status_list: list = []
+
+    async def _nav2_goal(self, ws, msg: dict) -> None:
+        self.goals.append(msg)
+        self._goal_count += 1
+        gid, action = msg["id"], msg["action"]
+        mode = self.nav2
+        if msg.get("action_type") != NAV2_TYPE or mode == "refuse":
+            text = f"Unable to import action type {msg.get('action_type')!r}"
+            await self._send(ws, {"op": "status", "level": "error", "id": gid,
+                                  "msg": f"send_action_goal ValueError: {text}"})
+            await self._send(ws, {"op": "action_result", "id": gid, "action": action,
+                                  "values": f"ValueError: {text}", "result": False})
+            return
+        if mode == "silent":
+            return
+        target = msg["args"]["pose"]["pose"]["position"]
+        for i in range(self.steps if mode != "hang" else 10_000):
+            if gid in self._cancelled:
+                await self._send(ws, {"op": "action_result", "id": gid, "action": action,
+                                      "values": {"error_code": 0, "error_msg": ""}, "status": 5, "result": True})
+                return
+            frac = (i + 1) / self.steps if mode != "hang" else 0.0
+            await self._send(ws, {"op": "action_feedback", "id": gid, "action": action, "values": {
+                "current_pose": _pose_stamped(1.0 + frac * (target["x"] - 1.0), 1.0 + frac * (target["y"] - 1.0)),
+                "navigation_time": {"sec": i, "nanosec": 0}, "estimated_time_remaining": {"sec": 1, "nanosec": 0},
+                "number_of_recoveries": 0, "distance_remaining": 1.0 - frac}})
+            if (mode == "drop_once" and self._goal_count == 1) or mode == "drop_forever":
+                await self._drop(ws, forever=mode == "drop_forever")
+                return
+            await asyncio.sleep(self.step_delay)
+        if mode == "abort":
+            values, status = {"error_code": 9003, "error_msg": "Navigation timed out in the controller"}, 6
+        else:
+            values, status = {"error_code": 0, "error_msg": ""}, 4
+        await self._send(ws, {"op": "action_result", "id": gid, "action": action, "values": values,
+                              "status": status, "result": True})
+
+    async def _move_base_goal(self, ws, goal_msg: dict) -> None:
+        self.goals.append(goal_msg)
+        self._goal_count += 1
+        gid = goal_msg["goal_id"]["id"]
+        mode = self.move_base
+        goal_id = {"stamp": {"secs": 0, "nsecs": 0}, "id": gid}
+
+        async def result(status: int, text: str) -> None:
+            self._status_list = [{"goal_id": goal_id, "status": status, "text": text}]
+            await self._send(ws, {"op": "publish", "topic": "/move_base/result", "msg": {
+                "header": {"seq": 1, "stamp": {"secs": 0, "nsecs": 0}, "frame_id": ""},
+                "status": {"goal_id": goal_id, "status": status, "text": text}, "result": {}}})
+
+        if mode == "silent":
+            return
+        if mode == "reject":
+            await result(5, "This goal was rejected because the target pose is in an obstacle.")
+            return
+        self._status_list = [{"goal_id": goal_id, "status": 1, "text": "This goal has been accepted."}]
+        target = goal_msg["goal"]["target_pose"]["pose"]["position"]
+        for i in range(self.steps if mode != "hang" else 10_000):
+            if gid in self._cancelled:
+                await result(2, "Preempted by a cancel request.")
+                return
+            frac = (i + 1) / self.steps if mode != "hang" else 0.0
+            await self._send(ws, {"op": "publish", "topic": "/move_base/feedback", "msg": {
+                "header": {}, "status": {"goal_id": goal_id, "status": 1, "text": ""},
+                "feedback": {"base_position": _pose_stamped(1.0 + frac * (target["x"] - 1.0),
+                                                            1.0 + frac * (target["y"] - 1.0), ros=1)}}})
+            if (mode == "drop_once" and self._goal_count == 1) or mode == "drop_forever":
+                await self._drop(ws, forever=mode == "drop_forever")
+                return
+            await asyncio.sleep(self.step_delay)
+        if mode == "abort":
+            await result(4, "Failed to find a valid plan. Even after executing recovery behaviors.")
+        else:
+            await result(3, "Goal reached.")
