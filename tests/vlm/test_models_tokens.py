@@ -67,3 +67,16 @@ def test_request_tokens_reads_image_sizes_from_the_parts():
     u = request_tokens(payload)
     assert u["images"] == 2 and u["image_tokens"] == 425 + 85
     assert u["text_tokens"] >= text_tokens("Be brief.") + text_tokens("Which chair?") + 6
+
+
+def test_usage_sums_per_turn_and_dialogue():
+    from ambinav.dialogue.base import Resolution
+    from ambinav.vlm.tokens import dialogue_usage
+
+    turns = [Resolution([], "", usage={"requests": 2, "image_tokens": 100, "per_request": [{"a": 1}, {"a": 2}],
+                                       "strategy": "multi"}),
+             Resolution([], "", usage={"requests": 1, "image_tokens": 50, "per_request": [{"a": 3}],
+                                       "strategy": "multi"})]
+    total = dialogue_usage(turns)
+    assert total["requests"] == 3 and total["image_tokens"] == 150 and len(total["per_request"]) == 3
+    assert total["strategy"] == "multi"

@@ -72,6 +72,7 @@ def test_multi_sends_all_views_and_parses_the_paper_format(chat, room, kit):
     # token accounting: 2 requests, 8 images of one 512-px tile each (85 + 170)
     assert r.usage["requests"] == 2 and r.usage["images"] == 8 and r.usage["image_tokens"] == 8 * 255
     assert r.usage["text_tokens"] > 0 and r.usage["prompt_tokens"] == 200 and r.usage["prompt"] == "setup-v1"
+    assert [q["images"] for q in r.usage["per_request"]] == [0, 8]
 
 
 def test_later_turns_resend_the_history_with_the_images(chat, room, kit):
@@ -209,7 +210,7 @@ def test_two_ids_where_one_was_asked(chat, room, kit):
     ctx.mission = MissionSpec(category="chair")
     two = "The chair is labeled as chair1 in the first image. The chair is labeled as chair2 in the first image."
     script.add(two, "The chair is labeled as chair2 in the first image.")
-    r = make(chat, room, kit=kit).resolve("The red one.", ctx)
+    r = make(chat, room, kit=kit).resolve("chair2 please.", ctx)
     assert r.candidates == ["chair2"]
     assert "exactly one" in script.requests[1]["json"]["messages"][-1]["content"]
 

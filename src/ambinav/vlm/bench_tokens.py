@@ -11,7 +11,8 @@ tokens are counted on those payloads with the GPT-4o rule (ambinav.vlm.tokens).
 
 ``target_shown``: the share of turns, among those whose target the ``multi`` views show at
 all, in which the target is marked with at least half its box inside an image the strategy
-sent.
+sent; ``target_turns`` is how many such turns there were (a target that Level-1 missed, or
+that the item's snapshot point does not see, is in none).
 """
 
 from __future__ import annotations
@@ -77,7 +78,7 @@ def play_dialogue(resolver: VLMResolver, omap, texts: list[str], truth: list[lis
     client.category, client.not_shown = category, 0
     ctx = DialogueContext(omap, viewpoint)
     usage: dict = {}
-    shown_turns = visible_turns = failed = 0
+    shown_per_turn, failed = [], 0
     for text, ids in zip(texts, truth, strict=True):
         client.truth = ids
         res = resolver.resolve(text, ctx)
@@ -85,17 +86,14 @@ def play_dialogue(resolver: VLMResolver, omap, texts: list[str], truth: list[lis
         add_usage(usage, {k: v for k, v in res.usage.items() if k in
                           ("requests", "images", "image_tokens", "text_tokens")})
         shown = resolver.last_shown
-        if shown is not None and target:
-            ok = any(t in vis and vis[t] >= 0.5 for vis in shown.visible for t in target)
-            visible_turns += ok
-            shown_turns += 1
+        shown_per_turn.append(shown is not None and bool(target) and any(
+            vis.get(t, 0.0) >= 0.5 for vis in shown.visible for t in target))
         ctx.turns.append(text)
         ctx.resolutions.append(res)
         if res.mission is not None:
             ctx.mission = res.mission
-    return {"usage": usage, "turns": len(texts), "target_turns": shown_turns,
-            "target_visible_turns": visible_turns, "failed_turns": failed,
-            "truth_not_shown": client.not_shown}
+    return {"usage": usage, "turns": len(texts), "target_shown": shown_per_turn,
+            "failed_turns": failed, "truth_not_shown": client.not_shown}
 
 
 def token_report(dataset: str | Path, cache: str | Path | None = None, strategies: dict | None = None,
@@ -112,6 +110,7 @@ def token_report(dataset: str | Path, cache: str | Path | None = None, strategie
     sums = {s: {"image_tokens": 0, "text_tokens": 0, "requests": 0, "images": 0, "turns": 0,
                 "target_turns": 0, "target_visible_turns": 0, "failed_turns": 0, "truth_not_shown": 0}
             for s in plan}
+    reference = "multi" if "multi" in plan else next(iter(plan))
     dialogues = 0
     for n, item in enumerate(ds.items):
         if item.truth is None:
@@ -132,13 +131,17 @@ def token_report(dataset: str | Path, cache: str | Path | None = None, strategie
         target = by_scene.get(item.target, []) if item.target else []
         category = omap.get(target[0]).category if target else None
         viewpoint = omap.viewpoint(item.snapshot_point)
-        for strategy in plan:
-            r = play_dialogue(resolvers[strategy], omap, item.texts, truth, target, category, viewpoint)
+        played = {s: play_dialogue(resolvers[s], omap, item.texts, truth, target, category, viewpoint)
+                  for s in plan}
+        seen = played[reference]["target_shown"]  # turns whose target the reference views show
+        for strategy, r in played.items():
             s = sums[strategy]
             for k in ("image_tokens", "text_tokens", "requests", "images"):
                 s[k] += r["usage"].get(k, 0)
-            for k in ("turns", "target_turns", "target_visible_turns", "failed_turns", "truth_not_shown"):
+            for k in ("turns", "failed_turns", "truth_not_shown"):
                 s[k] += r[k]
+            s["target_turns"] += sum(seen)
+            s["target_visible_turns"] += sum(a and b for a, b in zip(seen, r["target_shown"], strict=True))
         dialogues += 1
         if progress:
             progress(f"{n + 1}/{len(ds.items)} {item.id}")
@@ -152,6 +155,7 @@ def token_report(dataset: str | Path, cache: str | Path | None = None, strategie
             "text_tokens": s["text_tokens"], "text_per_dialogue": round(s["text_tokens"] / dialogues, 1),
             "requests": s["requests"], "images": s["images"], "turns": s["turns"],
             "target_shown": round(s["target_visible_turns"] / s["target_turns"], 4) if s["target_turns"] else None,
+            "target_turns": s["target_turns"],
             "failed_turns": s["failed_turns"], "truth_not_shown": s["truth_not_shown"]}
     st = out["strategies"]
     if "multi" in st and "focused" in st:

@@ -112,8 +112,7 @@ class VLMResolver:
             self.last_shown = shown
             if not any(shown.marked):
                 raise InputError(f"no object in question is marked in the views of snapshot point {sweep.id}.")
-            expect_one = bool(ctx.resolutions and ctx.resolutions[-1].choices) and len(pool) > 1 \
-                and _answers_choice(text)
+            expect_one = _picks_a_choice(text, ctx)
             answer = self._ask(text, ctx, sweep, shown, allowed, expect_one, deadline, usage)
         except (VLMError, AnswerError, InputError, NotFoundError, AmbinavError) as e:
             usage["seconds"] = round(time.monotonic() - t0, 3)
@@ -146,10 +145,13 @@ class VLMResolver:
         raise AssertionError("unreachable")
 
     def _send(self, messages: list[dict], usage: dict, deadline: float, **kw):
-        add_usage(usage, request_tokens({"messages": messages, **kw}))
+        counted = request_tokens({"messages": messages, **kw})
+        add_usage(usage, counted)
         reply = self.client.complete(messages, max_tokens=kw.pop("max_tokens", self.max_tokens),
                                      deadline=deadline, **kw)
         add_usage(usage, reply.usage)
+        usage.setdefault("per_request", []).append(
+            {k: counted[k] for k in ("images", "image_tokens", "text_tokens")} | reply.usage)
         return reply
 
     def _messages(self, text, ctx, sweep, shown, allowed, expect_one, deadline, usage) -> list[dict]:
@@ -322,9 +324,15 @@ def _pool(ctx: DialogueContext, mission: MissionSpec | None) -> list[str]:
     return [o.id for o in ctx.omap.objects]
 
 
-def _answers_choice(text: str) -> bool:
-    """Whether a turn picks one of the offered choices ("the second one", "that one, chair4")."""
-    return bool(re.search(r"\b(the|that|this)\s+(\w+\s+)?one\b|\bnumber\s+\d\b", text, re.IGNORECASE))
+def _picks_a_choice(text: str, ctx: DialogueContext) -> bool:
+    """Whether a turn answers the last question by naming exactly one of its choices (a button's
+    id or label): then exactly one object is asked for."""
+    choices = ctx.resolutions[-1].choices if ctx.resolutions else []
+    low = text.lower()
+    named = {c["id"] for c in choices
+             if re.search(rf"\b{re.escape(str(c['id']).lower())}\b", low)
+             or (c.get("label") and str(c["label"]).lower() in low)}
+    return len(named) == 1
 
 
 def _resolution(omap: ObjectMap, answer: Answer, mission, usage) -> Resolution:

@@ -105,12 +105,15 @@ def request_tokens(payload: dict) -> dict:
 
 
 def add_usage(total: dict, more: dict) -> dict:
-    """Add the numeric fields of ``more`` into ``total`` (in place) and return it."""
+    """Add the numeric fields of ``more`` into ``total`` (in place), concatenate its lists
+    (``per_request``, ``rejected``), keep the first value of anything else; return ``total``."""
     for k, v in more.items():
         if isinstance(v, bool):
             continue
         if isinstance(v, int | float):
             total[k] = total.get(k, 0) + v
+        elif isinstance(v, list):
+            total[k] = list(total.get(k, [])) + v
         elif k not in total:
             total[k] = v
     return total
