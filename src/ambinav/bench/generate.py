@@ -44,7 +44,7 @@ SHORT = {"meeting-room-1": "mr1", "office": "off", "meeting-room-2": "mr2", "cla
 MIN_VISIBLE_SHARE = 0.0015
 NTH_MAX_SET = 6  # nobody counts "the fifth chair from the left" in a row of twelve
 MIN_ANCHOR_SIZE = 0.3  # m; smaller things (a mug, a book) are poor landmarks to steer by
-ADJECTIVE_KINDS = ("color", "tall", "big", "small")
+ADJECTIVE_KINDS = ("color", "tall", "big", "small", "shape")
 
 
 @dataclass
@@ -89,7 +89,11 @@ class ItemBuilder:
         self.members: dict[str, list[str]] = {}
         for oid in self.observable:
             self.members.setdefault(self.geo.category[self.geo.index[oid]], []).append(oid)
+        self.geo.set_observable(self.observable)
         self.anchors = self._anchors()
+        big = {o.id for o in self.scene.objects if max(o.size) >= MIN_ANCHOR_SIZE}
+        # categories said as "a window": several seen, all big enough to steer by
+        self.groups = [c for c, ids in self.members.items() if len(ids) >= 2 and set(ids) <= big]
 
     # --- anchors ----------------------------------------------------------------------
 
@@ -120,6 +124,11 @@ class ItemBuilder:
         g, t = self.geo, self.geo.index[target]
         cands: list[Constraint] = [Constraint("color", value=g.color[t]), Constraint("tall"),
                                    Constraint("big"), Constraint("small")]
+        if g.style[t] in ("round", "rect"):
+            cands.append(Constraint("shape", value=g.style[t]))
+        for cat in self.groups:
+            if cat != g.category[t]:
+                cands += [Constraint("near_any", value=cat), Constraint("closest_any", value=cat)]
         for a in self.anchors:
             if a == target or g.category[g.index[a]] == g.category[t]:
                 continue
@@ -254,8 +263,23 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
         target = b.choose_target()
         if target is None:
             continue
-        k = rng.choice([2, 3, 3, 4, 4, 5]) if kind == "A" else rng.choice([2, 3, 3, 4])
-        turns = b.type_a(target, k) if kind == "A" else b.type_b(target, k)
+        # a category that is hard to talk about (149 chairs) gets a few tries before another is drawn
+        cat = b.geo.category[b.geo.index[target]]
+        tries = [target] + rng.sample(b.members[cat], min(8, len(b.members[cat])))
+        n_members = len(b.members[cat])
+        fallback = None
+        for target in tries:
+            if kind == "A":
+                turns = b.type_a(target, rng.choice([2, 3, 3, 4, 4, 5]))
+            else:
+                turns = b.type_b(target, rng.choice([3, 3, 4] if n_members > 6 else [2, 3, 3]))
+            # many look-alikes call for a gradual narrowing, as in the paper: two turns only as a fallback
+            if turns is not None and kind == "B" and n_members > 6 and len(turns) < 3:
+                fallback, turns = fallback or (target, turns), None
+            if turns is not None:
+                break
+        if turns is None and fallback is not None:
+            target, turns = fallback
         if turns is None:
             continue
         key = (b.point.id, target, tuple(json.dumps(t.relation, sort_keys=True) for t in turns))

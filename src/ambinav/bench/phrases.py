@@ -24,6 +24,9 @@ NOUN_PHRASES: dict[str, list[str]] = {
     "tall": ["the high {cat}", "the tall {cat}", "a high {cat}"],
     "big": ["the big {cat}", "the large {cat}"],
     "small": ["the small {cat}", "the little {cat}"],
+    "shape": ["the {shape} {cat}"],
+    "near_any": ["the {cat} next to a {group}", "the {cat} by a {group}", "the {cat} beside a {group}"],
+    "closest_any": ["the {cat} closest to a {group}", "the {cat} nearest to a {group}"],
     "near": ["the {cat} next to {anchor}", "the {cat} beside {anchor}", "the {cat} by {anchor}"],
     "left_of": ["the {cat} to the left of {anchor}", "the {cat} left of {anchor}",
                 "the {cat} on the left of {anchor}"],
@@ -46,6 +49,9 @@ PREDICATES: dict[str, list[str]] = {
     "tall": ["a high one", "one of the tall ones", "taller than the others"],
     "big": ["a big one", "one of the larger ones"],
     "small": ["a small one", "one of the smaller ones"],
+    "shape": ["a {shape} one", "{shape}"],
+    "near_any": ["next to a {group}", "beside a {group}", "standing by a {group}"],
+    "closest_any": ["the closest to a {group}", "the one nearest to a {group}"],
     "near": ["next to {anchor}", "beside {anchor}", "standing by {anchor}"],
     "left_of": ["to the left of {anchor}", "left of {anchor}", "on the left side of {anchor}"],
     "right_of": ["to the right of {anchor}", "right of {anchor}", "on the right side of {anchor}"],
@@ -79,7 +85,9 @@ def category_word(category: str) -> str:
 def _fill(template: str, c: Constraint | None, word: str, anchor: str | None) -> str:
     nth = ORDINALS[int(c.value) - 1] if c is not None and c.kind.startswith("nth") else ""
     color = str(c.value) if c is not None and c.kind == "color" else ""
-    return template.format(cat=word, anchor=anchor or "", color=color, nth=nth)
+    shape = SHAPES.get(str(c.value), "") if c is not None and c.kind == "shape" else ""
+    group = category_word(str(c.value)) if c is not None and c.kind.endswith("_any") else ""
+    return template.format(cat=word, anchor=anchor or "", color=color, nth=nth, shape=shape, group=group)
 
 
 def _key(c: Constraint | None) -> str:
@@ -91,6 +99,7 @@ def _key(c: Constraint | None) -> str:
 
 
 ADJECTIVES = {"tall": ["high", "tall"], "big": ["big", "large"], "small": ["small"]}
+SHAPES = {"round": "round", "rect": "rectangular"}
 
 
 def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str | None = None,
@@ -101,7 +110,12 @@ def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str 
     """
     word = category_word(cat)
     if adjective is not None:
-        adj = str(adjective.value) if adjective.kind == "color" else rng.choice(ADJECTIVES[adjective.kind])
+        if adjective.kind == "color":
+            adj = str(adjective.value)
+        elif adjective.kind == "shape":
+            adj = SHAPES[str(adjective.value)]
+        else:
+            adj = rng.choice(ADJECTIVES[adjective.kind])
         word = f"{adj} {word}"
     return _fill(rng.choice(NOUN_PHRASES[_key(c)]), c, word, anchor)
 

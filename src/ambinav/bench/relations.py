@@ -21,14 +21,14 @@ import numpy as np
 from ambinav.sim.scene import COLORS, SceneSpec, as_scene, base_height, footprint
 
 # Margins (metres, degrees) that make a relation clear enough to say.
-NEAR_IN, NEAR_OUT = 0.5, 1.4  # gap to the anchor: "next to" <= NEAR_IN, clearly not >= NEAR_OUT
+NEAR_IN, NEAR_OUT = 0.6, 1.5  # gap to the anchor: "next to" <= NEAR_IN, clearly not >= NEAR_OUT
 SUPERLATIVE_MARGIN = 0.35  # the winner is closer (or farther) than the runner-up by this much
 SIDE_MIN_DEG, SIDE_MAX_DEG = 8.0, 150.0  # "left of X": bearing this far from X, not behind
 SIDE_MIN_LATERAL = 0.3  # ... and this far sideways from the line of sight to X
 ORDER_MIN_DEG = 9.0  # neighbours in a left-to-right order differ by this much bearing
 HEIGHT_GAP = 0.12  # "the high chair": its top is this much above every other's
 AREA_RATIO = 1.6  # "the big table": footprint area this many times every other's
-COLOR_DISTANCE = 0.35  # colours closer than this (RGB, 0..1) could be mistaken for each other
+COLOR_DELTA_E = 25.0  # colours closer than this (CIELAB ΔE) could be mistaken for each other
 
 # Colour words people use; the scene's finer names ("dark wood", "cream") are not said.
 SPOKEN_COLORS = ("black", "white", "gray", "red", "orange", "yellow", "green", "blue", "purple",
@@ -39,8 +39,10 @@ SPOKEN_COLORS = ("black", "white", "gray", "red", "orange", "yellow", "green", "
 class Constraint:
     """One thing a speaker can say about the target.
 
-    kind: ``color``, ``tall``, ``big``, ``small``, ``near``, ``left_of``, ``right_of``, ``on``
-    (filters), ``closest``, ``farthest``, ``nth_left``, ``nth_right`` (superlatives over a set).
+    kind: ``color``, ``tall``, ``big``, ``small``, ``shape``, ``near``, ``left_of``, ``right_of``,
+    ``on``, ``near_any`` (filters), ``closest``, ``farthest``, ``closest_any``, ``nth_left``,
+    ``nth_right`` (superlatives over a set). The ``_any`` kinds take a category as ``value``
+    and mean the nearest object of it ("the chair by a window").
     """
 
     kind: str
@@ -60,8 +62,8 @@ class Constraint:
         return d
 
 
-FILTERS = ("color", "tall", "big", "small", "near", "left_of", "right_of", "on")
-SUPERLATIVES = ("closest", "farthest", "nth_left", "nth_right")
+FILTERS = ("color", "tall", "big", "small", "shape", "near", "left_of", "right_of", "on", "near_any")
+SUPERLATIVES = ("closest", "farthest", "closest_any", "nth_left", "nth_right")
 
 
 @dataclass
@@ -71,6 +73,7 @@ class SceneGeometry:
     ids: list[str]
     category: list[str]
     color: list[str | None]
+    style: list[str | None]
     on: list[str | None]
     xy: np.ndarray  # (n, 2) footprint centres, map frame
     corners: np.ndarray  # (n, 4, 2) footprints
@@ -78,6 +81,14 @@ class SceneGeometry:
     area: np.ndarray  # (n,) footprint area
     viewpoint: np.ndarray | None = None  # (3,) x, y, yaw
     index: dict[str, int] = field(default_factory=dict)
+    groups: dict[str, list[str]] = field(default_factory=dict)  # category -> ids a speaker can see
+    _gaps: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # anchor -> (n,) gaps
+
+    def set_observable(self, ids) -> None:
+        """Restrict the ``_any`` anchors to objects the speaker can see."""
+        self.groups = {}
+        for oid in ids:
+            self.groups.setdefault(self.category[self.index[oid]], []).append(oid)
 
     @classmethod
     def from_scene(cls, scene: SceneSpec | dict, viewpoint=None) -> SceneGeometry:
@@ -86,16 +97,17 @@ class SceneGeometry:
         corners = np.array([footprint(o) for o in objs]).reshape(-1, 4, 2)
         top = np.array([base_height(sc, o) + o.size[2] for o in objs])
         g = cls([o.id for o in objs], [o.category for o in objs], [o.color for o in objs],
-                [o.on for o in objs], np.array([o.position for o in objs], float).reshape(-1, 2),
+                [o.style for o in objs], [o.on for o in objs], np.array([o.position for o in objs], float).reshape(-1, 2),
                 corners, top, np.array([o.size[0] * o.size[1] for o in objs]),
                 None if viewpoint is None else np.asarray(viewpoint, float))
         g.index = {oid: i for i, oid in enumerate(g.ids)}
+        g.set_observable(g.ids)
         return g
 
     def with_viewpoint(self, viewpoint) -> SceneGeometry:
-        out = SceneGeometry(self.ids, self.category, self.color, self.on, self.xy, self.corners,
-                            self.top, self.area, np.asarray(viewpoint, float), self.index)
-        return out
+        return SceneGeometry(self.ids, self.category, self.color, self.style, self.on, self.xy,
+                             self.corners, self.top, self.area, np.asarray(viewpoint, float), self.index,
+                             self.groups, self._gaps)
 
     def rows(self, ids) -> np.ndarray:
         return np.array([self.index[i] for i in ids], int)
@@ -104,15 +116,24 @@ class SceneGeometry:
 
     def gaps(self, ids, anchor: str) -> np.ndarray:
         """(m,) edge-to-edge distance on the floor between each object's footprint and the anchor's."""
-        a = self.corners[self.index[anchor]]  # (4, 2)
-        b = self.corners[self.rows(ids)]  # (m, 4, 2)
-        # two disjoint rectangles are closest at a corner of one of them
-        b_to_a = _points_to_rects(b.reshape(-1, 2), a[None]).reshape(-1, 4).min(axis=1)
-        a_to_b = _points_to_rects(a, b).min(axis=0)
-        return np.minimum(b_to_a, a_to_b)
+        if anchor not in self._gaps:
+            a = self.corners[self.index[anchor]]  # (4, 2)
+            b = self.corners  # (n, 4, 2)
+            # two disjoint rectangles are closest at a corner of one of them
+            b_to_a = _points_to_rects(b.reshape(-1, 2), a[None]).reshape(-1, 4).min(axis=1)
+            a_to_b = _points_to_rects(a, b).min(axis=0)
+            self._gaps[anchor] = np.minimum(b_to_a, a_to_b)
+        return self._gaps[anchor][self.rows(ids)]
 
     def centre_distances(self, ids, anchor: str) -> np.ndarray:
         return np.linalg.norm(self.xy[self.rows(ids)] - self.xy[self.index[anchor]], axis=1)
+
+    def group_distances(self, ids, category: str) -> tuple[np.ndarray, np.ndarray]:
+        """(gaps, centre distances), each (m,), to the nearest seen object of ``category``."""
+        members = self.groups.get(category, [])
+        gaps = np.min([self.gaps(ids, a) for a in members], axis=0)
+        centres = np.min([self.centre_distances(ids, a) for a in members], axis=0)
+        return gaps, centres
 
     def bearings(self, ids) -> np.ndarray:
         """(m,) direction (rad) of each object's centre as seen from the viewpoint."""
@@ -124,6 +145,10 @@ class SceneGeometry:
     def filter_set(self, c: Constraint, ids: list[str]) -> list[str] | None:
         """The members of ``ids`` the constraint keeps, or None when it is unclear for some member."""
         ids = [i for i in ids if i != c.anchor]
+        if c.kind.endswith("_any"):
+            ids = [i for i in ids if i not in self.groups.get(str(c.value), [])]
+            if not self.groups.get(str(c.value)):
+                return None
         if not ids:
             return None
         r = self.rows(ids)
@@ -131,11 +156,22 @@ class SceneGeometry:
             if c.value not in SPOKEN_COLORS:
                 return None
             same = np.array([self.color[i] == c.value for i in r])
-            rgb = np.array([COLORS.get(self.color[i] or "", (9.0, 9.0, 9.0)) for i in r])
-            dist = np.linalg.norm(rgb - np.asarray(COLORS[c.value]), axis=1)
-            if np.any(~same & (dist < COLOR_DISTANCE)):
+            known = np.array([self.color[i] in COLORS for i in r])
+            dist = np.full(len(r), np.inf)
+            dist[known] = color_delta_e([self.color[i] for i in r[known]], c.value)
+            if np.any(~same & (dist < COLOR_DELTA_E)):
                 return None
             keep = same
+        elif c.kind == "shape":
+            styles = [self.style[i] for i in r]
+            if any(st not in ("round", "rect") for st in styles):
+                return None
+            keep = np.array([st == c.value for st in styles])
+        elif c.kind == "near_any":
+            g, _ = self.group_distances(ids, str(c.value))
+            if np.any((g > NEAR_IN) & (g < NEAR_OUT)):
+                return None
+            keep = g <= NEAR_IN
         elif c.kind in ("tall", "big", "small"):
             values = self.top[r] if c.kind == "tall" else self.area[r]
             keep = _split(values, c.kind)
@@ -162,12 +198,18 @@ class SceneGeometry:
     def pick(self, c: Constraint, ids: list[str]) -> str | None:
         """The single member of ``ids`` a superlative names, or None when it is not clear."""
         ids = [i for i in ids if i != c.anchor]
+        if c.kind == "closest_any":
+            ids = [i for i in ids if i not in self.groups.get(str(c.value), [])]
+            if not self.groups.get(str(c.value)):
+                return None
         if len(ids) < 2:
             return None
-        if c.kind in ("closest", "farthest"):
-            sign = 1.0 if c.kind == "closest" else -1.0
+        if c.kind in ("closest", "farthest", "closest_any"):
+            sign = -1.0 if c.kind == "farthest" else 1.0
             winners = set()
-            for d in (self.centre_distances(ids, c.anchor), self.gaps(ids, c.anchor)):
+            dists = (self.group_distances(ids, str(c.value)) if c.kind == "closest_any"
+                     else (self.centre_distances(ids, c.anchor), self.gaps(ids, c.anchor)))
+            for d in dists:
                 order = np.argsort(sign * d)
                 if abs(d[order[1]] - d[order[0]]) < SUPERLATIVE_MARGIN:
                     return None
@@ -219,6 +261,15 @@ class SceneGeometry:
         if np.any(np.diff(-rel[order]) < ORDER_MIN_DEG):
             return None
         return [ids[i] for i in order]
+
+
+def color_delta_e(names: list[str], ref: str) -> np.ndarray:
+    """(m,) CIELAB ΔE between named colours and ``ref`` (RGB distance misjudges gray vs purple)."""
+    import cv2
+
+    rgb = np.array([COLORS[n] for n in names] + [COLORS[ref]], np.float32).reshape(1, -1, 3)
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2Lab)[0]
+    return np.linalg.norm(lab[:-1] - lab[-1], axis=1)
 
 
 def _split(values: np.ndarray, kind: str) -> np.ndarray | None:
