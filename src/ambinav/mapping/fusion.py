@@ -35,6 +35,7 @@ FLOOR_CUT = 0.04  # m; floor pixels leak into masks; depth noise keeps them belo
 CEILING_CUT = 2.6  # m
 MIN_POINTS = 12  # fewer valid points than this: the detection is not placed
 EDGE_PX = 2.0  # a box this close to the left/right border is truncated
+MAX_RANGE = 10.0  # m; farther depth readings are not trusted (as sweep.clean_depth)
 
 
 def size_prior(category: str) -> np.ndarray | None:
@@ -91,7 +92,7 @@ class Cuts:
 
 def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int = 3,
               margin: float = 0.15, share: float = 0.3) -> Cuts:
-    """Cuts of ``box`` [x1, y1, x2, y2] in a cleaned z-depth image (H, W), NaN = no reading.
+    """Cuts of ``box`` [x1, y1, x2, y2] in a z-depth image (H, W); 0, NaN, negative = no reading.
 
     A side is cut when the box touches the image border there, or when ``share`` of the valid
     readings in a ``band``-pixel strip just outside it are nearer than ``z_near - margin`` and
@@ -104,14 +105,16 @@ def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int =
 
     def occluded(r0, r1, c0, c1) -> bool:
         strip = depth[r0:r1, c0:c1]
-        rr, cc = np.nonzero(np.isfinite(strip))
-        if len(rr) == 0:
+        valid = (strip > 0) & (strip < MAX_RANGE)  # False for NaN too
+        n_valid = int(valid.sum())
+        if n_valid == 0:
             return False
-        z = strip[rr, cc]
-        near = z < z_near - margin
-        if height_of is not None and near.any():
-            near[near] = height_of(cc[near] + c0, rr[near] + r0, z[near]) > FLOOR_CUT + 0.03
-        return float(np.mean(near)) >= share
+        rr, cc = np.nonzero(valid & (strip < z_near - margin))
+        if len(rr) < share * n_valid:
+            return False
+        if height_of is not None:
+            rr, cc = rr[height_of(cc + c0, rr + r0, strip[rr, cc]) > FLOOR_CUT + 0.03], cc
+        return len(rr) >= share * n_valid
 
     edge = int(EDGE_PX)
     left_b, right_b = x1 <= edge, x2 >= w - edge
@@ -126,17 +129,20 @@ def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int =
 def depth_cluster(r: np.ndarray, gap: float = 0.3) -> np.ndarray:
     """Mask (m,) of the ranges ``r`` (m,) in the same gap-free run as their median: a mask that
     leaks onto the wall behind or a neighbour is cut where the ranges jump by ``gap``."""
-    order = np.argsort(r)
-    rs = r[order]
+    rs = np.sort(r)
     breaks = np.flatnonzero(np.diff(rs) > gap)
     mid = len(rs) // 2
-    lo = breaks[breaks < mid]
-    hi = breaks[breaks >= mid]
-    a = lo[-1] + 1 if len(lo) else 0
-    b = hi[0] + 1 if len(hi) else len(rs)
-    keep = np.zeros(len(r), bool)
-    keep[order[a:b]] = True
-    return keep
+    lo, hi = breaks[breaks < mid], breaks[breaks >= mid]
+    r_min = rs[lo[-1] + 1] if len(lo) else -np.inf
+    r_max = rs[hi[0]] if len(hi) else np.inf
+    return (r >= r_min) & (r <= r_max)
+
+
+def _quantiles(x: np.ndarray, qs) -> list[float]:
+    """Quantiles (nearest rank) of a 1-D array; one sort, cheaper than np.percentile on small sets."""
+    xs = np.sort(x)
+    n = len(xs) - 1
+    return [float(xs[int(round(q * n))]) for q in qs]
 
 
 def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts: Cuts = Cuts(),
@@ -162,13 +168,14 @@ def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts:
     P, d = P[keep], d[keep]
     if len(P) < MIN_POINTS:
         return None
-    ray = np.median(d, axis=0).astype(float)
+    ray = d.mean(axis=0).astype(float)
     ray /= max(np.linalg.norm(ray), 1e-9)
     perp = np.array([-ray[1], ray[0]])  # to the camera's left: image left
     a, s = d @ ray.astype(np.float32), d @ perp.astype(np.float32)
-    s_lo, s_hi = (float(x) for x in np.percentile(s, [2, 98]))
-    a_lo, a_hi = (float(x) for x in np.percentile(a, [3, 97]))
-    yaw, dims = _fit_yaw(P[:, :2], prior)
+    s_lo, s_hi = _quantiles(s, (0.02, 0.98))
+    a_lo, a_hi = _quantiles(a, (0.03, 0.97))
+    rect = cv2.minAreaRect(P[:, :2].astype(np.float32))
+    yaw, dims = _fit_yaw(rect, prior)
     shape = dims if prior is None else prior[:2]
     rel = yaw - math.atan2(ray[1], ray[0])
     depth_along = abs(shape[0] * math.cos(rel)) + abs(shape[1] * math.sin(rel))
@@ -184,8 +191,7 @@ def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts:
     xy = cam[:2] + along * ray + across * perp
     if prior is not None:
         dims = np.maximum(dims, prior[:2])
-    z_lo, z_hi = np.percentile(P[:, 2], [1, 99])
-    bottom, top = float(z_lo), float(z_hi)
+    bottom, top = _quantiles(P[:, 2], (0.01, 0.99))
     if prior is not None and cuts.bottom:
         bottom = max(0.0, min(bottom, top - prior[2]))
     if prior is not None and cuts.top:
@@ -193,14 +199,15 @@ def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts:
     if bottom < 0.12:  # standing on the floor; its lowest few cm fell in the floor band
         bottom = 0.0
     h = max(top - bottom, 0.02)
-    vis = cv2.boxPoints(cv2.minAreaRect(P[:, :2].astype(np.float32))).astype(float)
+    vis = cv2.boxPoints(rect).astype(float)
     return np.array([xy[0], xy[1], bottom + h / 2.0]), np.array([dims[0], dims[1], h]), yaw, len(P), vis
 
 
-def _fit_yaw(xy: np.ndarray, prior: np.ndarray | None) -> tuple[float, np.ndarray]:
-    """Yaw and (2,) extents of the minimum-area rectangle around points (m, 2); the rectangle's
-    side matched to the prior's own x axis is the one whose length ratio agrees with the prior."""
-    (_, _), (w, h), ang = cv2.minAreaRect(xy.astype(np.float32))
+def _fit_yaw(rect, prior: np.ndarray | None) -> tuple[float, np.ndarray]:
+    """Yaw and (2,) extents of a minimum-area rectangle (``cv2.minAreaRect`` of the points); the
+    rectangle's side matched to the prior's own x axis is the one whose length ratio agrees
+    with the prior."""
+    (_, _), (w, h), ang = rect
     yaw = math.radians(ang)
     dims = np.array([w, h], float)
     if prior is not None and (w >= h) != (prior[0] >= prior[1]) and abs(prior[0] - prior[1]) > 0.05:

@@ -26,6 +26,7 @@ import numpy as np
 from ambinav.errors import InputError
 from ambinav.geometry.projection import Cameras, backproject, project_points
 from ambinav.mapping.fusion import (
+    MAX_RANGE,
     Observations,
     associate,
     box_corners,
@@ -36,9 +37,11 @@ from ambinav.mapping.fusion import (
     size_prior,
 )
 from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
-from ambinav.mapping.sweep import Sweep, clean_depth
+from ambinav.mapping.sweep import Sweep
 from ambinav.perception.base import Detections, make_detector, make_segmenter
 from ambinav.perception.boxes import box_iou, clip_xyxy
+
+MAX_POINTS = 1500  # sampled pixels per detection
 
 
 def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
@@ -79,10 +82,12 @@ def perceive(sweeps: list[Sweep], detector="sim", segmenter="sim") -> tuple[list
 
 
 def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], projection: str = "pinhole",
-                   estimator: str = "robust", stride: int = 1) -> ObjectMap:
+                   estimator: str = "robust", stride: int = 1, max_points: int | None = MAX_POINTS) -> ObjectMap:
     """The object map of sweeps whose detections are known (``detections[sweep][view]``).
 
-    ``stride`` > 1 uses every stride-th mask pixel in both directions (faster, nearly as exact).
+    Each detection uses every k-th mask pixel in both directions, k >= ``stride`` and large
+    enough that its box holds at most ``max_points`` sampled pixels (None: every pixel). The
+    robust statistics need a few hundred points; a near chair has tens of thousands.
     """
     if not sweeps:
         raise InputError("no sweep to map.")
@@ -94,7 +99,7 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     flat = [(si, v) for si, s in enumerate(sweeps) for v in s.views]
     flat_dets = [detections[si][vi] for si, s in enumerate(sweeps) for vi in range(len(s.views))]
     cams = Cameras.from_views([v for _, v in flat])
-    px, table, depths = _gather_pixels(sweeps, flat, flat_dets, stride, warnings)
+    px, table, depths = _gather_pixels(sweeps, flat, flat_dets, stride, max_points, warnings)
     points = backproject(px["u"], px["v"], px["z"], px["view"], cams, projection)
     obs, inst = _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings)
     objects = _fuse(obs, inst, flat, sweeps)
@@ -104,10 +109,10 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     return ObjectMap(objects=objects, snapshot_points=sps, warnings=warnings)
 
 
-def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
+def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
     points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
-    category, score); ``depths`` the cleaned depth image per flat view (None if skipped)."""
+    category, score); ``depths`` the depth image per flat view (None if skipped)."""
     us, vs, zs, views, dets, insts = [], [], [], [], [], []
     depths = [None] * len(flat)
     table = []
@@ -125,7 +130,7 @@ def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
             warnings.append(f"{where} skipped: masks are {d.mask.shape[2]}x{d.mask.shape[1]}, "
                             f"the image {w}x{h}.")
             continue
-        depth = depths[fi] = clean_depth(view.depth)
+        depth = depths[fi] = view.depth
         boxes = clip_xyxy(d.xyxy, w, h)
         for j in range(len(d)):
             x1, y1, x2, y2 = boxes[j]
@@ -135,10 +140,13 @@ def _gather_pixels(sweeps, flat, flat_dets, stride, warnings):
                 warnings.append(f"{where}: {d.category[j]} detection {j} skipped: its box "
                                 f"{[round(float(b)) for b in d.xyxy[j]]} is outside the image.")
                 continue
+            stride = min_stride
+            if max_points:
+                stride = max(stride, math.ceil(math.sqrt((c1 - c0) * (r1 - r0) / max_points)))
             # Start on the stride lattice so pixels from overlapping boxes coincide.
             r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
             zc = depth[r0s:r1:stride, c0s:c1:stride]
-            ok = np.isfinite(zc)
+            ok = (zc > 0) & (zc < MAX_RANGE)  # no reading: 0, NaN, negative, inf
             if d.mask is not None:
                 ok &= d.mask[j, r0s:r1:stride, c0s:c1:stride]
             rr, cc = np.nonzero(ok)
@@ -176,7 +184,9 @@ def _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings)
         def height_of(u, v, z, fi=fi):
             return backproject(u, v, z, np.full(len(z), fi), cams)[:, 2]
 
-        cuts = find_cuts(depths[fi], box, float(np.percentile(px["z"][s:e], 10)), height_of)
+        z = px["z"][s:e]
+        k = len(z) // 10
+        cuts = find_cuts(depths[fi], box, float(np.partition(z, k)[k]), height_of)
         est = estimate_box(points[s:e], cams.centers[fi], size_prior(cat), cuts, estimator)
         si, view = flat[fi]
         if est is None:
@@ -262,7 +272,6 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
         key = (sweeps[si].id, view.index)
         w, h = cams.size[fi]
         uv, z = project_points(corners, cams, fi)  # (m, 8, 2), (m, 8)
-        depth = None
         for k, o in enumerate(objects):
             if np.any(z[k] <= 0.2) or any((r.sweep, r.view) == key for r in o.views):
                 continue
@@ -276,10 +285,8 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
                     for r in other.views if (r.sweep, r.view) == key]
             if same and box_iou(box, np.array(same)).max() > 0.5:
                 continue  # the detector saw it there, as another object: no second box
-            if depth is None:
-                depth = clean_depth(view.depth)
-            crop = depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]
-            valid = crop[np.isfinite(crop)]
+            crop = view.depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]
+            valid = crop[(crop > 0) & (crop < MAX_RANGE)]
             if len(valid) == 0:
                 continue
             agree = np.mean((valid >= z[k].min() - 0.15) & (valid <= z[k].max() + 0.15))

@@ -1,0 +1,103 @@
+"""Speed of Level-1 projection + fusion on one 8-view 640x480 sweep (detection excluded),
+against the paper's Eq. 1 as a naive per-pixel Python loop over the same mask pixels.
+
+    .venv/bin/python benchmarks/level1_speed.py            # a table
+    .venv/bin/python benchmarks/level1_speed.py --json     # {"vectorised_ms", "naive_ms", "ratio"}
+
+The sweep is a simulator render of the generated meeting-room-1 (cached in --cache); the
+`sim` detector and segmenter run once, untimed. Times are process CPU time, so that other
+jobs on a shared machine do not count. Targets: vectorised <= 50 ms, ratio >= 50.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def naive_eq1(sweep, detections) -> list[list[tuple[float, float]]]:
+    """Eq. 1 pixel by pixel, as research code writes it: for every pixel of every mask with a
+    depth reading, its map position.
+
+    Θ = FoV_x / w (x_c - x_p), Φ = FoV_y / h (y_p - y_c), D_h = d cos Φ,
+    P = P_cur + D_h (cos(Θ + A_cur), sin(Θ + A_cur)). The baseline the vectorised code beats.
+    """
+    out = []
+    for view, dets in zip(sweep.views, detections, strict=True):
+        K = view.intrinsics
+        w, h = K.width, K.height
+        fov_x, fov_y = K.hfov, K.vfov
+        xc, yc = w / 2.0, h / 2.0
+        x0, y0, a_cur = view.pose.x, view.pose.y, view.pose.yaw
+        for j in range(len(dets)):
+            x1, y1, x2, y2 = (int(v) for v in dets.xyxy[j])
+            pts = []
+            for y_p in range(y1, y2):
+                for x_p in range(x1, x2):
+                    if not dets.mask[j, y_p, x_p]:
+                        continue
+                    d = float(view.depth[y_p, x_p])
+                    if not d > 0.0:  # no reading (0 or NaN)
+                        continue
+                    theta = fov_x / w * (xc - (x_p + 0.5))
+                    phi = fov_y / h * ((y_p + 0.5) - yc)
+                    dh = d * math.cos(phi)
+                    pts.append((x0 + dh * math.cos(theta + a_cur), y0 + dh * math.sin(theta + a_cur)))
+            out.append(pts)
+    return out
+
+
+def rendered_sweep(cache: Path):
+    from ambinav.mapping.sweep import load_sweep
+
+    sweep_dir = cache / "render" / "p1"
+    if not (sweep_dir / "sweep.json").is_file():
+        from ambinav.sim.generate import generate_scene
+        from ambinav.sim.render import render_scene
+
+        render_scene(generate_scene("meeting-room-1", seed=0), cache / "render", width=640, height=480)
+    return load_sweep(sweep_dir)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true", help="print one JSON line")
+    ap.add_argument("--repeat", type=int, default=7, help="timed runs of the vectorised path (median)")
+    ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "ambinav-level1-speed")
+    args = ap.parse_args(argv)
+
+    from ambinav.mapping.level1 import map_detections, perceive
+
+    sweep = rendered_sweep(args.cache)
+    dets, _ = perceive([sweep], "sim", "sim")
+    n_pixels = sum(int(d.mask.sum()) for d in dets[0] if d.mask is not None)
+    map_detections([sweep], dets)  # warm-up (imports, caches)
+    times = []
+    for _ in range(args.repeat):
+        t0 = time.process_time()
+        omap = map_detections([sweep], dets)
+        times.append(time.process_time() - t0)
+    vec_ms = statistics.median(times) * 1000
+    t0 = time.process_time()
+    naive_eq1(sweep, dets[0])
+    naive_ms = (time.process_time() - t0) * 1000
+    res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1)}
+    if args.json:
+        print(json.dumps(res))
+    else:
+        print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
+              f"{sum(len(d) for d in dets[0])} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
+        print(f"vectorised projection + fusion: {vec_ms:8.1f} ms  (median of {args.repeat}; target <= 50)")
+        print(f"naive per-pixel loop of Eq. 1:  {naive_ms:8.1f} ms")
+        print(f"ratio:                          {res['ratio']:8.1f} x  (target >= 50)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
