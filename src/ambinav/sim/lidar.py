@@ -27,7 +27,7 @@ from ambinav.sim.world import LIDAR_GROUPS, WALL_T, World
 
 RESOLUTION = 0.05  # m per cell
 LIDAR_HEIGHT = 0.25  # m
-N_RAYS = 720
+N_RAYS = 1440  # 0.25°: neighbouring beams land < 5 cm apart up to 11 m
 MAX_RANGE = 12.0  # m
 L_FREE, L_OCC, L_MIN, L_MAX = -0.4, 2.0, -4.0, 4.0
 OCC_THRESH, FREE_THRESH = 0.5, -0.3

@@ -420,7 +420,7 @@ def _check_scene(scene: SceneSpec) -> None:
             raise InputError(f"object {o.id!r}: its footprint at {list(o.position)} reaches outside "
                              "the room polygon (field 'position').")
     if z1.max() > scene.room.height + 1e-6:
-        k = int(np.argmax(z1))
+        k = int(np.flatnonzero(z1 > scene.room.height + 1e-6)[0])
         raise InputError(f"object {scene.objects[k].id!r}: its top at {z1[k]:.2f} m is above the "
                          f"ceiling at {scene.room.height} m (field 'size').")
 
