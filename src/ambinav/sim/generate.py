@@ -58,10 +58,10 @@ def generate_scene(space: str, seed: int = 0) -> dict:
 
 
 def write_scene(space: str, seed: int, out: str | Path) -> Path:
-    """Generate a scene and write it as JSON; ``out`` is a file or a directory (then
-    ``<out>/<space>-<seed>.json``). Returns the file written."""
+    """Generate a scene and write it as JSON; ``out`` is a ``.json`` file or a directory (then
+    ``<out>/scene.json``, as ``ambinav sim generate`` does). Returns the file written."""
     out = Path(out)
-    path = out / f"{space}-{seed}.json" if (out.is_dir() or out.suffix != ".json") else out
+    path = out if out.suffix == ".json" else out / "scene.json"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(generate_scene(space, seed), indent=1) + "\n", encoding="utf-8")
     return path

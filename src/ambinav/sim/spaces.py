@@ -86,7 +86,8 @@ def _things_on(lay: Layout, support: dict, n: int, categories: tuple[str, ...]) 
         lay.on_top(support, cat, color=_color(lay.rng, cat), style=style)
 
 
-def _workplace(lay: Layout, table: dict, chair: dict, p_screen: float = 0.7) -> None:
+def _workplace(lay: Layout, table: dict, chair: dict, p_screen: float = 0.7,
+               screens: tuple[str, ...] = ("monitor", "laptop")) -> None:
     """Office things in front of a seat: a monitor and keyboard or a laptop facing the chair, a mug."""
     rng = lay.rng
     t = np.array(table["position"], float)
@@ -96,7 +97,7 @@ def _workplace(lay: Layout, table: dict, chair: dict, p_screen: float = 0.7) -> 
     u = np.array([math.cos(toward), math.sin(toward)])
     edge = _edge_point(table, c, toward)
     if rng.random() < p_screen:
-        if rng.random() < 0.55:
+        if "monitor" in screens and rng.random() < 0.55:
             lay.on_top(table, "monitor", color=_color(rng, "monitor"), near=tuple(edge + u * 0.45),
                        yaw=screen_yaw + rng.normal(0, 0.1))
             lay.on_top(table, "keyboard", color=_color(rng, "keyboard"), near=tuple(edge + u * 0.15),
@@ -146,9 +147,8 @@ def _wall_chairs(lay: Layout, n: int, style: str, color: Callable[[], str],
             break
         wall = walls[int(lay.rng.integers(len(walls)))]
         chair = lay.against_wall("chair", wall, float(lay.rng.uniform(0.08, 0.92)), color=color(),
-                                 style=style, size=default_size("chair", style))
+                                 style=style, turn=float(lay.rng.normal(0, 0.08)))
         if chair is not None:
-            chair["yaw"] = round(chair["yaw"] + float(lay.rng.normal(0, 0.08)), 4)
             placed += 1
     return placed
 
@@ -218,8 +218,10 @@ def meeting_room_1(rng: np.random.Generator) -> Layout | None:
         return None
     per_side = 4 if length >= 2.7 else 3
     for spot in rect_spots(table, (per_side, per_side), heads=(bool(rng.random() < 0.5), True)):
-        seat(lay, table, spot, color=color(), style=chair_style, mess=0.3)
-    _things_on(lay, table, int(rng.integers(3, 7)), ("laptop", "cup", "mug", "bottle", "book", "laptop"))
+        chair = seat(lay, table, spot, color=color(), style=chair_style, mess=0.3)
+        if chair is not None and rng.random() < 0.4:
+            _workplace(lay, table, chair, p_screen=0.6, screens=("laptop",))
+    _things_on(lay, table, int(rng.integers(2, 5)), ("cup", "mug", "bottle", "book"))
 
     # The lounge: a sofa set around a coffee table.
     sofa_wall = int(rng.choice([1, 2]))
@@ -545,7 +547,7 @@ _TABLE_KINDS = {
 
 
 def _table_kind(rng: np.random.Generator) -> str:
-    return str(rng.choice(["square", "round", "long"], p=[0.35, 0.4, 0.25]))
+    return str(rng.choice(["square", "round", "long"], p=[0.3, 0.4, 0.3]))
 
 
 def cafeteria(rng: np.random.Generator) -> Layout | None:
@@ -633,7 +635,7 @@ def cafeteria(rng: np.random.Generator) -> Layout | None:
             n = _TABLE_KINDS[kind][1] if rng.random() < 0.75 else int(rng.choice([2, 3, 4]))
             spots = round_spots(t, n, phase=0.0 if kind == "square" else float(rng.uniform(0, 1)))
         for spot in spots:
-            if rng.random() < 0.97:   # a chair taken elsewhere
+            if rng.random() < 0.99:   # a chair taken elsewhere
                 seat(lay, t, spot, color=chair_color(), style=chair_style, mess=0.3)
         if rng.random() < 0.45:
             _things_on(lay, t, int(rng.integers(1, 4)), ("cup", "cup", "mug", "bottle"))

@@ -198,7 +198,7 @@ class Layout:
         return any(w == wall and s0 < b and a < s1 and top > bottom - 0.05 for w, a, b, bottom in self._wall)
 
     def against_wall(self, category: str, wall: int, at: float, *, color: str, size=None,
-                     style: str | None = None, **extra) -> dict | None:
+                     style: str | None = None, turn: float = 0.0, **extra) -> dict | None:
         """A floor object with its back to a wall (cabinet, sofa, counter), facing into the room."""
         size = size or default_size(category, style)
         start, along, yaw, length = self.wall_frame(wall)
@@ -207,7 +207,7 @@ class Layout:
             return None
         normal = np.array([math.cos(yaw), math.sin(yaw)])
         xy = start + along * (at * length) + normal * (WALL_GAP + 0.01 + size[0] / 2.0)
-        return self.add(category, (float(xy[0]), float(xy[1])), yaw, size=size, color=color,
+        return self.add(category, (float(xy[0]), float(xy[1])), yaw + turn, size=size, color=color,
                         style=style, **extra)
 
     def on_top(self, support: dict, category: str, *, color: str, size=None, style: str | None = None,
@@ -350,18 +350,22 @@ def front_hits(xy: tuple[float, float], yaw: float, table: dict, reach: float = 
         t1, t2 = (-half - o) / r, (half - o) / r
     t_in = np.nanmax(np.minimum(t1, t2))
     t_out = np.nanmin(np.maximum(t1, t2))
-    return bool(t_in <= t_out and t_out >= 0.0 and t_in <= reach)
+    # Grazing a corner does not count: the ray must cross 15 cm of the table.
+    return bool(t_out - max(t_in, 0.0) >= 0.15 and t_in <= reach)
 
 
 # ---- snapshot points ---------------------------------------------------------------------------
 
-def visible_counts(lay: Layout, pts: np.ndarray, reach: float = 8.0, camera_z: float = 1.1,
-                   cell: float = 0.1) -> np.ndarray:
-    """How many objects each point (m, 2) sees: centre within ``reach`` and at least 0.8 m away,
-    line of sight not cut by a floor object taller than the camera. Returns (m,) int."""
+def visible(lay: Layout, pts: np.ndarray, reach: float = 8.0, camera_z: float = 1.1,
+            cell: float = 0.1) -> tuple[np.ndarray, np.ndarray]:
+    """Which floor objects each point (m, 2) sees: centre within ``reach`` and at least 0.8 m
+    away, line of sight not cut by a floor object taller than the camera.
+
+    Returns the (m, n) bool mask and the (n, 2) object centres it refers to.
+    """
     objs = [o for o in lay.objects if o.get("on") is None]
     if not objs:
-        return np.zeros(len(pts), int)
+        return np.zeros((len(pts), 0), bool), np.zeros((0, 2))
     centers = np.array([o["position"] for o in objs], float)
     # Raster of the tall objects (cabinets, shelves): those hide what is behind them.
     nx, ny = int(math.ceil(lay.width / cell)), int(math.ceil(lay.depth / cell))
@@ -382,7 +386,7 @@ def visible_counts(lay: Layout, pts: np.ndarray, reach: float = 8.0, camera_z: f
     ix = np.clip((samples[..., 0] / cell).astype(int), 0, nx - 1)
     iy = np.clip((samples[..., 1] / cell).astype(int), 0, ny - 1)
     clear = ~tall[iy, ix].any(-1)
-    return ((dist <= reach) & (dist >= 0.8) & clear).sum(1)
+    return (dist <= reach) & (dist >= 0.8) & clear, centers
 
 
 def choose_points(lay: Layout, n: int, *, clearance: float = 0.45, min_sep: float = 2.0,
@@ -398,21 +402,33 @@ def choose_points(lay: Layout, n: int, *, clearance: float = 0.45, min_sep: floa
     gx, gy = np.meshgrid(xs, ys)
     cand = np.stack([gx.ravel(), gy.ravel()], 1)
     floor = [o for o in lay.objects if o.get("on") is None and (o.get("elevation") or 0.0) < 1.3]
+    room = np.minimum(np.minimum(cand[:, 0], lay.width - cand[:, 0]), np.minimum(cand[:, 1], lay.depth - cand[:, 1]))
+    free = room.copy()
     if floor:
-        d = point_rect_distance(cand, np.array([o["position"] for o in floor], float),
-                                np.array([o["yaw"] for o in floor], float),
-                                np.array([o["size"][:2] for o in floor], float) / 2.0).min(1)
-        cand = cand[d >= clearance]
+        free = np.minimum(free, point_rect_distance(
+            cand, np.array([o["position"] for o in floor], float), np.array([o["yaw"] for o in floor], float),
+            np.array([o["size"][:2] for o in floor], float) / 2.0).min(1))
+    keep = free >= clearance
+    cand, free = cand[keep], free[keep]
     for swing in lay._swings:  # the robot does not park in a doorway
-        cand = cand[~_inside(cand, swing)]
+        keep = ~_inside(cand, swing)
+        cand, free = cand[keep], free[keep]
     if len(cand) == 0:
         return []
     if len(cand) > 600:
-        cand = cand[np.sort(lay.rng.choice(len(cand), 600, replace=False))]
-    seen = visible_counts(lay, cand).astype(float)
-    # Prefer points away from the walls a little: the views then cover the room, not a wall.
-    centre = np.array([lay.width, lay.depth]) / 2.0
-    score = seen / max(seen.max(), 1.0) - 0.05 * np.linalg.norm(cand - centre, axis=1) / np.linalg.norm(centre)
+        pick = np.sort(lay.rng.choice(len(cand), 600, replace=False))
+        cand, free = cand[pick], free[pick]
+    mask, centers = visible(lay, cand)
+    seen = mask.sum(1).astype(float)
+    # Objects all around, not a wall filling half the views: count the 45° sectors (the
+    # views of a sweep) holding something seen; and some space, as a chair back at 0.5 m
+    # fills a whole view.
+    bearing = np.arctan2(centers[None, :, 1] - cand[:, None, 1], centers[None, :, 0] - cand[:, None, 0])
+    sector = ((bearing + math.pi) // (math.pi / 4)).astype(int) % 8
+    filled = np.zeros((len(cand), 8), bool)
+    rows = np.broadcast_to(np.arange(len(cand))[:, None], sector.shape)
+    filled[rows[mask], sector[mask]] = True
+    score = seen / max(seen.max(), 1.0) + 0.8 * filled.mean(1) + 0.3 * np.minimum(free, 1.5) / 1.5
     chosen: list[np.ndarray] = []
     sep = min_sep
     while len(chosen) < n and sep > 0.3:
