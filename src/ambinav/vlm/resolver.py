@@ -338,7 +338,7 @@ def _picks_a_choice(text: str, ctx: DialogueContext) -> bool:
 def _resolution(omap: ObjectMap, answer: Answer, mission, usage) -> Resolution:
     by_id = omap.by_id
     cands = sorted(answer.ids)
-    reply = answer_sentences(answer.picks)
+    reply = answer_sentences([(by_id[oid].category, oid, img) for _, oid, img in answer.picks])
     question, choices = None, []
     if len(cands) > 1:
         kinds = sorted({by_id[c].category for c in cands})
