@@ -63,7 +63,7 @@ def annotate(rgb: np.ndarray, boxes, ids, highlight=None, font_scale: float | No
     for k in order[::-1]:  # boxes under their tags; highlighted boxes drawn last, on top
         x1, y1, x2, y2 = clipped[k]
         t = base_thick * (2 if ids[k] in hl else 1)
-        cv2.rectangle(out, (x1, y1), (x2, y2), colors[k], t, cv2.LINE_AA)
+        cv2.rectangle(out, (x1, y1), (x2, y2), colors[k], t, cv2.LINE_8)
     for k in order:
         s, thick = _font(scale, ids[k] in hl)
         base = cv2.getTextSize(ids[k], FONT, s, thick)[1]
@@ -109,8 +109,9 @@ def _place(box, tw: int, th: int, w: int, h: int, placed: np.ndarray) -> np.ndar
     no placed tag, else the one covering the least."""
     x1, y1, x2, y2 = (float(v) for v in box)
     cands = [(x1, y1 - th), (x1, y1), (x1, y2), (x2 - tw, y1 - th), (x2 - tw, y1), (x1, y2 - th)]
-    for step in range(1, 7):  # then step up and down from the preferred spot
-        cands += [(x1, y1 - th - step * th), (x1, y1 + step * th), (x1 + step * tw / 2, y1 - th)]
+    for step in range(1, 9):  # then step up, down and sideways from the preferred spot
+        cands += [(x1, y1 - th - step * th / 2), (x1, y1 + step * th / 2), (x1 + step * tw / 3, y1 - th),
+                  (x1 - step * tw / 3, y1 - th), (x1 + step * tw / 3, y1), (x1 - step * tw / 3, y1)]
     c = np.array(cands, float)
     c[:, 0] = np.clip(c[:, 0], 0, max(w - tw, 0))
     c[:, 1] = np.clip(c[:, 1], 0, max(h - th, 0))
