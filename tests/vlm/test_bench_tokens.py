@@ -57,3 +57,14 @@ def test_command_bad_dataset(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         main(["bench", "tokens", str(tmp_path / "nope.json")])
     assert e.value.code == 2 and "no such dataset" in capsys.readouterr().err
+
+
+def test_command_compares_any_strategies(dataset, tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["bench", "tokens", str(dataset), "--strategy", "grid", "--strategy", "sequential",
+              "--cache", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert e.value.code == 0 and "grid" in out and "sequential" in out and "ratio" not in out
+    with pytest.raises(SystemExit) as e:
+        main(["bench", "tokens", str(dataset), "--strategy", "mosaic"])
+    assert e.value.code == 2 and "unknown strategy" in capsys.readouterr().err

@@ -18,16 +18,26 @@ def tokens_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     cache: Path | None = typer.Option(None, "--cache", help="Folder for the object maps built on the way "
                                       "(default: a folder in the system's temp directory)."),
+    strategy: list[str] = typer.Option(None, "--strategy", help="Strategies to compare (repeatable; default "
+                                       "multi and focused): multi, grid, strip, sequential, focused."),
 ) -> None:
     """Build the real request payloads of every dialogue under multi (high detail) and focused,
     count their tokens by the GPT-4o rule, and print the totals and their ratio."""
     from rich.console import Console
 
+    from ambinav.errors import InputError
     from ambinav.vlm.bench_tokens import token_report
+    from ambinav.vlm.views import STRATEGIES
 
+    plan = None
+    if strategy:
+        bad = [s for s in strategy if s not in STRATEGIES]
+        if bad:
+            raise InputError(f"unknown strategy {bad[0]!r}; choose from {', '.join(STRATEGIES)}.")
+        plan = {s: "auto" if s == "focused" else "high" for s in dict.fromkeys(strategy)}
     console = Console(stderr=True)
     with console.status("replaying dialogues") as status:
-        report = token_report(dataset, cache=cache, progress=lambda m: status.update(m))
+        report = token_report(dataset, cache=cache, strategies=plan, progress=lambda m: status.update(m))
     if as_json:
         print(json.dumps(report, indent=1))
         return
