@@ -45,7 +45,7 @@ from ambinav.dialogue.base import (
 from ambinav.errors import AmbinavError, InputError, NotFoundError
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.mapping.sweep import Sweep, load_sweep
-from ambinav.vlm.client import ChatClient, VLMError
+from ambinav.vlm.client import ChatClient
 from ambinav.vlm.images import image_part
 from ambinav.vlm.models import parse_model
 from ambinav.vlm.parse import Answer, AnswerError, parse_answer
@@ -114,7 +114,7 @@ class VLMResolver:
                 raise InputError(f"no object in question is marked in the views of snapshot point {sweep.id}.")
             expect_one = _picks_a_choice(text, ctx)
             answer = self._ask(text, ctx, sweep, shown, allowed, expect_one, deadline, usage)
-        except (VLMError, AnswerError, InputError, NotFoundError, AmbinavError) as e:
+        except AmbinavError as e:  # VLMError, AnswerError, InputError, NotFoundError
             usage["seconds"] = round(time.monotonic() - t0, 3)
             keep = ctx.candidates if ctx.candidates is not None else (pool or [])
             return Resolution(sorted(keep), reply=f"Sorry, I could not work that out: {e}",
@@ -165,7 +165,7 @@ class VLMResolver:
             msgs += self._rounds(msgs[0], parts, ctx, deadline, usage)
         turns = list(ctx.turns) + [text]
         for j, t in enumerate(turns):
-            content = self._turn_text(j, t, ctx, shown, allowed, expect_one, last=j == len(turns) - 1)
+            content = self._turn_text(t, shown, allowed, expect_one, last=j == len(turns) - 1)
             carry = (self.strategy in ("multi", "grid", "strip") and j == 0) or \
                 (self.strategy == "focused" and j == len(turns) - 1)
             msgs.append({"role": "user", "content": parts + [{"type": "text", "text": content}]
@@ -189,13 +189,14 @@ class VLMResolver:
             msgs.append({"role": "assistant", "content": answer})
         return msgs
 
-    def _turn_text(self, j, t, ctx, shown, allowed, expect_one, last) -> str:
+    def _turn_text(self, t: str, shown: Shown, allowed, expect_one: bool, last: bool) -> str:
         lines = [f'The person says: "{t.strip()}"']
         if last and self.strategy == "focused":
             lines.append("Marked objects still in question: "
                          f"{', '.join(sorted(set().union(*shown.marked)))}.")
             if shown.hidden:
-                lines.append(f"Also in question but not visible from here: {', '.join(shown.hidden)}.")
+                more = f" and {len(shown.hidden) - 20} more" if len(shown.hidden) > 20 else ""
+                lines.append(f"Also in question but not visible from here: {', '.join(shown.hidden[:20])}{more}.")
         if last and allowed is not None:
             lines.append(f"Only these objects can be meant: {', '.join(sorted(allowed))}. "
                          "Name those among them that fit.")
@@ -225,19 +226,18 @@ class VLMResolver:
 
     # ---- the first turn -------------------------------------------------------------------
     def _parse_mission(self, text: str, ctx: DialogueContext, deadline: float, usage: dict) -> MissionSpec:
-        """D1 by the LLM (JSON schema); the rule-based parser when the LLM gives nothing usable."""
+        """D1 by the LLM (JSON schema). An answer that is not a usable mission falls back to the
+        rule-based parser; a model that cannot be reached fails the turn (VLMError)."""
         why = "the LLM mission parse is switched off"
         if self.llm_mission:
             msgs, tag = mission_messages(text, ctx.omap.categories)
             usage["mission_prompt"] = tag
             fmt = {"type": "json_schema", "json_schema": MISSION_SCHEMA}
+            reply = self._send(msgs, usage, deadline, response_format=fmt, max_tokens=200)
             try:
-                reply = self._send(msgs, usage, deadline, response_format=fmt, max_tokens=200)
                 return _mission_from_json(reply.text, ctx.omap)
-            except (VLMError, InputError) as e:
+            except InputError as e:
                 why = str(e)
-                if isinstance(e, VLMError):
-                    raise
         usage["mission_fallback"] = why
         try:
             from ambinav.language.mission import parse_mission
