@@ -349,3 +349,18 @@ def test_hybrid_with_the_map_resolver_in_a_session(chat, room, kit):
     assert [len(image_parts(q)) for q in script.requests] == [3, 2]
     assert "Only these objects can be meant: chair1, chair4." in \
         script.requests[1]["json"]["messages"][-1]["content"][-1]["text"]
+
+
+def test_png_parts_and_a_vllm_model_string(chat, room, kit):
+    script, model = chat
+    base = model.split("#")[0]
+    script.add(MISSION, "The chair is labeled as chair3 in the third image.")
+    res = VLMResolver(f"vllm:{base}#Qwen/Qwen2.5-VL-7B-Instruct", strategy="multi", detail="low",
+                      image_format="png", sweeps=[room[1]], **kit.FAST)
+    r = res.resolve("Go to the blue chair.", DialogueContext(room[0], None))
+    assert r.candidates == ["chair3"]
+    req = script.requests[1]["json"]
+    assert req["model"] == "Qwen/Qwen2.5-VL-7B-Instruct"
+    parts = image_parts(script.requests[1])
+    assert len(parts) == 8 and all(decoded(p)[:3] == ("data:image/png;base64", "PNG", (320, 240)) for p in parts)
+    assert all(p["image_url"]["detail"] == "low" for p in parts) and r.usage["image_tokens"] == 8 * 85
