@@ -67,7 +67,8 @@ class MapIndex:
         self.pos = {oid: i for i, oid in enumerate(self.ids)}
         self.n = len(self.ids)
         self.xy = self.center[:, :2]
-        self.half = self.size[:, :2] / 2.0  # (n, 2)
+        # objects of unknown size count as half a metre across (indoor things have some size)
+        self.half = np.where(self.has_size[:, None], self.size[:, :2] / 2.0, 0.25)  # (n, 2)
         self.radius = self.half.min(axis=1)
         self.top = np.where(self.has_size, self.center[:, 2] + self.size[:, 2] / 2, self.center[:, 2])
         self.bottom = np.where(self.has_size, self.center[:, 2] - self.size[:, 2] / 2, self.center[:, 2])

@@ -25,8 +25,15 @@ class Unsupported(Exception):
 
 
 def near(ix: MapIndex, P, A):
+    """Within NEAR of an anchor that is also (about) the closest object of the anchor's kind.
+
+    "The chair at the white table" in a dense room: the white table must be the chair's own
+    table, not merely within reach of it.
+    """
     g = ix.gap(P, A)
-    return (g <= NEAR).any(axis=1)
+    kin = ix.where(np.unique(ix.cat[A].astype(str)))
+    own = ix.gap(P, kin).min(axis=1) if len(kin) else np.full(len(P), np.inf)
+    return ((g <= NEAR) & (g <= own[:, None] + 0.2)).any(axis=1)
 
 
 def far(ix: MapIndex, P, A):
@@ -56,8 +63,10 @@ def _on_matrix(ix: MapIndex, P, A):
     if ix.flat:
         raise Unsupported("the map has no heights, so I cannot tell what is on what")
     inside = _inside(ix, P, A, 0.05)
-    touching = (np.abs(ix.bottom[P][:, None] - ix.top[A][None]) <= TOUCH) | \
-        ((ix.center[P, 2][:, None] > ix.center[A, 2][None]) & (ix.bottom[P][:, None] >= ix.top[A][None] - TOUCH))
+    # resting on it: off the anchor's floor, not floating above its top (a cushion on a sofa's seat)
+    bp = ix.bottom[P][:, None]
+    touching = (bp >= ix.bottom[A][None] + 0.1) & (bp <= ix.top[A][None] + TOUCH) & \
+        (ix.center[P, 2][:, None] > ix.center[A, 2][None])
     out = inside & touching
     out[P[:, None] == A[None]] = False
     return out

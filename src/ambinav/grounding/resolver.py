@@ -78,6 +78,8 @@ class MapResolver:
             mission, body = split_mission(stripped, voc)
         q = parse(body, voc)
         np_ = q.np
+        prev_anchor = getattr(ctx.resolutions[-1], "last_anchor", None) if ctx.resolutions else None
+        _bind_pronouns(np_, prev_anchor)
         listing = [c.get("ids") or [c["id"]] for c in ctx.resolutions[-1].choices] if ctx.resolutions else []
         ev = Evaluator(ix, listing)
         notes: list[str] = []
@@ -147,6 +149,7 @@ class MapResolver:
             notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
         res = self._reply(ix, voc, ev, got, notes, ctx)
         res.mission = mission
+        res.last_anchor = _last_anchor(np_) or prev_anchor
         if ev.before_selection is not None and len(ev.before_selection) > len(got):
             res.alternatives = [ix.ids[i] for i in ev.before_selection]
         res.not_understood = list(q.unknown)
@@ -204,6 +207,27 @@ def _viewpoint_sweep(ctx: DialogueContext) -> str | None:
         if vp is not None and abs(sp.pose.x - vp.x) < 1e-3 and abs(sp.pose.y - vp.y) < 1e-3:
             return sp.id
     return None
+
+
+def _anchors(np_) -> list:
+    out = []
+    for c in np_.constraints:
+        for a in c.anchors:
+            out.append(a)
+            out += _anchors(a)
+    return out
+
+
+def _bind_pronouns(np_, prev) -> None:
+    """'the one closest to it': an unbound 'it' is the previous turn's last anchor."""
+    for a in _anchors(np_):
+        if a.pronoun and a.ref is None and prev is not None:
+            a.ref = prev
+
+
+def _last_anchor(np_):
+    named = [a for a in _anchors(np_) if (a.categories or a.ids) and not a.pronoun]
+    return named[-1] if named else None
 
 
 def _sentence(s: str) -> str:

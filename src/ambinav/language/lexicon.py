@@ -16,6 +16,7 @@ import re
 SYNONYMS: dict[str, tuple[str, ...]] = {
     "seat": ("chair", "office chair", "stool", "armchair"),
     "stool": ("bar stool", "chair"),
+    "chair": ("armchair", "office chair", "stool", "bar stool"),
     "couch": ("sofa",),
     "settee": ("sofa",),
     "sofa": ("couch",),
@@ -289,7 +290,7 @@ refrigerator sink toilet bathtub shower fan heater radiator air conditioner pian
 paper pen pencil marker eraser water dispenser vending machine coffee machine counter bar kitchen
 bathroom bedroom hallway corridor room stairs elevator lift pillar column podium lectern stage
 person man woman child dog cat ball toy bucket paint bucket fire extinguisher sign qr code
-locker partition divider railing handrail socket switch router cable tray cart trolley ladder
+locker partition divider railing handrail socket router cable tray cart trolley ladder
 """.split("\n"))
 KNOWN_NOUNS = {w.strip() for line in KNOWN_NOUNS for w in line.split() if w.strip()} | {
     "office chair", "bar stool", "coffee table", "dining table", "side table", "floor lamp",

@@ -108,6 +108,8 @@ def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | 
     for span, when in found or []:
         words = span.lower().split()
         # dateparser reads "to", "on", "second", "may" as dates; keep only spans with a real cue
+        if re.search(r"[a-z]\d|\d[a-z]{1,2}\b(?<!am)(?<!pm)", span.lower()) and not re.search(r"\d\s*(am|pm)\b", span.lower()):
+            continue  # "at T13" names an object, not a time
         if not _TIME_CUE.search(span) or words in (["on"], ["to"], ["at"], ["in"], ["this"], ["next"]):
             continue
         if re.fullmatch(r"(in|at|on|by)\s+(the\s+)?\w+", span.lower()) and not re.search(

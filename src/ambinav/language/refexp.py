@@ -93,11 +93,12 @@ class Query:
 
 def parse(text: str, voc: Vocabulary) -> Query:
     """Parse one turn with the map's vocabulary. Never raises on any text."""
-    return _Parser(voc.tokenize(text), text).run()
+    return _Parser(voc.tokenize(text), text, voc).run()
 
 
 class _Parser:
-    def __init__(self, tokens: list[Token], text: str):
+    def __init__(self, tokens: list[Token], text: str, voc: Vocabulary | None = None):
+        self.voc = voc
         self.toks = tokens
         self.q = Query(text, NP())
         self.head = self.q.np
@@ -196,7 +197,11 @@ class _Parser:
 
     def on_color(self, t: Token, i: int) -> None:
         if t.value == "light" and self.next_kind(i) not in ("cat", "one", "color", "adj", "noun"):
-            self.on_noun(Token("noun", t.text, ("light", False)), i)
+            cats = self.voc.category_for("light") if self.voc is not None else []
+            if cats:
+                self.on_cat(Token("cat", t.text, (cats, "light", False)), i)
+            else:
+                self.on_noun(Token("noun", t.text, ("light", False)), i)
             return
         self.add(Constraint("color", t.value, text=t.text))
 
@@ -290,7 +295,8 @@ class _Parser:
             head.constraints.append(c)
             self.open_anchor(c)
             return
-        owner = self.owner()
+        # facing needs the target's own orientation: it describes the target, not the last anchor
+        owner = self.head if t.value in ("facing", "facing_away") and self.head.has_head else self.owner()
         if self.pending:
             self.flush(owner if owner.has_head else head)
         last = owner.constraints[-1] if owner.constraints else None

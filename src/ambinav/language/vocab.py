@@ -73,11 +73,10 @@ class Vocabulary:
         syn = dict(lx.SYNONYMS)
         if self.desk_is_table:
             syn.update(lx.DESK_TABLE)
+        found = []
         for alt in syn.get(noun, ()):
-            found = [c for c in self.categories if c == alt or c.endswith(" " + alt)]
-            if found:
-                return found
-        return []
+            found += [c for c in self.categories if (c == alt or c.endswith(" " + alt)) and c not in found]
+        return found
 
     def tokenize(self, text: str) -> list[Token]:
         words = normalize(text).split()

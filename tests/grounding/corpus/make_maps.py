@@ -73,7 +73,7 @@ for row in range(4):
 c += [o("wbL", "whiteboard", 2.5, 7.95, 3.0, 0.05, 1.2, z0=.9, front=S, color="white"),
       o("wbR", "whiteboard", 6.5, 7.95, 3.0, 0.05, 1.2, z0=.9, front=S, color="green"),
       o("podium1", "podium", 8.8, 7.0, .6, .5, 1.1, color="brown"), o("door1", "door", 9.45, 1.0, 0.1, 1.0, 2.1, front=W),
-      o("bin1", "trash can", 0.4, 0.4, .35, .35, .6, color="gray"), o("tchair", "chair", 8.8, 6.3, .5, .5, 1.1, color="black", front=N)]
+      o("bin1", "trash can", 0.6, 0.9, .35, .35, .6, color="gray"), o("tchair", "chair", 8.8, 6.3, .5, .5, 1.1, color="black", front=N)]
 save("classroom.json", c, [[4.5, 0.3, N]])
 # cafeteria: 3 x 4 grid of square tables with four chairs each; bar stools along a counter on the east side
 k = []

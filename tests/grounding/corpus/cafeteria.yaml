@@ -1,0 +1,28 @@
+# Cafeteria: a 3 x 4 grid of square tables (white and brown like a chessboard), four chairs at
+# each (the middle row's chairs red), six bar stools along the counter on the east side. The
+# robot (p1) stands at the south wall looking north: its left is west.
+map: cafeteria.json
+dialogues:
+- ["Go to the bar stool => @bar_stool", "the one closest to the trash can => B6"]
+- ["Go to the stool => @bar_stool", "the one on the left => B6"]
+- ["Go to the stool in the middle => B3 B4"]
+- ["Go to the third stool from the left => B4"]
+- ["Go to the table closest to the door => T21"]
+- ["Go to the chair closest to the door => C21w"]
+- ["Go to the red chairs => C21n C21s C21e C21w C22n C22s C22e C22w C23n C23s C23e C23w C24n C24s C24e C24w"]
+- ["Go to the brown table closest to you => T12"]
+- ["Go to the white table closest to you => T13"]
+- ["Go to the table on the left => T11"]
+- ["Go to the vending machine => vend1"]
+- ["Go to the chair next to T22 facing the counter => C22w"]
+- ["Go to the chair between T21 and T22 => C21e C22w", "the one closer to the door => C21e"]
+- ["Find the chair closest to the vending machine => C31n C31w", "It also needs to be the closest to the door => C31w"]
+- ["Go to the counter => counter1"]
+- ["Go to the plant => plant1"]
+- ["Go to the trash can => bin1"]
+- ["Go to the table => @table", "the brown one closest to the counter => T14 T34"]
+- ["Go to the chair at T13 => C13n C13s C13e C13w", "the one facing the door => C13e"]
+- ["Go to the chair => @chair", "a red one => C21n C21s C21e C21w C22n C22s C22e C22w C23n C23s C23e C23w C24n C24s C24e C24w", "the one at T24 => C24n C24s C24e C24w", "the one closest to the counter => C24e"]
+- ["Go to the stool next to the counter closest to you => @bar_stool"]
+- ["Go to the chair next to the white table closest to you => C13n C13s C13e C13w", "the one closest to you => C13s"]
+- ["Go to the chairs at the table closest to the door => C21n C21s C21e C21w", "the ones facing away from the door => C21w"]

@@ -1,0 +1,33 @@
+# Living room (own): two sofas, a tv on the north wall, a coffee table on a rug with two cups,
+# an armchair, two floor lamps, a bookshelf with a cup, a bin, a blind on the west window.
+# The robot stands at the south wall looking north.
+map: living-room.json
+dialogues:
+- ["Go to the couch => sofa1 sofa2", "the grey one => sofa1"]
+- ["Go to the sofa facing the tv => sofa1 sofa2", "the brown one => sofa2"]
+- ["Go to the screen => tv1"]
+- ["Turn on the tv => tv1"]
+- ["Switch the television off at 9 pm => tv1"]
+- ["Go to the bin => bin1"]
+- ["Empty the rubbish bin => bin1"]
+- ["Go to the cup on the coffee table => cup1 cup2", "the red one => cup1"]
+- ["Bring me the cup on the shelf => cup3"]
+- ["Fetch the mug on the bookshelf => cup3"]
+- ["Go to the cushion on the sofa => cushion1"]
+- ["Go to the lamp => lamp1 lamp2", "the white one => lamp1"]
+- ["Go to the lamp next to the bin => lamp2"]
+- ["Turn off the light => lamp1 lamp2", "the one on the left => lamp1"]
+- ["Go to the armchair => arm1"]
+- ["Go to the green chair => arm1"]
+- ["Go to the flowers => plant1"]
+- ["Go to the blinds => blind1"]
+- ["Go to the shade to close them => blind1"]
+- ["Go to the table => ctable"]
+- ["Go to the armchair next to the coffee table => arm1"]
+- ["Go to the cup => @cup", "the blue one => cup3"]
+- ["Go to the cup => @cup", "the highest one => cup3"]
+- ["Go to the cup => @cup", "the one on the table => cup1 cup2", "the white one => cup2"]
+- ["Go to the piano => none"]
+- ["Go to the cup => @cup", "the one next to the piano => @cup", "the red one => cup1"]
+- ["Tomorrow morning, wipe the coffee table => ctable"]
+- ["Go to the couch => sofa1 sofa2", "not the brown one => sofa1"]
