@@ -40,8 +40,9 @@ STANDARD_PLAN: list[tuple[str, str, int]] = [
 ]
 SHORT = {"meeting-room-1": "mr1", "office": "off", "meeting-room-2": "mr2", "classroom": "cls",
          "cafeteria": "caf"}
-# Fraction of one view's pixels an object must cover in some view to count as seen.
-MIN_VISIBLE_SHARE = 0.0015
+# Fraction of one view's pixels an object must cover in some view to count as seen: the sim
+# detector's 30 pixels of a 640 x 480 view.
+MIN_VISIBLE_SHARE = 30 / (640 * 480)
 NTH_MAX_SET = 6  # nobody counts "the fifth chair from the left" in a row of twelve
 MIN_ANCHOR_SIZE = 0.3  # m; smaller things (a mug, a book) are poor landmarks to steer by
 ADJECTIVE_KINDS = ("color", "tall", "big", "small", "shape")
@@ -91,27 +92,37 @@ class ItemBuilder:
             self.members.setdefault(self.geo.category[self.geo.index[oid]], []).append(oid)
         self.geo.set_observable(self.observable)
         self.anchors = self._anchors()
-        big = {o.id for o in self.scene.objects if max(o.size) >= MIN_ANCHOR_SIZE}
-        # categories said as "a window": several seen, all big enough to steer by
-        self.groups = [c for c, ids in self.members.items() if len(ids) >= 2 and set(ids) <= big]
+        # categories said as "a window": several, all seen, all big enough to steer by
+        self.groups = []
+        for cat, ids in self.members.items():
+            in_room = [o for o in self.scene.objects if o.category == cat]
+            if len(ids) >= 2 and len(in_room) == len(ids) and min(max(o.size) for o in in_room) >= MIN_ANCHOR_SIZE:
+                self.groups.append(cat)
 
     # --- anchors ----------------------------------------------------------------------
 
     def _anchors(self) -> dict[str, str]:
-        """Objects a speaker can name without ambiguity -> their noun phrase ("the red sofa")."""
+        """Objects a speaker can name without ambiguity -> their noun phrase ("the red sofa").
+
+        Unique in the whole room (not only among the objects the robot saw), so "the potted
+        plant" is never said when another one stands out of the robot's sight.
+        """
         out: dict[str, str] = {}
-        big = {o.id for o in self.scene.objects if max(o.size) >= MIN_ANCHOR_SIZE}
-        for cat, all_ids in self.members.items():
+        in_room: dict[str, list[str]] = {}
+        for o in self.scene.objects:
+            in_room.setdefault(o.category, []).append(o.id)
+        seen = set(self.observable)
+        for cat, ids in in_room.items():
             word = phrases.category_word(cat)
-            ids = [i for i in all_ids if i in big]
-            if len(ids) != len(all_ids):
+            if any(max(self.scene.by_id[i].size) < MIN_ANCHOR_SIZE for i in ids):
                 continue  # "the laptop" must not be mistaken for a smaller one
             if len(ids) == 1:
-                out[ids[0]] = f"the {word}"
+                if ids[0] in seen:
+                    out[ids[0]] = f"the {word}"
                 continue
             colors = [self.geo.color[self.geo.index[i]] for i in ids]
             for oid, col in zip(ids, colors, strict=True):
-                if col in SPOKEN_COLORS and colors.count(col) == 1:
+                if oid in seen and col in SPOKEN_COLORS and colors.count(col) == 1:
                     # only when no other member could pass for that colour
                     if self.geo.filter_set(Constraint("color", value=col), ids) == [oid]:
                         out[oid] = f"the {col} {word}"
