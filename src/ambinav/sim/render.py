@@ -40,7 +40,10 @@ _FLIP = np.diag([1.0, -1.0, -1.0])
 
 
 class Simulator:
-    """One compiled world and one offscreen renderer, reused across views."""
+    """One compiled world and one offscreen GL context, reused across views.
+
+    A view costs two draws: a shaded one read back as RGB, and a flat segmentation draw
+    whose colours encode the drawn geom, read back with the depth buffer."""
 
     def __init__(self, scene: SceneSpec | dict, intrinsics: CameraIntrinsics | None = None,
                  mount: CameraMount = DEFAULT_MOUNT):
@@ -55,11 +58,26 @@ class Simulator:
         m = self.world.model
         self.cam = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, "eye")
         m.cam_fovy[self.cam] = fovy
-        self.renderer = mujoco.Renderer(m, K.height, K.width, max_geom=max(10000, m.ngeom + 100))
-        self._seg_to_inst = None
+        self._gl = mujoco.GLContext(K.width, K.height)
+        self._gl.make_current()
+        self._con = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_100)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
+        self._con.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+        self._scn = mujoco.MjvScene(m, maxgeom=m.ngeom + 100)
+        self._opt = mujoco.MjvOption()
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._camera.fixedcamid = self.cam
+        self._rect = mujoco.MjrRect(0, 0, K.width, K.height)
+        extent = m.stat.extent
+        self._near = np.float32(m.vis.map.znear * extent)
+        self._far = np.float32(m.vis.map.zfar * extent)
 
     def close(self) -> None:
-        self.renderer.close()
+        if self._gl is not None:
+            self._con.free()
+            self._gl.free()
+            self._gl = None
 
     def __enter__(self) -> Simulator:
         return self
@@ -72,24 +90,54 @@ class Simulator:
         d = self.world.data
         d.cam_xpos[self.cam] = T[:3, 3]
         d.cam_xmat[self.cam] = (T[:3, :3] @ _FLIP).ravel()
-        self.renderer.update_scene(d, camera=self.cam)
+        mujoco.mjv_updateScene(self.world.model, d, self._opt, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._scn)
+
+    def _metric_depth(self, buf: np.ndarray) -> np.ndarray:
+        """Reversed-Z depth buffer values -> z-depth in metres (the inverse of the perspective
+        projection MuJoCo sets up; the same arithmetic as mujoco.Renderer)."""
+        zf, zn = self._far, self._near
+        c = np.float32(-0.5) * (-(zf + zn) / (zf - zn)) - np.float32(0.5)
+        d = np.float32(-0.5) * (-(np.float32(2) * zf * zn) / (zf - zn))
+        return (d / (buf.astype(np.float64) + c)).astype(np.float32)
 
     def view(self, pose: Pose2D) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Render from a robot pose: rgb (H, W, 3) uint8, z-depth (H, W) float32 metres (no noise),
         instances (H, W) uint16 (0 = wall, floor, ceiling or nothing)."""
+        K = self.intrinsics
+        self._gl.make_current()
         self._place_camera(pose)
-        r = self.renderer
-        rgb = r.render().copy()
-        r.enable_depth_rendering()
-        depth = r.render().copy()
-        r.disable_depth_rendering()
-        r.enable_segmentation_rendering()
-        seg = r.render()
-        r.disable_segmentation_rendering()
-        geom = np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1)
-        lut = np.concatenate([[0], self.world.geom_instance]).astype(np.uint16)
-        inst = lut[geom + 1]
-        return rgb, depth.astype(np.float32), inst
+        rgb = np.empty((K.height, K.width, 3), np.uint8)
+        zbuf = np.empty((K.height, K.width), np.float32)
+        flags = self._scn.flags
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+        flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+        mujoco.mjr_render(self._rect, self._scn, self._con)
+        mujoco.mjr_readPixels(rgb, None, self._rect, self._con)
+        # Depth comes from the segmentation draw: it skips the multisampled buffer, whose
+        # resolved depth is off by a few millimetres.
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+        flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+        seg = np.empty((K.height, K.width, 3), np.uint8)
+        mujoco.mjr_render(self._rect, self._scn, self._con)
+        mujoco.mjr_readPixels(seg, zbuf, self._rect, self._con)
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+        flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+        segid = seg[..., 0].astype(np.int32) | (seg[..., 1].astype(np.int32) << 8) | (seg[..., 2].astype(np.int32) << 16)
+        inst = self._segid_table()[np.minimum(segid, self._scn.ngeom + 1)]
+        # GL rows start at the bottom
+        return rgb[::-1].copy(), self._metric_depth(zbuf[::-1]), inst[::-1].copy()
+
+    def _segid_table(self) -> np.ndarray:
+        """(ngeom + 2,) instance value per segmentation id (id = scene geom index + 1; 0 = nothing)."""
+        n = self._scn.ngeom
+        table = np.zeros(n + 2, np.uint16)
+        geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
+        gi = self.world.geom_instance
+        for g in self._scn.geoms[:n]:
+            if g.segid >= 0 and g.objtype == geom_type:
+                table[g.segid + 1] = gi[g.objid]
+        return table
 
 
 def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, noise: bool = True,

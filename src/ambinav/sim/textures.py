@@ -25,9 +25,9 @@ def _noise(rng: np.random.Generator, h: int, w: int, scale: int) -> np.ndarray:
 
 
 def wood() -> bytes:
-    """Plank floor, 512x512 texels = 2 m x 2 m (planks 0.2 m wide)."""
+    """Plank floor, 500x500 texels = 2 m x 2 m (planks 0.2 m wide)."""
     rng = np.random.default_rng(1)
-    h = w = 512
+    h = w = 500
     img = np.zeros((h, w, 3), np.float32)
     ph = h // 10
     for k in range(10):
@@ -39,8 +39,8 @@ def wood() -> bytes:
         band = (0.94 + 0.10 * streaks + 0.04 * (_noise(rng, ph, w, 16) - 0.5))[..., None] * base
         xs = np.arange(w)
         seam = (xs + off) % (w // 2) < 2  # plank ends
-        band[:, seam] *= 0.7
-        band[:1] *= 0.7
+        band[:, seam] *= 0.8
+        band[:1] *= 0.8
         img[y0:y0 + ph] = band
     return _png(img.clip(0, 255))
 

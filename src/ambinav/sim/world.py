@@ -186,7 +186,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
  <statistic extent="{extent:.3f}" center="{ctr[0]:.3f} {ctr[1]:.3f} {H / 2:.3f}"/>
  <visual>
   <global offwidth="{max(width, 64)}" offheight="{max(height, 64)}" fovy="{fovy_deg:.6f}"/>
-  <quality shadowsize="2048" offsamples="4" numslices="16" numstacks="8" numquads="1"/>
+  <quality shadowsize="1024" offsamples="4" numslices="16" numstacks="8" numquads="1"/>
   <headlight ambient="0.42 0.42 0.42" diffuse="0.25 0.25 0.25" specular="0.02 0.02 0.02"/>
   <map znear="{0.02 / extent:.6f}" zfar="{60.0 / extent:.6f}" shadowclip="1.2" shadowscale="0.8"/>
  </visual>
@@ -194,7 +194,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
   {textures}
   <material name="floor" texture="{floor_tex}" texuniform="true" texrepeat="{floor_rep} {floor_rep}" specular="0.25" shininess="0.35"/>
   <material name="wall" texture="wall" texuniform="true" texrepeat="0.5 0.5" rgba="{_f(wall_rgb)} 1" specular="0.05" shininess="0.05"/>
-  <material name="ceiling" texture="ceiling" texuniform="true" texrepeat="0.83 0.83" specular="0" shininess="0"/>
+  <material name="ceiling" texture="ceiling" texuniform="true" texrepeat="0.83 0.83" specular="0" shininess="0" emission="0.55"/>
   <material name="lamp" rgba="1 1 0.97 1" emission="1"/>
   <material name="matte" specular="0.08" shininess="0.1"/>
   <material name="plastic" specular="0.35" shininess="0.45"/>
