@@ -178,6 +178,13 @@ def _first(tries: int, make: Callable[[], dict | None]) -> dict | None:
     return None
 
 
+def _near_corner(lay: Layout, wall: int) -> float:
+    """Where a door goes on a wall, as a fraction of its length: 0.75-1.3 m from either corner."""
+    length = lay.wall_frame(wall)[3]
+    s = lay.rng.uniform(0.75, 1.3)
+    return float(s / length if lay.rng.random() < 0.5 else 1.0 - s / length)
+
+
 def _halves(k: int) -> tuple[int, int]:
     """Chairs per long side for k chairs at a table."""
     return (k - k // 2, k // 2)
@@ -224,21 +231,22 @@ def meeting_room_1(rng: np.random.Generator) -> Layout | None:
     _things_on(lay, table, int(rng.integers(2, 5)), ("cup", "mug", "bottle", "book"))
 
     # The lounge: a sofa set around a coffee table.
-    sofa_wall = int(rng.choice([1, 2]))
-    sofa = None
-    for _ in range(20):
-        at = rng.uniform(0.3, 0.7) if sofa_wall == 1 else rng.uniform((split + 1.3) / w, 0.86)
-        sofa = lay.against_wall("sofa", sofa_wall, at, color=_color(rng, "sofa"), style="three-seat",
-                                size=(0.9, rng.uniform(1.8, 2.2), 0.85))
-        if sofa is not None:
-            break
-    if sofa is None:
-        return None
-    u = np.array([math.cos(sofa["yaw"]), math.sin(sofa["yaw"])])
     ct_size = (rng.uniform(0.55, 0.7), rng.uniform(1.0, 1.3), 0.45)
-    ct_xy = np.array(sofa["position"]) + u * (sofa["size"][0] / 2 + rng.uniform(0.35, 0.5) + ct_size[0] / 2)
-    coffee = lay.add("coffee table", tuple(ct_xy), sofa["yaw"], size=ct_size, color=_color(rng, "coffee table"))
-    if coffee is None:
+    sofa_color = _color(rng, "sofa")
+    for _ in range(40):
+        sofa_wall = int(rng.choice([1, 2, 0]))
+        at = rng.uniform(0.25, 0.75) if sofa_wall == 1 else rng.uniform((split + 1.1) / w, 0.88)
+        sofa = lay.against_wall("sofa", sofa_wall, at, color=sofa_color, style="three-seat",
+                                size=(0.9, rng.uniform(1.8, 2.2), 0.85))
+        if sofa is None:
+            continue
+        u = np.array([math.cos(sofa["yaw"]), math.sin(sofa["yaw"])])
+        ct_xy = np.array(sofa["position"]) + u * (sofa["size"][0] / 2 + rng.uniform(0.35, 0.5) + ct_size[0] / 2)
+        coffee = lay.add("coffee table", tuple(ct_xy), sofa["yaw"], size=ct_size, color=_color(rng, "coffee table"))
+        if coffee is not None:
+            break
+        lay.remove(sofa)
+    else:
         return None
     _things_on(lay, coffee, int(rng.integers(1, 4)), ("cup", "book", "potted plant", "mug"))
     side = np.array([-u[1], u[0]])
@@ -291,8 +299,7 @@ def office(rng: np.random.Generator) -> Layout | None:
                            size=win, elevation=sill) is None:
             return None
     door_wall = int(rng.choice([2, 3]))
-    if lay.add_on_wall("door", door_wall, float(rng.choice([rng.uniform(0.06, 0.15), rng.uniform(0.85, 0.94)])),
-                       color=_color(rng, "door")) is None:
+    if lay.add_on_wall("door", door_wall, _near_corner(lay, door_wall), color=_color(rng, "door")) is None:
         return None
     boards = 0
     for _ in range(60):
@@ -338,15 +345,21 @@ def office(rng: np.random.Generator) -> Layout | None:
             tables.append((t, rect_spots(t, (2, 0) if rng.random() < 0.5 else (0, 2))))
     else:
         for gx in (0.33, 0.68):
-            x = w * gx + rng.normal(0, 0.3)
-            y = d * 0.5 + rng.normal(0, 0.4)
             size = (rng.uniform(1.4, 1.8), rng.uniform(0.75, 0.85), 0.75)
             half = size[1] / 2 + 0.015
-            for sgn in (-1, 1):
-                c, s = math.cos(base_yaw), math.sin(base_yaw)
-                t = _table(lay, (x - s * sgn * half, y + c * sgn * half), base_yaw, size, t_color)
-                if t is None:
-                    return None
+            c, s = math.cos(base_yaw), math.sin(base_yaw)
+            for _ in range(20):
+                x, y = w * gx + rng.normal(0, 0.4), d * 0.5 + rng.normal(0, 0.6)
+                pod = [_table(lay, (x - s * sgn * half, y + c * sgn * half), base_yaw, size, t_color)
+                       for sgn in (-1, 1)]
+                if None not in pod:
+                    break
+                for t in pod:
+                    if t is not None:
+                        lay.remove(t)
+            else:
+                return None
+            for t, sgn in zip(pod, (-1, 1), strict=True):
                 per = (0, 2) if sgn > 0 else (2, 0)
                 tables.append((t, rect_spots(t, per, heads=(sgn < 0, sgn > 0))))
     for t, spots in tables:
@@ -355,6 +368,12 @@ def office(rng: np.random.Generator) -> Layout | None:
             if chair is not None:
                 _workplace(lay, t, chair)
         _things_on(lay, t, int(rng.integers(0, 3)), ("book", "potted plant", "bottle", "cup", "lamp"))
+    # A chair that found no room at its spot takes a free one at another table.
+    spare = [(t, sp) for t, _ in tables for sp in rect_spots(t, (3, 3), heads=(True, True))]
+    for k in rng.permutation(len(spare)):
+        if lay.count("chair") >= 12:
+            break
+        seat(lay, spare[k][0], spare[k][1], color=color(), style=chair_style, mess=0.3)
     if lay.count("chair") != 12:
         return None
 
@@ -383,8 +402,7 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
                  wall_color=str(rng.choice(["cream", "white", "beige"])))
     color = chair_colors(rng, n_main=1, odd=0.3)
     style = str(rng.choice(["four-leg", "office"]))
-    if lay.add_on_wall("door", 0, float(rng.choice([rng.uniform(0.12, 0.2), rng.uniform(0.8, 0.88)])),
-                       color=_color(rng, "door")) is None:
+    if lay.add_on_wall("door", 0, _near_corner(lay, 0), color=_color(rng, "door")) is None:
         return None
     if rng.random() < 0.7:
         lay.add_on_wall("window", int(rng.choice([1, 3])), rng.uniform(0.35, 0.65), color=_color(rng, "window"),
@@ -414,13 +432,14 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
     n_low = 10 - lay.count("chair")
     variant = str(rng.choice(["joined", "apart"]))
     tl, tw = rng.uniform(1.1, 1.3), rng.uniform(0.65, 0.75)
-    free_d = d - 0.1 - hd - 1.0                         # south of the high table and its chairs
-    cy = 0.1 + free_d * rng.uniform(0.45, 0.55)
+    # South of the high table and its chairs, leaving a walkway between the two groups where
+    # the robot can stand.
+    cy = 0.1 + 0.62 + tw / 2 + rng.uniform(0.0, 0.15)
     lows = []
     if variant == "joined":
         color_t = _color(rng, "table")
         for _ in range(20):
-            cx, y = w / 2 + rng.uniform(-0.5, 0.5), cy + rng.uniform(-0.3, 0.3)
+            cx, y = w / 2 + rng.uniform(-0.5, 0.5), cy + rng.uniform(0.0, 0.15)
             pair = [_table(lay, (cx + sgn * (tl / 2 + 0.015), y), 0.0, (tl, tw, 0.75), color_t) for sgn in (-1, 1)]
             if None not in pair:
                 break
@@ -436,7 +455,7 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
         for k in range(2):
             size = (rng.uniform(0.9, 1.1), rng.uniform(0.65, 0.75), 0.75)
             t = _first(20, lambda k=k, size=size: _table(
-                lay, (w * (0.27 + 0.46 * k) + rng.normal(0, 0.25), cy + rng.normal(0, 0.3)),
+                lay, (w * (0.27 + 0.46 * k) + rng.normal(0, 0.25), cy + 0.1 + rng.uniform(0.0, 0.2)),
                 float(rng.choice([0.0, math.pi / 2])) + rng.normal(0, 0.05), size, _color(rng, "table")))
             if t is None:
                 return None
@@ -464,10 +483,10 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
 # ---- classroom: ~90 m², rows of single tables facing two whiteboards ------------------------
 
 def classroom(rng: np.random.Generator) -> Layout | None:
-    w, d = _dims(rng, 90, (1.05, 1.3))
+    w, d = _dims(rng, 90, (0.8, 0.95))                  # deeper than wide: rows from the boards back
     lay = Layout(w, d, rng, height=round(rng.uniform(2.8, 3.2), 2), floor=str(rng.choice(["tile", "wood"])),
                  wall_color=str(rng.choice(["cream", "white", "light gray", "beige"])))
-    front_depth = rng.uniform(2.1, 2.5)                  # teacher's area in front of the rows
+    front_depth = rng.uniform(2.6, 3.0)                  # teacher's area in front of the rows
     bw = rng.uniform(2.4, min(3.2, w * 0.4))
     for at in (0.28, 0.72):
         if lay.add_on_wall("whiteboard", 2, at + rng.normal(0, 0.02), color="white", style="wall",
@@ -477,13 +496,12 @@ def classroom(rng: np.random.Generator) -> Layout | None:
     for i in range(n_win):
         lay.add_on_wall("window", 1, (i + 0.5) / n_win, color=_color(rng, "window"),
                         size=(0.1, rng.uniform(1.3, 1.7), 1.4), elevation=0.9)
-    if lay.add_on_wall("door", 3, float(rng.choice([rng.uniform(0.08, 0.14), rng.uniform(0.86, 0.92)])),
-                       color=_color(rng, "door")) is None:
+    if lay.add_on_wall("door", 3, _near_corner(lay, 3), color=_color(rng, "door")) is None:
         return None
 
     # Teacher's desk and chair, between the boards and the rows.
     dx = w / 2 + rng.uniform(-1.2, 1.2)
-    desk = lay.add("desk", (dx, d - 0.1 - 0.65 - 0.35), math.pi / 2 + rng.normal(0, 0.03), color=_color(rng, "desk"))
+    desk = lay.add("desk", (dx, d - 0.1 - 0.6 - 0.35), math.pi / 2 + rng.normal(0, 0.03), color=_color(rng, "desk"))
     if desk is None:
         return None
     seat(lay, desk, rect_spots(desk, (0, 0), heads=(False, True))[0], color="black", style="office", mess=0.3)
@@ -664,7 +682,7 @@ SPACES: dict[str, Space] = {
         Space("meeting-room-2", 20, 3, meeting_room_2,
               {"chair": (10, 10), "table": (3, 3), "door": (1, 1)}, clearance=0.4, min_sep=1.3),
         Space("classroom", 90, 1, classroom,
-              {"chair": (35, 45), "table": (35, 45), "whiteboard": (2, 2)}),
+              {"chair": (34, 46), "table": (34, 46), "whiteboard": (2, 2)}),
         Space("cafeteria", 350, 4, cafeteria,
               {"chair": (130, 170), "table": (30, 40), "counter": (2, 6), "cup": (5, 200)},
               clearance=0.5, min_sep=5.0),

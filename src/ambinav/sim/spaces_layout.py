@@ -27,6 +27,8 @@ from ambinav.sim.scene import CATEGORIES
 WALL_GAP = 0.10
 # Distance between objects that must not touch (two chairs, a chair and a table).
 GAP = 0.03
+# Objects in or on a wall.
+WALL_CATEGORIES = ("window", "door", "whiteboard", "tv")
 
 
 def default_size(category: str, style: str | None = None) -> tuple[float, float, float]:
@@ -195,7 +197,7 @@ class Layout:
 
     def _blocked_span(self, wall: int, s0: float, s1: float, top: float) -> bool:
         """Whether a wall object or a floor object up to ``top`` high at [s0, s1] hides another's span."""
-        return any(w == wall and s0 < b and a < s1 and top > bottom - 0.05 for w, a, b, bottom in self._wall)
+        return any(w == wall and s0 < b and a < s1 and top > bottom for w, a, b, bottom in self._wall)
 
     def against_wall(self, category: str, wall: int, at: float, *, color: str, size=None,
                      style: str | None = None, turn: float = 0.0, **extra) -> dict | None:
@@ -420,15 +422,21 @@ def choose_points(lay: Layout, n: int, *, clearance: float = 0.45, min_sep: floa
         cand, free = cand[pick], free[pick]
     mask, centers = visible(lay, cand)
     seen = mask.sum(1).astype(float)
-    # Objects all around, not a wall filling half the views: count the 45° sectors (the
-    # views of a sweep) holding something seen; and some space, as a chair back at 0.5 m
-    # fills a whole view.
-    bearing = np.arctan2(centers[None, :, 1] - cand[:, None, 1], centers[None, :, 0] - cand[:, None, 0])
-    sector = ((bearing + math.pi) // (math.pi / 4)).astype(int) % 8
+    # Furniture all around, not a wall filling half the views: count the 45° sectors (the
+    # views of a sweep) holding furniture 1-7 m off, and those where a wall is nearer than
+    # 1.6 m; and keep some space, as a chair back at 0.5 m fills a whole view.
+    objs = [o for o in lay.objects if o.get("on") is None]
+    furniture = np.array([o["category"] not in WALL_CATEGORIES for o in objs], bool)
+    rel = centers[None] - cand[:, None]
+    dist = np.linalg.norm(rel, axis=-1)
+    sector = ((np.arctan2(rel[..., 1], rel[..., 0]) + math.pi) // (math.pi / 4)).astype(int) % 8
+    counted = mask & furniture[None] & (dist >= 1.0) & (dist <= 7.0)
     filled = np.zeros((len(cand), 8), bool)
     rows = np.broadcast_to(np.arange(len(cand))[:, None], sector.shape)
-    filled[rows[mask], sector[mask]] = True
-    score = seen / max(seen.max(), 1.0) + 0.8 * filled.mean(1) + 0.3 * np.minimum(free, 1.5) / 1.5
+    filled[rows[counted], sector[counted]] = True
+    near_wall = (_wall_distance(lay, cand, 8) < 1.6).mean(1)
+    score = (seen / max(seen.max(), 1.0) + 0.8 * filled.mean(1) - 0.8 * near_wall
+             + 0.3 * np.minimum(free, 1.5) / 1.5)
     chosen: list[np.ndarray] = []
     sep = min_sep
     while len(chosen) < n and sep > 0.3:
@@ -447,6 +455,17 @@ def choose_points(lay: Layout, n: int, *, clearance: float = 0.45, min_sep: floa
         out.append((round(float(p[0]), 3), round(float(p[1]), 3),
                     round(wrap(yaw + float(lay.rng.normal(0.0, 0.2))), 4)))
     return out
+
+
+def _wall_distance(lay: Layout, pts: np.ndarray, n: int) -> np.ndarray:
+    """(m, n) distance from each point to the walls along n directions (the middle of each sector)."""
+    a = (np.arange(n) + 0.5) * 2 * math.pi / n - math.pi
+    dx, dy = np.cos(a)[None], np.sin(a)[None]
+    x, y = pts[:, :1], pts[:, 1:]
+    with np.errstate(divide="ignore"):
+        tx = np.where(dx > 0, (lay.width - x) / dx, np.where(dx < 0, -x / dx, np.inf))
+        ty = np.where(dy > 0, (lay.depth - y) / dy, np.where(dy < 0, -y / dy, np.inf))
+    return np.minimum(tx, ty)
 
 
 def _inside(pts: np.ndarray, rect: np.ndarray) -> np.ndarray:
