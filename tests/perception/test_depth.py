@@ -83,7 +83,7 @@ def test_box_without_valid_depth_gets_an_empty_mask_and_a_warning(sweep):
     exact = make_detector("sim").detect(view)
     depth = view.depth.copy()
     x1, y1, x2, y2 = exact.xyxy[0].astype(int)
-    depth[y1:y2, x1:x2] = np.nan
+    depth[y1 - 3:y2 + 3, x1 - 3:x2 + 3] = np.nan  # and around it, so no hole filling reaches in
     blind = type(view)(view.index, view.rgb, depth, view.intrinsics, view.pose, view.mount)
     out = make_segmenter("depth").segment(blind, exact)
     assert not out.mask[0].any()

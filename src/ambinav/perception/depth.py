@@ -26,31 +26,69 @@ from ambinav.perception.base import Detections, parse_options, register_segmente
 from ambinav.perception.boxes import crop_slices
 
 
-def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
-    """Height above the floor (map z, metres) of every pixel (H, W) of a z-depth image; NaN where no depth."""
+def fill_holes(d: np.ndarray, size: int = 5) -> np.ndarray:
+    """Depth (H, W) with missing readings (NaN) set to the nearest valid depth in a size x size
+    window: sensors drop pixels on edges and grazing surfaces, and the holes would cut a surface
+    into pieces. The nearest, not the mean, so that a hole between an object and the wall
+    behind it does not bridge the two with in-between depths."""
+    valid = np.isfinite(d)
+    if valid.all():
+        return d
+    near = cv2.erode(np.where(valid, d, np.float32(1e6)).astype(np.float32), np.ones((size, size), np.uint8))
+    out = d.copy()
+    fill = ~valid & (near < 1e5)
+    out[fill] = near[fill]
+    return out
+
+
+def pixel_points(view, depth: np.ndarray) -> np.ndarray:
+    """Map-frame points (3, H, W), metres, of every pixel of a z-depth image (H, W); NaN where no depth."""
     K = view.intrinsics
     h, w = depth.shape
     T = view.T_map_cam
-    # Map z of the point at z-depth d along pixel (u, v): d * (T[2,:3] @ [x_n, y_n, 1]) + T[2,3].
+    # The point at z-depth d along pixel (u, v) is d * (R @ [x_n, y_n, 1]) + t.
     xn = (np.arange(w) + 0.5 - K.cx) / K.fx
     yn = (np.arange(h) + 0.5 - K.cy) / K.fy
-    dz = T[2, 0] * xn[None, :] + T[2, 1] * yn[:, None] + T[2, 2]
-    return depth * dz + T[2, 3]
+    R = T[:3, :3, None, None]
+    ray = R[:, 0] * xn[None, None, :] + R[:, 1] * yn[None, :, None] + R[:, 2]
+    return depth[None] * ray + T[:3, 3, None, None]
+
+
+def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
+    """Height above the floor (map z, metres) of every pixel (H, W) of a z-depth image; NaN where no depth."""
+    return pixel_points(view, depth)[2]
+
+
+def size_prior(category: str) -> float | None:
+    """The largest footprint diagonal (m) of a category's sizes, from ambinav.sim.scene.CATEGORIES."""
+    try:
+        from ambinav.sim.scene import CATEGORIES
+    except ImportError:
+        return None
+    info = CATEGORIES.get(str(category))
+    if info is None:
+        return None
+    sizes = [info.size, *info.style_sizes.values()]
+    return max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes)
 
 
 class DepthSegmenter:
     """Depth-consistent object masks inside boxes; see the module docstring.
 
     floor: height (m) below which a pixel is floor (plus 1% of its depth for sensor noise);
+    step: a depth step between neighbouring pixels, as focal length (px) times the change of
+    inverse depth (1/m): planes have constant inverse-depth gradients, so a table top seen at a
+    grazing angle stays whole while a chair 0.2 m in front of a wall at 3 m is cut (f/d^2 * 0.2
+    = 10 at 640 px); depth sensor noise grows like d^2, so this test is as strict near as far;
     bin: histogram bin (m); grabcut: refine with OpenCV GrabCut; max_side: GrabCut works on the
     crop scaled to at most this many pixels a side (it is the slow part).
     """
 
     name = "depth"
 
-    def __init__(self, *, floor: float = 0.03, bin: float = 0.05, grabcut: bool = True,
+    def __init__(self, *, floor: float = 0.03, step: float = 5.0, bin: float = 0.05, grabcut: bool = True,
                  iterations: int = 2, max_side: int = 128, max_range: float = 10.0):
-        self.floor, self.bin, self.grabcut = float(floor), float(bin), bool(grabcut)
+        self.floor, self.step, self.bin, self.grabcut = float(floor), float(step), float(bin), bool(grabcut)
         self.iterations, self.max_side, self.max_range = int(iterations), int(max_side), float(max_range)
 
     def segment(self, view, detections: Detections) -> Detections:
@@ -60,8 +98,12 @@ class DepthSegmenter:
             raise InputError(f"view {view.index}: rgb {rgb.shape[:2]} and depth {depth.shape} "
                              "must have the same height and width.")
         h, w = depth.shape
-        d = clean_depth(depth, self.max_range)
-        z = pixel_heights(view, d)
+        raw = clean_depth(depth, self.max_range)
+        measured = np.isfinite(raw)
+        d = fill_holes(raw)
+        xyz = pixel_points(view, d)
+        z = xyz[2]
+        inv_step = self.step / (0.5 * (view.intrinsics.fx + view.intrinsics.fy))
         floor = z < self.floor + 0.01 * d  # NaN compares False: no reading is not floor
         n = len(detections)
         masks = np.zeros((n, h, w), bool)
@@ -71,7 +113,8 @@ class DepthSegmenter:
             if sl is None:
                 warnings.append(f"view {view.index}: box {i} lies outside the image; empty mask.")
                 continue
-            m = self._segment_box(d, floor, rgb, sl)
+            m = self._segment_box(d, floor, rgb, sl, inv_step, xyz, size_prior(detections.category[i]),
+                                  measured)
             if m is None:
                 warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) has no valid "
                                 "depth above the floor; empty mask.")
@@ -82,14 +125,16 @@ class DepthSegmenter:
         out.meta["warnings"] = warnings
         return out
 
-    def _segment_box(self, d, floor, rgb, sl) -> np.ndarray | None:
-        """Mask of the object in one box (the crop ``sl`` of the full-image depth d and floor mask),
-        or None when the crop has no usable depth."""
+    def _segment_box(self, d, floor, rgb, sl, inv_step: float, xyz, diag: float | None,
+                     measured) -> np.ndarray | None:
+        """Mask of the object in one box (the crop ``sl`` of the full-image depth d, floor mask and
+        map points xyz (3, H, W)), or None when the crop has no usable depth. diag: the largest
+        footprint diagonal (m) the box's category has, if known."""
         dc, fc = d[sl], floor[sl]
         valid = np.isfinite(dc) & ~fc
         if valid.sum() < max(4, 0.01 * dc.size):
             return None
-        parts = _Parts(dc, valid, d, floor, sl)
+        parts = _Parts(dc, valid, d, floor, sl, inv_step)
         # Candidates: the depth-connected region around each depth mode, and everything in the
         # box that stays inside it (an occluded object split into pieces).
         candidates = [(parts.around(d0), share) for d0, share in self._depth_modes(dc, valid)]
@@ -101,8 +146,12 @@ class DepthSegmenter:
             # A tight box holds its object: the object fills the box and does not go on past its
             # edges at the same depth. An occluder in front, the wall behind or the next object
             # at the side all spill out of the box.
-            spilled, _ = _spill(region, d, floor, sl)
-            score = _fill(region) - 0.5 * spilled / (2 * sum(region.shape)) + 0.25 * share
+            spilled, _ = _spill(region, d, floor, sl, inv_step)
+            score = _fill(region) - 1.0 * spilled / (2 * sum(region.shape)) + 0.25 * share
+            if diag:
+                # A region wider than the category can be is something else (a table top
+                # in front of a chair, the floor-to-wall sweep behind a cup).
+                score -= max(0.0, _extent(xyz[:2, sl[0], sl[1]], region) / (1.3 * diag + 0.2) - 1.0)
             if score > best_score:
                 best, best_score = region, score
         if best is None:
@@ -112,7 +161,7 @@ class DepthSegmenter:
             lo, hi = np.percentile(span, 1), np.percentile(span, 99)
             far = dc > hi + 0.3
             plausible = (dc >= lo - 0.1) & (dc <= hi + 0.1)
-            best = self._refine(rgb, sl, best, fc | far, valid, plausible)
+            best = self._refine(rgb, sl, best, fc | far, measured[sl], plausible)
         return best
 
     def _depth_modes(self, d: np.ndarray, valid: np.ndarray, k: int = 4) -> list[tuple[float, float]]:
@@ -137,7 +186,7 @@ class DepthSegmenter:
             out.append((float(np.median(dv[near])) if near.any() else float(edges[p]), float(hist[p] / total)))
         return out
 
-    def _refine(self, rgb, sl, region, background, valid, plausible) -> np.ndarray:
+    def _refine(self, rgb, sl, region, background, measured, plausible) -> np.ndarray:
         """GrabCut over the box crop and a margin around it, seeded with the depth region."""
         H, W = rgb.shape[:2]
         r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
@@ -171,7 +220,7 @@ class DepthSegmenter:
         fg = np.isin(gc_s, (cv2.GC_FGD, cv2.GC_PR_FGD))[r0 - R0: r1 - R0, c0 - C0: c1 - C0]
         # GrabCut fills what depth missed (holes, edges) where the depth does not contradict it; it
         # does not take away the depth region, whose thin parts (legs) it tends to lose to the floor.
-        fg = (fg & ~background & (plausible | ~valid)) | region
+        fg = (fg & ~background & (plausible | ~measured)) | region
         # Keep the connected parts of the result that hold the depth region.
         n, labels = cv2.connectedComponents(fg.astype(np.uint8), connectivity=8)
         hits = np.bincount(labels[region & fg], minlength=n)
@@ -185,13 +234,14 @@ class _Parts:
     """The depth-connected parts of a box crop: components of the valid pixels cut at depth
     steps (only the far side of a step is cut, so thin near parts such as legs survive)."""
 
-    def __init__(self, dc: np.ndarray, valid: np.ndarray, d: np.ndarray, floor: np.ndarray, sl):
-        self.dc, self.valid, self.d, self.floor, self.sl = dc, valid, d, floor, sl
+    def __init__(self, dc: np.ndarray, valid: np.ndarray, d: np.ndarray, floor: np.ndarray, sl,
+                 inv_step: float):
+        self.dc, self.valid, self.d, self.floor, self.sl, self.inv_step = dc, valid, d, floor, sl, inv_step
         dd = np.where(valid, dc, 1e6)  # no reading: a step to every neighbour
-        tau = 0.04 + 0.03 * np.where(valid, dc, 0.0)
+        inv = np.where(valid, 1.0 / np.where(valid, dc, 1.0), -1.0)
         step = np.zeros_like(valid)
-        dx = np.abs(np.diff(dd, axis=1)) > tau[:, 1:]
-        dy = np.abs(np.diff(dd, axis=0)) > tau[1:, :]
+        dx = np.abs(np.diff(inv, axis=1)) > inv_step
+        dy = np.abs(np.diff(inv, axis=0)) > inv_step
         right_far, down_far = dd[:, 1:] > dd[:, :-1], dd[1:, :] > dd[:-1, :]
         step[:, 1:] |= dx & right_far
         step[:, :-1] |= dx & ~right_far
@@ -210,7 +260,7 @@ class _Parts:
     def leak(self, k: int) -> float:
         """Share of component k's pixels on the box edges that go on outside the box."""
         if k not in self._leaks:
-            spilled, edge = _spill(self.labels == k, self.d, self.floor, self.sl)
+            spilled, edge = _spill(self.labels == k, self.d, self.floor, self.sl, self.inv_step)
             self._leaks[k] = spilled / edge if edge else 0.0
         return self._leaks[k]
 
@@ -235,20 +285,36 @@ class _Parts:
         return keep[self.labels]
 
     def contained(self) -> np.ndarray:
-        """Every sizeable component that does not go on past the box edges."""
+        """The sizeable components that do not go on past the box edges and lie at about the
+        depth of the largest of them (one object seen in pieces around an occluder)."""
         keep = np.zeros(self.n, bool)
         for k in np.flatnonzero(self.big):
             keep[k] = self.leak(k) < 0.3
+        if keep.any():
+            d0 = self.med[np.flatnonzero(keep)[np.argmax(self.size[keep])]]
+            keep &= np.abs(self.med - d0) < 0.3 + 0.1 * d0
         return keep[self.labels]
 
 
+def _extent(xy: np.ndarray, region: np.ndarray) -> float:
+    """Robust footprint diagonal (m) of a region's map points xy (2, h, w): 2nd to 98th percentiles."""
+    pts = xy[:, region]
+    pts = pts[:, np.isfinite(pts).all(axis=0)]
+    if pts.shape[1] < 4:
+        return 0.0
+    lo, hi = np.percentile(pts, [2, 98], axis=1)
+    return float(np.hypot(*(hi - lo)))
+
+
 def _fill(region: np.ndarray) -> float:
-    """Share of the crop covered by the region's bounding box."""
+    """How well the region fills the crop: the share of the crop its bounding box covers, times
+    the square root of the share of that bounding box it covers (scattered bits fill badly)."""
     rows, cols = np.flatnonzero(region.any(axis=1)), np.flatnonzero(region.any(axis=0))
-    return (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1) / region.size
+    bbox = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
+    return bbox / region.size * np.sqrt(region.sum() / bbox)
 
 
-def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl) -> tuple[int, int]:
+def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl, inv_step: float) -> tuple[int, int]:
     """(pixels of the region on the box edges that go on outside the box at the same depth, in
     the full image d; pixels of the region on the box edges). A box edge on the image edge never spills."""
     r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
@@ -262,7 +328,9 @@ def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl) -> tuple[in
         edge += int(inside.sum())
         if has_outside:
             out_d, out_floor, in_d = pixels()
-            spilled += int((inside & ~out_floor & (np.abs(out_d - in_d) < 0.04 + 0.03 * in_d)).sum())
+            with np.errstate(invalid="ignore", divide="ignore"):
+                same = np.abs(1.0 / out_d - 1.0 / in_d) <= inv_step  # NaN: no reading, no spill
+            spilled += int((inside & ~out_floor & same).sum())
     return spilled, edge
 
 
@@ -273,5 +341,5 @@ def _flag(value: str) -> bool:
 @register_segmenter("depth")
 def _make_depth(arg: str = "", **kwargs) -> DepthSegmenter:
     opts = parse_options(arg, {"floor": float, "bin": float, "grabcut": _flag,
-                               "iterations": int, "max_side": int}, "segmenter depth")
+                               "iterations": int, "max_side": int, "step": float}, "segmenter depth")
     return DepthSegmenter(**{**opts, **kwargs})
