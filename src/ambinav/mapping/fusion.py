@@ -1,6 +1,6 @@
 """From the map-frame points of each detection to one box per physical object.
 
-    obs = estimate_observations(points, det_of_point, table, cams)   # one row per detection
+    boxes = estimate_boxes(points, start, cam, prior, cuts)          # one row per detection
     labels = associate(obs)                                          # (n,) cluster per detection
 
 Position estimate of one detection (``estimator="robust"``, the default):
@@ -36,6 +36,7 @@ CEILING_CUT = 2.6  # m
 MIN_POINTS = 12  # fewer valid points than this: the detection is not placed
 EDGE_PX = 2.0  # a box this close to the left/right border is truncated
 MAX_RANGE = 10.0  # m; farther depth readings are not trusted (as sweep.clean_depth)
+DEPTH_GAP = 0.3  # m; a jump this large in range separates an object from what its mask leaks onto
 
 
 def size_prior(category: str) -> np.ndarray | None:
@@ -126,81 +127,101 @@ def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int =
                 bottom=bottom_b or bottom_occ, bottom_occluded=bottom_occ)
 
 
-def depth_cluster(r: np.ndarray, gap: float = 0.3) -> np.ndarray:
-    """Mask (m,) of the ranges ``r`` (m,) in the same gap-free run as their median: a mask that
-    leaks onto the wall behind or a neighbour is cut where the ranges jump by ``gap``."""
-    rs = np.sort(r)
-    breaks = np.flatnonzero(np.diff(rs) > gap)
-    mid = len(rs) // 2
-    lo, hi = breaks[breaks < mid], breaks[breaks >= mid]
-    r_min = rs[lo[-1] + 1] if len(lo) else -np.inf
-    r_max = rs[hi[0]] if len(hi) else np.inf
-    return (r >= r_min) & (r <= r_max)
+def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> list[np.ndarray]:
+    """Per-row quantiles (nearest rank) of the kept entries of A (n, M): one sort for all rows."""
+    As = np.sort(np.where(keep, A, np.inf), axis=1)
+    rows = np.arange(len(A))
+    last = np.maximum(counts - 1, 0)
+    return [As[rows, np.round(q * last).astype(int)].astype(float) for q in qs]
 
 
-def _quantiles(x: np.ndarray, qs) -> list[float]:
-    """Quantiles (nearest rank) of a 1-D array; one sort, cheaper than np.percentile on small sets."""
-    xs = np.sort(x)
-    n = len(xs) - 1
-    return [float(xs[int(round(q * n))]) for q in qs]
+def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.ndarray,
+                   cuts: dict[str, np.ndarray], estimator: str = "robust") -> dict[str, np.ndarray]:
+    """Boxes of n detections at once from their map-frame points.
 
-
-def estimate_box(P: np.ndarray, cam: np.ndarray, prior: np.ndarray | None, cuts: Cuts = Cuts(),
-                 estimator: str = "robust"):
-    """Box of one detection from its map-frame points ``P`` (m, 3) seen from camera centre
-    ``cam`` (3,). Returns (center (3,), size (3,), yaw, n_inliers, visible (4, 2)), or None with
-    too few points; ``visible`` is the footprint of the seen points alone.
-
-    ``cuts`` says which sides of the box are cut (image border, occluder): there the prior
-    size completes the seen extent.
+    P (N, 3) points grouped by detection (detection i owns ``P[start[i]:start[i + 1]]``), cam
+    (n, 3) camera centre of each detection's view, prior (n, 3) category size prior (NaN rows
+    where unknown), cuts: (n,) bool arrays ``left, right, top, bottom, bottom_occluded`` (see
+    ``Cuts``). Returns (n, ...) arrays: center (3), size (3), yaw, n_points, visible (4, 2)
+    footprint of the seen points, and ok (enough points to place it).
     """
+    n = len(start) - 1
+    counts = np.diff(start)
+    M = max(int(counts.max(initial=0)), 2)
+    row = np.repeat(np.arange(n), counts)
+    col = np.arange(len(P)) - np.repeat(start[:-1], counts)
+    grid = np.full((3, n, M), np.nan, np.float32)
+    grid[:, row, col] = P.T
+    X, Y, Z = grid
+    rows = np.arange(n)
     if estimator == "mean":
-        if len(P) < MIN_POINTS:
-            return None
-        lo, hi = np.percentile(P, [2, 98], axis=0)
-        vis = cv2.boxPoints(cv2.minAreaRect(P[:, :2].astype(np.float32))).astype(float)
-        return P.mean(axis=0).astype(float), np.maximum(hi - lo, 0.02), 0.0, len(P), vis
-    P = P[(P[:, 2] > FLOOR_CUT) & (P[:, 2] < CEILING_CUT)]
-    if len(P) < MIN_POINTS:
-        return None
-    d = P[:, :2] - cam[:2].astype(np.float32)
-    keep = depth_cluster(np.hypot(d[:, 0], d[:, 1]))
-    P, d = P[keep], d[keep]
-    if len(P) < MIN_POINTS:
-        return None
-    ray = d.mean(axis=0).astype(float)
-    ray /= max(np.linalg.norm(ray), 1e-9)
-    perp = np.array([-ray[1], ray[0]])  # to the camera's left: image left
-    a, s = d @ ray.astype(np.float32), d @ perp.astype(np.float32)
-    s_lo, s_hi = _quantiles(s, (0.02, 0.98))
-    a_lo, a_hi = _quantiles(a, (0.03, 0.97))
-    rect = cv2.minAreaRect(P[:, :2].astype(np.float32))
-    yaw, dims = _fit_yaw(rect, prior)
-    shape = dims if prior is None else prior[:2]
-    rel = yaw - math.atan2(ray[1], ray[0])
-    depth_along = abs(shape[0] * math.cos(rel)) + abs(shape[1] * math.sin(rel))
-    width_across = abs(shape[0] * math.sin(rel)) + abs(shape[1] * math.cos(rel))
-    extent = max(depth_along, a_hi - a_lo)
-    if cuts.bottom_occluded:
-        along = (a_lo + a_hi) / 2.0  # its near part may hide behind the occluder: no push
+        keep = np.isfinite(Z)
     else:
-        along = a_lo + extent / 2.0
-    across = (s_lo + s_hi) / 2.0
-    if width_across > s_hi - s_lo and cuts.left != cuts.right:
-        across = s_lo + width_across / 2.0 if cuts.left else s_hi - width_across / 2.0
-    xy = cam[:2] + along * ray + across * perp
-    if prior is not None:
-        dims = np.maximum(dims, prior[:2])
-    bottom, top = _quantiles(P[:, 2], (0.01, 0.99))
-    if prior is not None and cuts.bottom:
-        bottom = max(0.0, min(bottom, top - prior[2]))
-    if prior is not None and cuts.top:
-        top = max(top, bottom + prior[2])
-    if bottom < 0.12:  # standing on the floor; its lowest few cm fell in the floor band
-        bottom = 0.0
-    h = max(top - bottom, 0.02)
-    vis = cv2.boxPoints(rect).astype(float)
-    return np.array([xy[0], xy[1], bottom + h / 2.0]), np.array([dims[0], dims[1], h]), yaw, len(P), vis
+        keep = (Z > FLOOR_CUT) & (Z < CEILING_CUT)  # the height band; False on padding
+    dx, dy = X - cam[:, :1].astype(np.float32), Y - cam[:, 1:2].astype(np.float32)
+    if estimator != "mean":
+        # Outliers along the ray: keep the gap-free run of ranges that holds the median.
+        r = np.where(keep, np.hypot(dx, dy), np.inf)
+        rs = np.sort(r, axis=1)
+        nv = keep.sum(axis=1)
+        with np.errstate(invalid="ignore"):
+            gaps = np.diff(rs, axis=1) > DEPTH_GAP  # the jump to the padding counts too
+        idx = np.arange(M - 1)
+        mid = (nv // 2)[:, None]
+        lo = np.where(gaps & (idx < mid), idx, -1).max(axis=1, initial=-1)
+        hi = np.where(gaps & (idx >= mid), idx, M - 1).min(axis=1, initial=M - 1)
+        r_min = np.where(lo >= 0, rs[rows, np.clip(lo + 1, 0, M - 1)], -np.inf)
+        keep &= (r >= r_min[:, None]) & (r <= rs[rows, hi][:, None])
+    nk = keep.sum(axis=1)
+    ok = nk >= MIN_POINTS
+    safe = np.maximum(nk, 1)
+    out = {"n_points": nk, "ok": ok, "yaw": np.zeros(n), "center": np.zeros((n, 3)),
+           "size": np.zeros((n, 3)), "visible": np.zeros((n, 4, 2))}
+    rects = []
+    for i in range(n):  # the rectangle fit is the one step per detection
+        pts = np.stack([X[i][keep[i]], Y[i][keep[i]]], axis=1) if ok[i] else np.zeros((3, 2), np.float32)
+        rect = cv2.minAreaRect(pts)
+        rects.append(rect)
+        out["visible"][i] = cv2.boxPoints(rect)
+    if estimator == "mean":
+        for k, A in enumerate((X, Y, Z)):
+            out["center"][:, k] = np.where(keep, A, 0).sum(axis=1) / safe
+            lo_q, hi_q = _row_quantiles(A, keep, nk, (0.02, 0.98))
+            out["size"][:, k] = np.maximum(hi_q - lo_q, 0.02)
+        return out
+    ray = np.stack([np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)], 1) / safe[:, None]
+    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
+    perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
+    a = dx * ray[:, :1] + dy * ray[:, 1:]
+    sd = dx * perp[:, :1] + dy * perp[:, 1:]
+    s_lo, s_hi = _row_quantiles(sd, keep, nk, (0.02, 0.98))
+    a_lo, a_hi = _row_quantiles(a, keep, nk, (0.03, 0.97))
+    bottom, top = _row_quantiles(Z, keep, nk, (0.01, 0.99))
+    has_prior = np.isfinite(prior[:, 0])
+    fits = [_fit_yaw(rect, prior[i] if has_prior[i] else None) for i, rect in enumerate(rects)]
+    yaw = np.array([f[0] for f in fits], float)
+    dims = np.array([f[1] for f in fits], float).reshape(n, 2)
+    shape = np.where(has_prior[:, None], np.nan_to_num(prior[:, :2]), dims)
+    rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
+    c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
+    depth_along = shape[:, 0] * c + shape[:, 1] * s_
+    width_across = shape[:, 0] * s_ + shape[:, 1] * c
+    extent = np.maximum(depth_along, a_hi - a_lo)
+    # An occluder hiding the lower part (a chair behind a table) hides the near edge too.
+    along = np.where(cuts["bottom_occluded"], (a_lo + a_hi) / 2, a_lo + extent / 2)
+    across = (s_lo + s_hi) / 2
+    one_side = (width_across > s_hi - s_lo) & (cuts["left"] != cuts["right"])
+    across = np.where(one_side & cuts["left"], s_lo + width_across / 2, across)
+    across = np.where(one_side & cuts["right"], s_hi - width_across / 2, across)
+    xy = cam[:, :2] + along[:, None] * ray + across[:, None] * perp
+    dims = np.where(has_prior[:, None], np.maximum(dims, np.nan_to_num(prior[:, :2])), dims)
+    ph = np.nan_to_num(prior[:, 2])
+    bottom = np.where(has_prior & cuts["bottom"], np.maximum(0.0, np.minimum(bottom, top - ph)), bottom)
+    top = np.where(has_prior & cuts["top"], np.maximum(top, bottom + ph), top)
+    bottom = np.where(bottom < 0.12, 0.0, bottom)  # on the floor; its lowest cm fell in the floor band
+    h = np.maximum(top - bottom, 0.02)
+    out.update(center=np.c_[xy, bottom + h / 2], size=np.c_[dims, h], yaw=yaw)
+    return out
 
 
 def _fit_yaw(rect, prior: np.ndarray | None) -> tuple[float, np.ndarray]:

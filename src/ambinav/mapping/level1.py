@@ -30,7 +30,7 @@ from ambinav.mapping.fusion import (
     Observations,
     associate,
     box_corners,
-    estimate_box,
+    estimate_boxes,
     find_cuts,
     footprint,
     fuse_cluster,
@@ -175,44 +175,70 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
 
 
 def _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings):
-    """Observations (one per placed detection) and each one's dominant instance value."""
+    """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
     n = len(table)
-    bounds = np.searchsorted(px["det"], np.arange(n + 1))
-    rows, inst = [], []
-    for g, (fi, j, box, cat, score) in enumerate(table):
-        s, e = bounds[g], bounds[g + 1]
-        def height_of(u, v, z, fi=fi):
-            return backproject(u, v, z, np.full(len(z), fi), cams)[:, 2]
-
-        z = px["z"][s:e]
+    start = np.searchsorted(px["det"], np.arange(n + 1))
+    cut_rows = []
+    for g, (fi, _, box, _, _) in enumerate(table):
+        z = px["z"][start[g]:start[g + 1]]
         k = len(z) // 10
-        cuts = find_cuts(depths[fi], box, float(np.partition(z, k)[k]), height_of)
-        est = estimate_box(points[s:e], cams.centers[fi], size_prior(cat), cuts, estimator)
-        si, view = flat[fi]
-        if est is None:
-            warnings.append(f"{sweeps[si].id} view {view.index}: {cat} detection {j} skipped: "
-                            "too few points with valid depth in the object's height band.")
+        cut_rows.append(find_cuts(depths[fi], box, float(np.partition(z, k)[k]), _height_fn(cams, fi)))
+    cuts = {f: np.array([getattr(c, f) for c in cut_rows], bool)
+            for f in ("left", "right", "top", "bottom", "bottom_occluded")}
+    fis = np.array([t[0] for t in table], int)
+    priors = np.array([_prior_or_nan(t[3]) for t in table], float).reshape(-1, 3)
+    est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator)
+    inst = _dominant_instance(px, n)
+    keep = []
+    for g, (fi, j, _, cat, _) in enumerate(table):
+        if est["ok"][g]:
+            keep.append(g)
             continue
-        center, size, yaw, n_in, visible = est
-        truncated = cuts.sideways
-        weight = n_in * max(score, 0.05) * (0.15 if truncated else 1.0)
-        rows.append((fi, j, cat, score, box, center, size, yaw, weight, truncated, n_in, visible))
-        vals = px["inst"][s:e]
-        vals = vals[vals > 0]
-        if len(vals):
-            u, c = np.unique(vals, return_counts=True)
-            inst.append((int(u[np.argmax(c)]), int(c.max())))
-        else:
-            inst.append((0, 0))
-    cols = list(zip(*rows, strict=True)) if rows else [[] for _ in range(12)]
+        si, view = flat[fi]
+        warnings.append(f"{sweeps[si].id} view {view.index}: {cat} detection {j} skipped: "
+                        "too few points with valid depth in the object's height band.")
+    k = np.array(keep, int)
+    truncated = (cuts["left"] | cuts["right"])[k]
+    score = np.array([t[4] for t in table], float).reshape(-1)[k]
     obs = Observations(
-        view=np.array(cols[0], int), det=np.array(cols[1], int), category=np.array(cols[2], object),
-        score=np.array(cols[3], float), bbox=np.array(cols[4], float).reshape(-1, 4),
-        center=np.array(cols[5], float).reshape(-1, 3), size=np.array(cols[6], float).reshape(-1, 3),
-        yaw=np.array(cols[7], float), weight=np.array(cols[8], float),
-        truncated=np.array(cols[9], bool), n_points=np.array(cols[10], int),
-        visible=np.array(cols[11], float).reshape(-1, 4, 2))
-    return obs, inst
+        view=fis[k], det=np.array([t[1] for t in table], int).reshape(-1)[k],
+        category=np.array([t[3] for t in table], object).reshape(-1)[k], score=score,
+        bbox=np.array([t[2] for t in table], float).reshape(-1, 4)[k],
+        center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
+        weight=est["n_points"][k] * np.maximum(score, 0.05) * np.where(truncated, 0.15, 1.0),
+        truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k])
+    return obs, [inst[g] for g in keep]
+
+
+def _prior_or_nan(category: str) -> np.ndarray:
+    p = size_prior(category)
+    return np.full(3, np.nan) if p is None else p
+
+
+def _height_fn(cams: Cameras, fi: int):
+    """Map height of pixels (u, v) with z-depth z in view fi (the pinhole model's third row)."""
+    fx, fy, cx, cy = cams.K[fi]
+    R, t = cams.T_map_cam[fi, 2, :3], cams.T_map_cam[fi, 2, 3]
+
+    def height(u, v, z):
+        return R[0] * (u + 0.5 - cx) / fx * z + R[1] * (v + 0.5 - cy) / fy * z + R[2] * z + t
+    return height
+
+
+def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
+    """Per detection, the most frequent non-zero instance value under its pixels, and its count."""
+    out = [(0, 0)] * n
+    sel = px["inst"] > 0
+    if not sel.any():
+        return out
+    key = px["det"][sel].astype(np.int64) * 65536 + px["inst"][sel]
+    uniq, counts = np.unique(key, return_counts=True)
+    det, val = uniq // 65536, uniq % 65536
+    order = np.lexsort((-counts, det))
+    first = order[np.r_[True, det[order][1:] != det[order][:-1]]]
+    for i in first.tolist():
+        out[int(det[i])] = (int(val[i]), int(counts[i]))
+    return out
 
 
 def _fuse(obs: Observations, inst, flat, sweeps) -> list[MapObject]:
