@@ -292,7 +292,9 @@ bathroom bedroom hallway corridor room stairs elevator lift pillar column podium
 person man woman child dog cat ball toy bucket paint bucket fire extinguisher sign qr code
 locker partition divider railing handrail socket router cable tray cart trolley ladder
 """.split("\n"))
-KNOWN_NOUNS = {w.strip() for line in KNOWN_NOUNS for w in line.split() if w.strip()} | {
+_PARTS = {"coffee", "machine", "dining", "side", "floor", "potted", "trash", "can", "air", "conditioner",
+          "water", "dispenser", "vending", "fire", "extinguisher", "paint", "qr", "code", "office", "bar"}
+KNOWN_NOUNS = {w.strip() for line in KNOWN_NOUNS for w in line.split() if w.strip()} - _PARTS | {
     "office chair", "bar stool", "coffee table", "dining table", "side table", "floor lamp",
     "potted plant", "trash can", "air conditioner", "water dispenser", "vending machine",
     "coffee machine", "fire extinguisher", "paint bucket", "qr code"}

@@ -44,7 +44,10 @@ _PERIODS = {"morning": 9, "afternoon": 15, "evening": 19, "tonight": 20, "night"
 @lru_cache(maxsize=1)
 def default_vocabulary() -> Vocabulary:
     """A vocabulary of everyday indoor nouns, for parsing a mission without a map."""
-    return Vocabulary(categories=sorted(lx.KNOWN_NOUNS))
+    # a said synonym ("couch", "bin", "screen") maps to its canonical category, so drop it here
+    canonical = {w for w in lx.KNOWN_NOUNS if not any(a in lx.KNOWN_NOUNS for a in lx.SYNONYMS.get(w, ()))}
+    return Vocabulary(categories=sorted(canonical | {"chair", "sofa", "table", "cup", "tv", "monitor",
+                                                     "trash can", "blind", "lamp"}))
 
 
 def parse_mission(text: str, voc: Vocabulary | None = None, now: dt.datetime | None = None) -> MissionSpec:
@@ -82,7 +85,7 @@ def split_mission(text: str, voc: Vocabulary | None = None,
     q = parse(rest, voc)
     np_ = q.np
     if np_.categories:
-        spec.category = np_.categories[0] if len(np_.categories) == 1 else np_.noun
+        spec.category = np_.noun if np_.noun in np_.categories else np_.categories[0]
     elif np_.missing:
         spec.category = np_.missing
     elif np_.ids:

@@ -1,0 +1,98 @@
+"""Dialogue sessions across turns, the simulated user, and the ground/chat commands."""
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from ambinav.cli import app
+from ambinav.dialogue.base import make_resolver
+from ambinav.dialogue.session import DialogueSession
+from ambinav.dialogue.simuser import SimulatedUser
+from ambinav.mapping.objectmap import ObjectMap
+
+CORPUS = Path(__file__).parents[1] / "grounding" / "corpus"
+
+
+@pytest.fixture(scope="module")
+def rooms():
+    return {p.stem: ObjectMap.load(p) for p in CORPUS.glob("*.json")}
+
+
+def test_paper_type_b_dialogue(rooms):
+    s = DialogueSession(rooms["meeting-room-2"], max_turns=3)
+    assert len(s.turn("Please go to the chair.").candidates) == 10
+    assert s.turn("Hmm, I mean a high chair.").candidates == ["s10", "s7"]
+    res = s.turn("I think the high chair I need is left of the door and closest to it.")
+    assert s.target == "s7" and res.question is None and "Mission: go to s7 now." in res.reply
+    assert s.done and s.turn("one more").failed
+    t = s.transcript()
+    assert t["target"] == "s7" and len(t["turns"]) == 3 and t["mission"]["target"] == "s7"
+
+
+def test_map_resolver_is_registered():
+    assert make_resolver("map").name == "map"
+
+
+@pytest.mark.parametrize("space", ["meeting-room-1", "office", "meeting-room-2", "classroom", "cafeteria"])
+def test_simulated_user_reaches_every_chair(rooms, space):
+    omap = rooms[space]
+    chairs = [o.id for o in omap.objects if o.category.endswith("chair")]
+    reached = 0
+    for target in chairs:
+        s = DialogueSession(omap, max_turns=6)
+        user = SimulatedUser(omap, target)
+        res = s.turn("Please go to the chair.")
+        while s.target is None and not s.done:
+            res = s.turn(user.answer(res))
+        reached += s.target == target
+    assert reached / len(chairs) >= 0.9
+
+
+def test_simulated_user_corrects_a_wrong_target(rooms):
+    omap = rooms["meeting-room-1"]
+    s = DialogueSession(omap)
+    res = s.turn("Go to the white chair")
+    assert s.target == "c9"
+    answer = SimulatedUser(omap, "c10").answer(res)
+    assert answer.startswith("No")
+    s.turn(answer)
+    assert s.target == "c10"
+
+
+def test_ground_command(tmp_path):
+    q = tmp_path / "q.jsonl"
+    lines = [{"id": "q1", "turns": ["Please go to the chair.", "Hmm, I mean a high chair.",
+                                    "The one by the door."]},
+             {"id": "q2", "map": "rooms/office.json", "turns": ["Go to the blue office chair"],
+              "viewpoint": [0.8, 0.8, 0.0]}]
+    (tmp_path / "rooms").mkdir()
+    (tmp_path / "rooms" / "office.json").write_text((CORPUS / "office.json").read_text())
+    q.write_text("\n".join(json.dumps(x) for x in lines) + "\n\n")
+    out = tmp_path / "r.jsonl"
+    r = CliRunner().invoke(app, ["ground", "--map", str(CORPUS / "meeting-room-1.json"), "--queries", str(q),
+                                 "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    got = [json.loads(x) for x in out.read_text().splitlines()]
+    assert got[0]["target"] == "c9" and got[0]["turns"][1]["candidates"] == ["c8", "c9"]
+    assert "question" in got[0]["turns"][0] and got[1]["target"] == "oc3"
+
+
+def test_ground_command_bad_line(tmp_path):
+    q = tmp_path / "q.jsonl"
+    q.write_text('{"id": "a", "turns": ["go"]}\n{not json\n')
+    from ambinav.cli import main
+    with pytest.raises(SystemExit) as e:
+        main(["ground", "--map", str(CORPUS / "flat.json"), "--queries", str(q), "--out", str(tmp_path / "o")])
+    assert e.value.code == 2
+
+
+def test_chat_command(tmp_path):
+    save = tmp_path / "t.json"
+    r = CliRunner().invoke(app, ["chat", "--map", str(CORPUS / "meeting-room-1.json"), "--save", str(save)],
+                           input="Please go to the chair.\nthe high one\n1\nquit\n")
+    assert r.exit_code == 0, r.output
+    assert "robot asks:" in r.output and "mission:" in r.output
+    t = json.loads(save.read_text())
+    assert len(t["turns"]) == 3 and t["target"] in ("c8", "c9")

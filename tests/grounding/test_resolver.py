@@ -1,0 +1,91 @@
+"""The map resolver on a hand-laid meeting room: bad input, questions that parse back, ids."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ambinav.dialogue.session import DialogueSession
+from ambinav.grounding.evaluate import Evaluator
+from ambinav.grounding.index import MapIndex
+from ambinav.grounding.refgen import clarifying_question
+from ambinav.language.refexp import parse
+from ambinav.language.vocab import Vocabulary
+from ambinav.mapping.objectmap import ObjectMap
+
+CORPUS = Path(__file__).parent / "corpus"
+
+
+@pytest.fixture(scope="module")
+def room():
+    return ObjectMap.load(CORPUS / "meeting-room-1.json")
+
+
+@pytest.mark.parametrize("text, says", [
+    ("", "did not hear"), ("   \t ", "did not hear"), ("x" * 10_000, "too long"),
+    ("Пожалуйста, иди к стулу", "only understand English"), ("😀🙂🚀", "emoji"),
+    ("Go to the piano", "There is no piano here; I can see chairs"),
+    ("the chair next to the piano", "no piano"), ("Go to chair77", "no object chair77"),
+    ("blorp frobnicate", "did not understand"),
+])
+def test_bad_turns_keep_the_dialogue(room, text, says):
+    s = DialogueSession(room)
+    s.turn("Go to the red chair.")
+    before = s.candidates
+    res = s.turn(text)
+    assert says in res.reply
+    assert s.candidates == before
+    assert s.turn("the one closest to you").candidates == ["c5"]  # nothing else lost
+
+
+def test_turn_that_leaves_nothing_keeps_the_set_and_says_so(room):
+    s = DialogueSession(room)
+    s.turn("Go to the high chair")
+    res = s.turn("the blue one")
+    assert res.candidates == ["c8", "c9"] and "kept" in res.reply
+
+
+def test_map_with_no_objects():
+    res = DialogueSession(ObjectMap()).turn("Go to the chair")
+    assert res.candidates == [] and "no objects" in res.reply
+
+
+def test_reply_in_the_papers_format_with_views(room):
+    d = room.to_dict()
+    d["objects"][0]["views"] = [{"sweep": "p1", "view": 2, "bbox": [0, 0, 10, 10]},
+                                {"sweep": "p1", "view": 3, "bbox": [5, 0, 15, 10]}]
+    omap = ObjectMap.from_dict(json.loads(json.dumps(d)))
+    res = DialogueSession(omap).turn("Go to the table with the laptop on it")
+    assert res.candidates == ["table1"]
+    assert "The table is labeled as table1 in the third and fourth images." in res.reply
+
+
+def test_every_offered_choice_parses_back_to_its_candidates(room):
+    ix, voc = MapIndex.build(room, room.viewpoint()), Vocabulary.from_map(room)
+    for cats in (["chair"], ["chair", "laptop"], ["table", "coffee table"]):
+        S = ix.where(cats)
+        question, choices = clarifying_question(Evaluator(ix), S, voc)
+        assert question.startswith(("Do you mean", "There are"))
+        for ch in choices:
+            got = Evaluator(ix).select(parse(ch["label"], voc).np, S)
+            assert sorted(ix.ids[i] for i in got) == sorted(ch.get("ids") or [ch["id"]])
+
+
+def test_few_candidates_get_one_description_each(room):
+    s = DialogueSession(room)
+    res = s.turn("Go to the chair in front of the whiteboard")
+    assert res.question.startswith("Do you mean") and res.question.count(",") >= 1
+    assert {c["id"] for c in res.choices} == {"c1", "c2", "c3"}
+
+
+def test_vectorised_over_500_objects():
+    rng = np.random.default_rng(0)
+    objs = [{"id": f"o{i}", "category": ["chair", "table", "cup"][i % 3],
+             "center": [float(rng.uniform(0, 40)), float(rng.uniform(0, 30)), 0.4],
+             "size": [0.5, 0.5, 0.8]} for i in range(500)]
+    omap = ObjectMap.from_dict({"objects": objs, "snapshot_points": [{"id": "p", "pose": [20, 0, 1.57]}]})
+    s = DialogueSession(omap)
+    assert len(s.turn("Go to the chair").candidates) == 167
+    res = s.turn("the one closest to the table nearest to you")
+    assert len(res.candidates) >= 1

@@ -1,0 +1,49 @@
+"""Mission parsing: the four components of the first turn."""
+
+import datetime as dt
+
+import pytest
+
+from ambinav.language.lexicon import plural, singular
+from ambinav.language.mission import parse_mission
+
+NOW = dt.datetime(2026, 12, 12, 10, 0)
+
+
+@pytest.mark.parametrize("text, action, category, time, destination", [
+    ("At 3 pm, take the cup on the table to the kitchen", "take", "cup", "2026-12-12T15:00", "kitchen"),
+    ("Please go to the chair", "go_to", "chair", None, None),
+    ("I want to drink coffee, please get me a cup", "bring", "cup", None, "me"),
+    ("Go to the shade to close them", "close", "blind", None, None),
+    ("in ten minutes go to the sofa", "go_to", "sofa", "2026-12-12T10:10", None),
+    ("tomorrow morning, clean the table", "clean", "table", "2026-12-13T09:00", None),
+    ("Find the seat by the window", "find", "chair", None, None),
+    ("Switch off the screen at noon", "turn_off", "tv", "2026-12-12T12:00", None),
+    ("turn the lamp on", "turn_on", "lamp", None, None),
+    ("check the bin in half an hour", "check", "trash can", "2026-12-12T10:30", None),
+    ("open the window", "open", "window", None, None),
+    ("Take me to the couch", "go_to", "sofa", None, None),
+])
+def test_parse_mission(text, action, category, time, destination):
+    m = parse_mission(text, now=NOW)
+    assert (m.action, m.category, m.time, m.destination) == (action, category, time, destination)
+
+
+def test_quantity_and_position():
+    m = parse_mission("bring me two cups from the table", now=NOW)
+    assert m.quantity == 2 and m.category == "cup"
+    assert parse_mission("take the cup on the table to the kitchen").position == "on the table"
+
+
+def test_no_time_is_now():
+    assert parse_mission("go to the door at the end of the corridor").time is None
+
+
+@pytest.mark.parametrize("word, sg", [("chairs", "chair"), ("shelves", "shelf"), ("benches", "bench"),
+                                      ("glass", "glass"), ("boxes", "box"), ("sofas", "sofa")])
+def test_singular(word, sg):
+    assert singular(word) == sg
+
+
+def test_plural():
+    assert plural("trash can") == "trash cans" and plural("bench") == "benches"
