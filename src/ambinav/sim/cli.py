@@ -28,30 +28,35 @@ def render_cmd(
     pitch: float = typer.Option(0.15, "--pitch", help="Camera pitch downward, rad."),
 ) -> None:
     """Render RGB, z-depth and instance masks at every snapshot point, plus the LiDAR map."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
     from ambinav.errors import InputError
     from ambinav.geometry.camera import CameraMount
-    from ambinav.sim.render import render_scene
     from ambinav.sim.scene import load_scene
 
     if not (1.0 <= hfov <= 170.0):
         raise InputError(f"--hfov must be between 1 and 170 degrees, got {hfov}.")
     spec = load_scene(scene)
-    with Progress(TextColumn("[bold]rendering[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
-                  TimeElapsedColumn(), transient=False) as bar:
-        task = bar.add_task(spec.name, total=omega * max(1, len(spec.snapshot_points)))
-
-        def step(done: int, total: int, label: str) -> None:
-            bar.update(task, completed=done, description=f"{spec.name} {label}")
-
-        paths = render_scene(spec, out, noise=noise, omega=omega, width=width, height=height,
-                             hfov=math.radians(hfov), mount=CameraMount(height=cam_height, pitch=pitch),
-                             progress=step)
+    paths = render_with_progress(spec, out, noise=noise, omega=omega, width=width, height=height,
+                                 hfov=math.radians(hfov), mount=CameraMount(height=cam_height, pitch=pitch))
     for p in paths:
         print(p)
     print(out / "map.yaml")
     print(out / "contact.png")
+
+
+def render_with_progress(spec, out: Path, **kw) -> list[Path]:
+    """``render_scene`` with a rich progress bar over the views."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from ambinav.sim.render import render_scene
+
+    with Progress(TextColumn("[bold]rendering[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TimeElapsedColumn(), transient=False) as bar:
+        task = bar.add_task(spec.name, total=kw.get("omega", 8) * max(1, len(spec.snapshot_points)))
+
+        def step(done: int, total: int, label: str) -> None:
+            bar.update(task, completed=done, description=f"{spec.name} {label}")
+
+        return render_scene(spec, out, progress=step, **kw)
 
 
 @sim_app.command("generate")
