@@ -428,9 +428,9 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
         seat(lay, high, spot, color=high_color(), style="high", mess=0.4)
     _things_on(lay, high, int(rng.integers(0, 3)), ("cup", "bottle", "mug", "laptop"))
 
-    # Two tables for the others: joined into one long table, or apart.
+    # Two tables for the others: joined into one long table, in an L, or apart.
     n_low = 10 - lay.count("chair")
-    variant = str(rng.choice(["joined", "apart"]))
+    variant = str(rng.choice(["joined", "apart", "l-shape"]))
     tl, tw = rng.uniform(1.1, 1.3), rng.uniform(0.65, 0.75)
     # South of the high table and its chairs, leaving a walkway between the two groups where
     # the robot can stand.
@@ -451,6 +451,23 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
         lows = pair
         groups = [(lows[0], rect_spots(lows[0], (2, 1), heads=(n_low >= 7, False))),
                   (lows[1], rect_spots(lows[1], (1, 2)))]
+    elif variant == "l-shape":
+        color_t = _color(rng, "table")
+        for _ in range(20):
+            cx, y = w / 2 + rng.uniform(-0.8, 0.3), cy + rng.uniform(0.0, 0.15)
+            bx, by = cx + tl / 2 + 0.031 + tw / 2, y - tw / 2 + tl / 2
+            pair = [_table(lay, (cx, y), 0.0, (tl, tw, 0.75), color_t),
+                    _table(lay, (bx, by), math.pi / 2, (tl, tw, 0.75), color_t)]
+            if None not in pair:
+                break
+            for t in pair:
+                if t is not None:
+                    lay.remove(t)
+        else:
+            return None
+        lows = pair
+        groups = [(lows[0], rect_spots(lows[0], (2, 2), heads=(True, False))),
+                  (lows[1], rect_spots(lows[1], (1, 1), heads=(False, n_low >= 8)))]
     else:
         for k in range(2):
             size = (rng.uniform(0.9, 1.1), rng.uniform(0.65, 0.75), 0.75)
