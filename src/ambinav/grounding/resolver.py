@@ -27,6 +27,7 @@ from ambinav.mapping.objectmap import ObjectMap
 
 MAX_CHARS = 2000
 MAX_LINES = 8  # candidates spelled out in a reply
+_PREPARED: dict = {}  # (map identity, viewpoint) -> (MapIndex, Vocabulary); maps are not edited in place
 
 
 class MapResolver:
@@ -39,11 +40,16 @@ class MapResolver:
         self._cache: dict = {}
 
     def prepare(self, omap: ObjectMap, viewpoint) -> tuple[MapIndex, Vocabulary]:
-        key = (id(omap), len(omap.objects), None if viewpoint is None else tuple(viewpoint.as_list()))
-        if key not in self._cache:
-            self._cache.clear()
-            self._cache[key] = (MapIndex.build(omap, viewpoint), Vocabulary.from_map(omap, self.desk_is_table))
-        return self._cache[key]
+        """The map's arrays and vocabulary, built once per (map, viewpoint) and shared by sessions."""
+        o = omap.objects
+        key = (id(omap), len(o), o[0].id if o else None, o[-1].id if o else None,
+               tuple(o[0].center.tolist()) if o else None, self.desk_is_table,
+               None if viewpoint is None else tuple(viewpoint.as_list()))
+        if key not in _PREPARED:
+            if len(_PREPARED) >= 16:
+                _PREPARED.pop(next(iter(_PREPARED)))
+            _PREPARED[key] = (MapIndex.build(omap, viewpoint), Vocabulary.from_map(omap, self.desk_is_table))
+        return _PREPARED[key]
 
     def resolve(self, text: str, ctx: DialogueContext) -> Resolution:
         t0 = time.perf_counter()

@@ -34,7 +34,8 @@ ACTIONS: list[tuple[str, str]] = [
     ("go_to", r"\b(go|navigate|drive|head|move|come|walk|visit|approach|reach|get)\b"),
 ]
 _TIME_CUE = re.compile(
-    r"\b(at|by|around|in|after|before|tomorrow|today|tonight|this|next|noon|midnight|morning|afternoon|"
+    # strong cues only: "by the window" or "in front of" must not wake the date parser
+    r"\b(tomorrow|today|tonight|noon|midnight|morning|afternoon|"
     r"evening|am|pm|a\.m|p\.m|o'?clock|minutes?|mins?|hours?|hrs?|seconds?|monday|tuesday|wednesday|"
     r"thursday|friday|saturday|sunday|later|\d{1,2}:\d{2})\b", re.I)
 _PERIODS = {"morning": 9, "afternoon": 15, "evening": 19, "tonight": 20, "night": 21, "noon": 12,

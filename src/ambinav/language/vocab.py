@@ -63,6 +63,12 @@ class Vocabulary:
 
     def category_for(self, noun: str) -> list[str]:
         """Map categories a said (singular) noun names: itself, categories ending in it, synonyms."""
+        memo = self.__dict__.setdefault("_memo", {})
+        if noun not in memo:
+            memo[noun] = self._category_for(noun)
+        return memo[noun]
+
+    def _category_for(self, noun: str) -> list[str]:
         noun = noun.lower()
         if noun in self.categories:
             heads = [c for c in self.categories if c.endswith(" " + noun)]

@@ -1,5 +1,7 @@
 """Writes the hand-laid maps of the test corpus (positions chosen by hand, listed here)."""
-import json, math
+import json
+import math
+
 OUT = str(__import__("pathlib").Path(__file__).parent) + "/"
 def o(i, cat, x, y, sx, sy, sz, z0=0.0, color=None, yaw=0.0, front=None, **attrs):
     d = {"id": i, "category": cat, "center": [x, y, round(z0 + sz / 2, 3)], "size": [sx, sy, sz], "yaw": yaw,
@@ -52,7 +54,7 @@ save("office.json", f, [[0.8, 0.8, 0.0]])
 r = [o("t1", "table", 1.0, 2.0, 1.2, 0.8, 0.75, color="brown"), o("t2", "table", 2.5, 2.0, 1.2, 0.8, 0.75, color="white"),
      o("t3", "table", 4.0, 2.0, 1.2, 0.8, 0.75, color="brown")]
 ids = 0
-for x, tcol in ((0.75, None), (1.25, None), (2.25, None), (2.75, None), (3.75, None)):
+for x in (0.75, 1.25, 2.25, 2.75, 3.75):
     ids += 1
     r.append(o(f"s{ids}", "chair", x, 2.8, .45, .45, .85, color="black", front=S))
 for x in (1.0, 2.5, 3.75, 4.25):
