@@ -138,6 +138,15 @@ def _backpack_by(lay: Layout, chair: dict) -> dict | None:
     return None
 
 
+def _fill_seats(lay: Layout, tables: list[dict], total: int, style: str, color: Callable[[], str]) -> None:
+    """Chairs that found no room at their spots take free ones at these tables, up to ``total``."""
+    spare = [(t, sp) for t in tables for sp in rect_spots(t, (3, 3), heads=(True, True))]
+    for k in lay.rng.permutation(len(spare)):
+        if lay.count("chair") >= total:
+            break
+        seat(lay, spare[k][0], spare[k][1], color=color(), style=style, mess=0.3)
+
+
 def _wall_chairs(lay: Layout, n: int, style: str, color: Callable[[], str],
                  walls: tuple[int, ...] = (0, 1, 2, 3), tries: int = 200) -> int:
     """Line up to ``n`` spare chairs against the walls, facing the room; returns how many fit."""
@@ -368,12 +377,7 @@ def office(rng: np.random.Generator) -> Layout | None:
             if chair is not None:
                 _workplace(lay, t, chair)
         _things_on(lay, t, int(rng.integers(0, 3)), ("book", "potted plant", "bottle", "cup", "lamp"))
-    # A chair that found no room at its spot takes a free one at another table.
-    spare = [(t, sp) for t, _ in tables for sp in rect_spots(t, (3, 3), heads=(True, True))]
-    for k in rng.permutation(len(spare)):
-        if lay.count("chair") >= 12:
-            break
-        seat(lay, spare[k][0], spare[k][1], color=color(), style=chair_style, mess=0.3)
+    _fill_seats(lay, [t for t, _ in tables], 12, chair_style, color)
     if lay.count("chair") != 12:
         return None
 
@@ -484,6 +488,7 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
             seat(lay, t, spot, color=color(), style=style, mess=0.35)
     for t in lows:
         _things_on(lay, t, int(rng.integers(1, 4)), ("cup", "mug", "bottle", "laptop", "book", "cup"))
+    _fill_seats(lay, lows, 10, style, color)
     missing = 10 - lay.count("chair")
     if missing < 0 or _wall_chairs(lay, missing, style, color) < missing:
         return None
