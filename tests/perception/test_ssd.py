@@ -11,6 +11,7 @@ from ambinav.perception.base import make_detector
 from ambinav.perception.boxes import box_iou
 from ambinav.perception.models import find_model
 from ambinav.perception.ssd import (
+    DEFAULT_CATEGORIES,
     LABELS_FILE,
     MODEL_FILE,
     OI_TO_CATEGORY,
@@ -88,6 +89,9 @@ def test_blank_image_gives_nothing_and_filters_work(ssd, big_view):
     assert len(ssd.detect(blank)) == 0
     only = SSDDetector(categories={"chair"})
     assert set(only.detect(big_view).category) == {"chair"}
+    assert set(ssd.detect(big_view).category) <= DEFAULT_CATEGORIES
+    everything = SSDDetector(categories="all", min_score=0.1)
+    assert not set(everything.detect(big_view).category) <= DEFAULT_CATEGORIES  # chair legs as shoes
 
 
 def test_model_lookup_by_env_and_by_path(tmp_path, monkeypatch):

@@ -55,6 +55,10 @@ OI_TO_CATEGORY: dict[str, str | None] = {
     "Cat": "cat", "Dog": "dog",
     "Cattle": None, "Vehicle": None, "Car": None, "???": None,
 }
+# What the detector reports by default: the mapped categories that rooms of the simulator hold
+# (ambinav.sim.scene.CATEGORIES). The rest (person, shoe, box, mouse, ...) mostly fire on chair
+# legs and shadows in rooms without them; ``categories="all"`` keeps them.
+DEFAULT_CATEGORIES = frozenset({"chair", "table", "cup", "monitor", "laptop", "bottle", "book"})
 
 
 def ssd_anchors(input_size: int = INPUT_SIZE, num_layers: int = 6, min_scale: float = 0.2,
@@ -136,18 +140,21 @@ class SSDDetector:
     """MobileNetV2-SSD (Open Images v4) through ai-edge-litert.
 
     min_score: sigmoid score threshold; iou: NMS overlap; categories: keep only these scene
-    categories (None = every mapped one).
+    categories (default DEFAULT_CATEGORIES; "all" = every mapped one).
     """
 
     name = "ssd"
 
     def __init__(self, path: str | None = None, *, min_score: float = 0.3, iou: float = 0.45,
-                 categories: set[str] | None = None, threads: int | None = None):
+                 categories: set[str] | str | None = None, threads: int | None = None):
         self.model_path = find_model(MODEL_FILE, path, how="run `make models` to fetch it "
                                      "(bash scripts/fetch-models.sh), or pass --detector ssd:PATH")
         self.labels = read_labels(self.model_path)
         self.min_score, self.iou = float(min_score), float(iou)
-        self.categories = set(categories) if categories else None
+        if categories == "all":
+            self.categories = None
+        else:
+            self.categories = set(DEFAULT_CATEGORIES if categories is None else categories)
         self.threads = threads or min(2, os.cpu_count() or 1)
         self.anchors = ssd_anchors()
         cats = [OI_TO_CATEGORY.get(label, label.lower()) for label in self.labels]
