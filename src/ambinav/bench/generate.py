@@ -16,6 +16,7 @@ typed, and each relation is only said when it is clear with a margin.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import random
 from collections.abc import Callable, Iterable
@@ -54,6 +55,12 @@ class _Plan:
 
     target: str
     turns: list[tuple[list[Constraint | None], list[str]]]
+
+
+def render_stamp(scene: SceneSpec, width: int, height: int) -> str:
+    """What a render folder was made from: image size and a hash of the scene spec."""
+    digest = hashlib.sha1(json.dumps(scene.to_dict(), sort_keys=True).encode()).hexdigest()[:16]
+    return f"{width}x{height} {digest}"
 
 
 def visible_ids(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE_SHARE) -> set[str]:
@@ -333,10 +340,11 @@ def generate_dataset(out: str | Path, scale: int = 1, *, width: int = 640, heigh
             render_rel = f"render/{stem}"
             render_dir = out / render_rel
             done = render_dir / "DONE"
-            if not (done.is_file() and done.read_text() == f"{width}x{height}"):
+            stamp = render_stamp(scene, width, height)
+            if not (done.is_file() and done.read_text() == stamp):
                 report = None if progress is None else (lambda d, t, _p, s=stem: progress(s, d, t))
                 render_scene(scene, render_dir, width=width, height=height, progress=report)
-                done.write_text(f"{width}x{height}")
+                done.write_text(stamp)
             seen = visible_ids(render_dir / p.id for p in scene.snapshot_points)
             prefix = SHORT.get(space, space) + ("" if seed == 0 else f"-s{seed}")
             items += generate_items(scene, kind, n, seed=seed, observable=seen, prefix=prefix,

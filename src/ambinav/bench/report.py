@@ -59,6 +59,11 @@ def markdown(report: dict) -> str:
         lines += ["", "Items whose turns carry counts but no ids (published VisDia type B) have no "
                   "AR, NS or T; their mean |count error| per turn: "
                   + ", ".join(f"{n} {_f(s.get('count_error'), 2)}" for n, s in na.items()) + "."]
+    if report.get("relations"):
+        lines += ["", "## Turns by what they said (right = exactly the true set, first miss counted)", "",
+                  "| said | turns | right | share |", "|---|---|---|---|"]
+        for kind, r in report["relations"].items():
+            lines.append(f"| {kind} | {r['turns']} | {r['right']} | {r['right'] / r['turns']:.0%} |")
     if report.get("level1"):
         lines += ["", "## Level-1 error (m, objects the robot could see)", "",
                   "| space | mean | std | min | max | found | false objects | paper mean / max |",

@@ -114,7 +114,7 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
                      truth_ids={o.id: o.id for o in omap.objects})
     if item.scene is None or item.render is None:
         raise InputError(f"item {item.id!r} names neither a map nor a scene with its render folder.")
-    from ambinav.bench.generate import visible_ids
+    from ambinav.bench.generate import render_stamp, visible_ids
     from ambinav.mapping.error import TruthObject, match
     from ambinav.mapping.level1 import build_object_map
     from ambinav.mapping.sweep import load_sweep
@@ -122,8 +122,14 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
 
     scene = load_scene(ds.resolve(item.scene))
     render = ds.resolve(item.render)
+    done = render / "DONE"
+    stamp = done.read_text().strip() if done.is_file() else ""
+    if stamp and stamp.split()[-1] != render_stamp(scene, 0, 0).split()[-1]:
+        raise InputError(f"{render}: rendered from another version of {item.scene}; "
+                         "run 'ambinav bench generate' again.")
     sweep_dirs = [render / p.id for p in scene.snapshot_points]
-    cache = out / "maps" / f"{Path(item.render).name}-{cfg.map_key()}.json"
+    tag = stamp.split()[-1] if stamp else "nostamp"
+    cache = out / "maps" / f"{Path(item.render).name}-{cfg.map_key()}-{tag}.json"
     if cache.is_file():
         omap = ObjectMap.load(cache)
     else:
@@ -323,7 +329,8 @@ def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[
         agg["turns"] = float(np.mean([m["k"] for m in ms])) if ms else None
         spaces[name] = metrics.round_metrics(agg)
     report = {"dataset": ds.name, "config": asdict(cfg), "spaces": spaces, "items": items_out,
-              "level1": {}, "errors": sum("error" in r for r in records)}
+              "relations": relation_breakdown(ds, records), "level1": {},
+              "errors": sum("error" in r for r in records)}
     for name, sps in level1.items():
         stats = metrics.error_stats([e for s in sps for e in s.level1["errors"]],
                                     sum(s.level1["n"] for s in sps))
@@ -332,6 +339,25 @@ def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[
     if cfg.mode == "interactive":
         report["interactive"] = interactive_summary(ds, records)
     return report
+
+
+def relation_breakdown(ds: Dataset, records: list[dict]) -> dict:
+    """Per kind of constraint said: how often the turn that said it left exactly the true set,
+    counting only turns reached with the right set so far (so a failure is charged once)."""
+    by_id = {it.id: it for it in ds.items}
+    out: dict[str, dict] = {}
+    for rec in records:
+        item = by_id[rec["id"]]
+        if item.truth is None:
+            continue
+        for turn, pred, truth in zip(item.turns, rec["predictions"], item.truth, strict=False):
+            kind = "+".join(r["kind"] for r in turn.relation or []) or "category"
+            s = out.setdefault(kind, {"turns": 0, "right": 0})
+            s["turns"] += 1
+            if set(pred) != set(truth):
+                break
+            s["right"] += 1
+    return dict(sorted(out.items(), key=lambda kv: -kv[1]["turns"]))
 
 
 def interactive_summary(ds: Dataset, records: list[dict]) -> dict:
