@@ -106,13 +106,14 @@ def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int =
 
     def occluded(r0, r1, c0, c1) -> bool:
         strip = depth[r0:r1, c0:c1]
-        valid = (strip > 0) & (strip < MAX_RANGE)  # False for NaN too
-        n_valid = int(valid.sum())
-        if n_valid == 0:
+        near = (strip > 0) & (strip < z_near - margin)  # False for NaN (no reading) too
+        n_near = np.count_nonzero(near)
+        if n_near == 0:  # the usual case, decided cheaply
             return False
-        rr, cc = np.nonzero(valid & (strip < z_near - margin))
-        if len(rr) < share * n_valid:
+        n_valid = np.count_nonzero((strip > 0) & (strip < MAX_RANGE))
+        if n_near < share * n_valid:
             return False
+        rr, cc = np.nonzero(near)
         if height_of is not None:
             rr, cc = rr[height_of(cc + c0, rr + r0, strip[rr, cc]) > FLOOR_CUT + 0.03], cc
         return len(rr) >= share * n_valid
@@ -266,9 +267,9 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     Greedy in order of decreasing weight (ties by view, detection: deterministic). An
     observation joins the closest cluster of its category whose best footprint it overlaps by
     ``min_overlap`` of the smaller area, whose best footprint holds the centre of the
-    observation's seen points (a view cut by the image border completes its box poorly), or whose
-    centre lies within half the smaller footprint side, unless the cluster already holds a detection of the same image: one image never
-    shows one object twice.
+    observation's seen points (a view cut by the image border completes its box poorly), or
+    whose centre lies within half the smaller footprint side, unless the cluster already holds
+    a detection of the same image: one image never shows one object twice.
     """
     n = len(obs)
     order = np.lexsort((obs.det, obs.view, -obs.weight))
@@ -276,18 +277,21 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     heads: list[int] = []  # the first (most trusted) member of each cluster
     members: list[set] = []
     fps = [footprint(obs.center[i], obs.size[i], obs.yaw[i]) for i in range(n)]
+    # Pairs that could be one object at all: same category, footprints' circles touch.
+    dist = np.linalg.norm(obs.center[:, None, :2] - obs.center[None, :, :2], axis=2)
+    radius = np.hypot(obs.size[:, 0], obs.size[:, 1])
+    side = obs.size[:, :2].min(axis=1)
+    cat = np.asarray(obs.category)
+    maybe = (cat[:, None] == cat[None, :]) & (dist < radius[:, None] + radius[None, :])
     for i in order.tolist():
         best, best_d = -1, math.inf
         for k, h in enumerate(heads):
-            if obs.category[h] != obs.category[i] or int(obs.view[i]) in members[k]:
+            if not maybe[h, i] or int(obs.view[i]) in members[k]:
                 continue
-            dist = float(np.linalg.norm(obs.center[h, :2] - obs.center[i, :2]))
-            if dist >= np.hypot(*obs.size[h, :2]) + np.hypot(*obs.size[i, :2]):
-                continue
-            near = dist < 0.5 * min(obs.size[h, 0], obs.size[h, 1], obs.size[i, 0], obs.size[i, 1])
+            near = dist[h, i] < 0.5 * min(side[h], side[i])
             fits = near or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], obs.visible[i])
-            if fits and dist < best_d:
-                best, best_d = k, dist
+            if fits and dist[h, i] < best_d:
+                best, best_d = k, dist[h, i]
         if best < 0:
             heads.append(i)
             members.append({int(obs.view[i])})

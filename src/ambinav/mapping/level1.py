@@ -41,7 +41,7 @@ from ambinav.mapping.sweep import Sweep
 from ambinav.perception.base import Detections, make_detector, make_segmenter
 from ambinav.perception.boxes import box_iou, clip_xyxy
 
-MAX_POINTS = 1500  # sampled pixels per detection
+MAX_POINTS = 800  # sampled pixels per detection
 
 
 def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
@@ -294,18 +294,19 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
     if not objects:
         return
     corners = np.stack([box_corners(o.center, o.size, o.yaw) for o in objects])  # (m, 8, 3)
+    seen = {(r.sweep, r.view, k) for k, o in enumerate(objects) for r in o.views}
     for fi, (si, view) in enumerate(flat):
         key = (sweeps[si].id, view.index)
         w, h = cams.size[fi]
         uv, z = project_points(corners, cams, fi)  # (m, 8, 2), (m, 8)
-        for k, o in enumerate(objects):
-            if np.any(z[k] <= 0.2) or any((r.sweep, r.view) == key for r in o.views):
+        lo, hi = np.maximum(uv.min(axis=1), 0), np.minimum(uv.max(axis=1), [w, h])  # clipped boxes
+        wh = hi - lo
+        shows = (z.min(axis=1) > 0.2) & (wh >= 6).all(axis=1) & (wh.prod(axis=1) >= min_area * w * h)
+        for k in np.flatnonzero(shows).tolist():
+            o = objects[k]
+            if (*key, k) in seen:
                 continue
-            x1, y1 = uv[k].min(axis=0)
-            x2, y2 = uv[k].max(axis=0)
-            cx1, cy1, cx2, cy2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
-            if cx2 - cx1 < 6 or cy2 - cy1 < 6 or (cx2 - cx1) * (cy2 - cy1) < min_area * w * h:
-                continue
+            cx1, cy1, cx2, cy2 = float(lo[k, 0]), float(lo[k, 1]), float(hi[k, 0]), float(hi[k, 1])
             box = np.array([cx1, cy1, cx2, cy2])
             same = [r.bbox for other in objects if other.category == o.category
                     for r in other.views if (r.sweep, r.view) == key]
