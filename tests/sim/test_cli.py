@@ -112,6 +112,13 @@ def test_render_rejects_bad_options(room_dict, tmp_path, capsys):
     assert code == 2 and "image size" in err
 
 
+def test_render_into_a_file_path_is_a_user_error(room_dict, tmp_path, capsys):
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(room_dict))
+    code, _, err = _run(["sim", "render", str(path), "--out", str(path)], capsys)
+    assert code == 2 and "not a directory" in err
+
+
 def test_generate_command_writes_a_valid_scene(tmp_path, capsys):
     pytest.importorskip("ambinav.sim.generate")
     from ambinav.sim.scene import load_scene

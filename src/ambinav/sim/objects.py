@@ -13,6 +13,8 @@ import zlib
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numpy as np
+
 from ambinav.sim.scene import COLORS, SceneObject, color_rgb
 
 RGB = tuple[float, float, float]
@@ -224,35 +226,30 @@ def cabinet(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
 
 
 def shelf(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
+    """A bookcase: sides, back, boards, and runs of books of mixed colours and heights."""
     t = 0.02
     parts = [box((-sx / 2 + 0.005, 0, sz / 2), (0.005, sy / 2, sz / 2), shade(c, 0.8))]
     for ly in (-sy / 2 + t / 2, sy / 2 - t / 2):
         parts.append(box((0, ly, sz / 2), (sx / 2, t / 2, sz / 2), c))
     levels = max(2, round(sz / 0.38))
-    rng = zlib.crc32(o.id.encode())
-    palette = [COLORS[n] for n in ("red", "blue", "green", "yellow", "navy", "orange", "white", "brown")]
+    rng = np.random.default_rng(zlib.crc32(o.id.encode()))
+    palette = [COLORS[n] for n in ("red", "blue", "green", "yellow", "navy", "orange", "white", "brown", "black")]
+    gap = (sz - 0.06) / levels
     for k in range(levels + 1):
-        z = 0.04 + k * (sz - 0.06) / levels
+        z = 0.04 + k * gap
         parts.append(box((0, 0, z), (sx / 2, sy / 2 - t, t / 2), c))
-        if 0 < k < levels or (k == 0 and levels > 2):
-            # a row of books on most shelves, in a colour pattern fixed by the id
-            fill = ((rng >> (3 * k)) % 5 + 4) / 10.0
-            x0 = -sy / 2 + t
-            nb = int((sy - 2 * t) * fill / 0.05)
-            blk = nb * 0.05
-            hb = 0.22 + 0.06 * ((rng >> k) % 3) / 2
-            if nb:
-                parts.append(box((-0.02, x0 + blk / 2, z + t / 2 + hb / 2), (sx / 2 - 0.05, blk / 2, hb / 2),
-                                 palette[(rng >> (2 * k)) % len(palette)]))
-                parts.append(box((sx / 2 - 0.069, x0 + blk / 2, z + t / 2 + hb / 2),
-                                 (0.002, blk / 2 - 0.004, hb / 2 - 0.01), decal_color(rng, k)))
+        if k == levels:
+            break
+        y = -sy / 2 + t + float(rng.uniform(0, 0.1))
+        for _ in range(int(rng.integers(2, 5))):  # a few runs of books, some gaps between
+            w = float(rng.uniform(0.08, 0.22))
+            if y + w > sy / 2 - t:
+                break
+            hb = min(gap - t - 0.02, float(rng.uniform(0.18, 0.28)))
+            parts.append(box((-0.01, y + w / 2, z + t / 2 + hb / 2), (sx / 2 - 0.04, w / 2, hb / 2),
+                             palette[int(rng.integers(len(palette)))]))
+            y += w + float(rng.uniform(0.0, 0.12))
     return parts
-
-
-def decal_color(seed: int, k: int) -> RGB:
-    """A second book colour for the spines' face."""
-    names = ("white", "cream", "red", "blue", "yellow", "black")
-    return COLORS[names[(seed >> (k + 5)) % len(names)]]
 
 
 def counter(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:

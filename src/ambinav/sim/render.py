@@ -158,6 +158,8 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
     if not scene.snapshot_points:
         raise InputError(f"scene {scene.name!r} has no snapshot points to render from.")
     out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a directory; --out needs a directory.")
     out.mkdir(parents=True, exist_ok=True)
     (out / "scene.json").write_text(json.dumps(scene.to_dict(), indent=1), encoding="utf-8")
     K = CameraIntrinsics.from_fov(width, height, hfov)
