@@ -179,9 +179,10 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     out = {"n_points": nk, "ok": ok, "yaw": np.zeros(n), "center": np.zeros((n, 3)),
            "size": np.zeros((n, 3)), "visible": np.zeros((n, 4, 2))}
     rects = []
+    xy_rows = grid[:2].transpose(1, 2, 0)  # (n, M, 2)
+    blank = np.zeros((3, 2), np.float32)
     for i in range(n):  # the rectangle fit is the one step per detection
-        pts = np.stack([X[i][keep[i]], Y[i][keep[i]]], axis=1) if ok[i] else np.zeros((3, 2), np.float32)
-        rect = cv2.minAreaRect(pts)
+        rect = cv2.minAreaRect(xy_rows[i][keep[i]] if ok[i] else blank)
         rects.append(rect)
         out["visible"][i] = cv2.boxPoints(rect)
     if estimator == "mean":
@@ -199,10 +200,11 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     a_lo, a_hi = _row_quantiles(a, keep, nk, (0.03, 0.97))
     bottom, top = _row_quantiles(Z, keep, nk, (0.01, 0.99))
     has_prior = np.isfinite(prior[:, 0])
+    prior0 = np.where(has_prior[:, None], prior, 0.0)
     fits = [_fit_yaw(rect, prior[i] if has_prior[i] else None) for i, rect in enumerate(rects)]
     yaw = np.array([f[0] for f in fits], float)
     dims = np.array([f[1] for f in fits], float).reshape(n, 2)
-    shape = np.where(has_prior[:, None], np.nan_to_num(prior[:, :2]), dims)
+    shape = np.where(has_prior[:, None], prior0[:, :2], dims)
     rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
     c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
     depth_along = shape[:, 0] * c + shape[:, 1] * s_
@@ -215,8 +217,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     across = np.where(one_side & cuts["left"], s_lo + width_across / 2, across)
     across = np.where(one_side & cuts["right"], s_hi - width_across / 2, across)
     xy = cam[:, :2] + along[:, None] * ray + across[:, None] * perp
-    dims = np.where(has_prior[:, None], np.maximum(dims, np.nan_to_num(prior[:, :2])), dims)
-    ph = np.nan_to_num(prior[:, 2])
+    dims = np.maximum(dims, prior0[:, :2])
+    ph = prior0[:, 2]
     bottom = np.where(has_prior & cuts["bottom"], np.maximum(0.0, np.minimum(bottom, top - ph)), bottom)
     top = np.where(has_prior & cuts["top"], np.maximum(top, bottom + ph), top)
     bottom = np.where(bottom < 0.12, 0.0, bottom)  # on the floor; its lowest cm fell in the floor band
