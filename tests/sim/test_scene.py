@@ -126,3 +126,18 @@ def test_cafeteria_scale_validation_is_fast():
     SceneSpec.model_validate(spec)
     assert time.perf_counter() - t < 2.0
     assert np.isfinite(t)
+
+
+def test_things_may_stand_on_a_chair_seat():
+    spec = {"room": {"polygon": [[0, 0], [5, 0], [5, 5], [0, 5]]},
+            "objects": [{"id": "c", "category": "chair", "position": [2, 2], "style": "high"},
+                        {"id": "b", "category": "backpack", "position": [2, 2], "on": "c", "size": [0.2, 0.3, 0.4]},
+                        {"id": "c2", "category": "chair", "position": [3.5, 2]},
+                        {"id": "b2", "category": "book", "position": [3.5, 2.0], "on": "c2"},
+                        {"id": "b3", "category": "book", "position": [3.5, 2.05], "on": "c2"}]}
+    with pytest.raises(InputError, match="'b2' overlaps object 'b3'"):
+        SceneSpec.model_validate(spec)  # two things on one seat still may not overlap
+    spec["objects"].pop()
+    scene = SceneSpec.model_validate(spec)
+    seat = object_box(scene, "b")[0][2] - 0.2
+    assert seat == pytest.approx(0.755 * CATEGORIES["chair"].style_sizes["high"][2])

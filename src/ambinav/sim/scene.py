@@ -73,17 +73,19 @@ class Category:
     wall: bool = False
     elevation: float = 0.0
     style_sizes: dict[str, tuple[float, float, float]] = field(default_factory=dict)
+    style_surface: dict[str, float] = field(default_factory=dict)
 
 
 CATEGORIES: dict[str, Category] = {
     "chair": Category((0.55, 0.55, 0.90), ("black", "blue", "red", "gray", "green", "orange", "wood"),
-                      ("office", "four-leg", "high"), surface=0.5,
-                      style_sizes={"four-leg": (0.50, 0.46, 0.85), "high": (0.45, 0.45, 1.05)}),
+                      ("office", "four-leg", "high"), surface=0.53,
+                      style_sizes={"four-leg": (0.50, 0.46, 0.85), "high": (0.45, 0.45, 1.05)},
+                      style_surface={"four-leg": 0.55, "high": 0.755}),
     "table": Category((1.60, 0.80, 0.75), ("wood", "white", "dark wood", "gray"), ("rect", "round"),
                       surface=1.0, style_sizes={"round": (0.90, 0.90, 0.75)}),
     "desk": Category((0.70, 1.40, 0.75), ("white", "wood", "gray", "dark wood"), surface=1.0),
     "sofa": Category((0.90, 2.00, 0.85), ("gray", "blue", "beige", "brown", "green", "red"),
-                     ("three-seat", "armchair"), surface=0.5,
+                     ("three-seat", "armchair"), surface=0.51,
                      style_sizes={"armchair": (0.85, 0.90, 0.85)}),
     "coffee table": Category((0.60, 1.10, 0.45), ("wood", "dark wood", "white", "black"), surface=1.0),
     "cabinet": Category((0.45, 0.90, 1.00), ("white", "gray", "wood", "light gray"), surface=1.0),
@@ -308,9 +310,15 @@ def base_height(scene: SceneSpec, obj: SceneObject) -> float:
         seen.add(cur.id)
         sup = scene.by_id[cur.on]
         z += cur.elevation or 0.0
-        z += sup.size[2] * (sup.info.surface or 1.0)
+        z += sup.size[2] * surface_fraction(sup)
         cur = sup
     return z + (cur.elevation or 0.0)
+
+
+def surface_fraction(obj: SceneObject) -> float:
+    """Where things stand on the object, as a fraction of its height (a chair's seat, a table's top)."""
+    info = obj.info
+    return info.style_surface.get(obj.style or "", info.surface or 1.0)
 
 
 def object_box(scene: SceneSpec, oid: str) -> tuple[np.ndarray, np.ndarray, float]:
@@ -432,11 +440,20 @@ def _check_scene(scene: SceneSpec) -> None:
         & (lo[:, None, 1] < hi[None, :, 1] - OVERLAP_TOLERANCE) & (lo[None, :, 1] < hi[:, None, 1] - OVERLAP_TOLERANCE)
         & (z0[:, None] < z1[None, :] - OVERLAP_TOLERANCE) & (z0[None, :] < z1[:, None] - OVERLAP_TOLERANCE), 1))
     is_window = np.array([o.category == "window" for o in scene.objects])
+    def supports(o: SceneObject) -> set[str]:
+        out, cur = set(), o
+        while cur.on is not None:
+            out.add(cur.on)
+            cur = by_id[cur.on]
+        return out
+
     for i, j in cand:
         if is_window[i] or is_window[j]:
             continue  # a window is an opening in the wall: furniture may stand below or before it
+        a, b = scene.objects[i], scene.objects[j]
+        if a.id in supports(b) or b.id in supports(a):
+            continue  # a backpack on a chair's seat is inside the chair's box, not in the chair
         if _rects_overlap(fps[i], fps[j], OVERLAP_TOLERANCE):
-            a, b = scene.objects[i], scene.objects[j]
             raise InputError(f"object {a.id!r} overlaps object {b.id!r} (field 'position').")
     _check_points(scene, poly, fps, [z0[i] < ROBOT_HEIGHT for i in range(n)])
 
