@@ -19,6 +19,7 @@ import sys
 import time
 
 import numpy as np
+from scipy import ndimage
 
 from ambinav.errors import AmbinavError
 from ambinav.geometry.camera import Pose2D
@@ -63,7 +64,9 @@ def main() -> None:
     t0 = time.perf_counter()
     cmap = build_costmap(grid)
     t_costmap = time.perf_counter() - t0
-    free = np.argwhere(np.isfinite(cmap.weights))
+    # the largest connected free space (a crowded hall leaves islands the robot cannot reach)
+    labels, _ = ndimage.label(np.isfinite(cmap.weights), structure=np.ones((3, 3), bool))
+    free = np.argwhere(labels == np.argmax(np.bincount(labels.ravel())[1:]) + 1)
     xy = cmap.to_world(free)
     # the farthest-apart free cells along both diagonals: "across the cafeteria"
     queries = []

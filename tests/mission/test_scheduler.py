@@ -28,10 +28,11 @@ def _later(seconds: float) -> datetime:
 
 def test_runs_in_time_then_priority_order(tmp_path):
     s = Scheduler(tmp_path / "m.db")
-    late = s.add(Mission(target="table1", time=_later(0.4)))
+    base = _later(0.0)
+    late = s.add(Mission(target="table1", time=base + timedelta(seconds=0.6)))
     low = s.add(Mission(target="chair1", priority=0))
     high = s.add(Mission(target="chair2", priority=5))
-    soon = s.add(Mission(target="sofa1", time=_later(0.2), priority=9))
+    soon = s.add(Mission(target="sofa1", time=base + timedelta(seconds=0.3), priority=9))
     assert [m.status for m in (late, low, high, soon)] == [Status.SCHEDULED] * 4
     order = []
 

@@ -56,3 +56,18 @@ FakeRosbridge = _load_fake().FakeRosbridge
 def fake_bridge():
     """A factory: ``with fake_bridge(nav2="abort") as b: ...``."""
     return FakeRosbridge
+
+
+@pytest.fixture(scope="session")
+def demo_room(tmp_path_factory):
+    """simgen's meeting-room-1 rendered by the simulator (small images), and its Level-1 map."""
+    from ambinav.mapping.level1 import build_object_map
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.generate import generate_scene
+    from ambinav.sim.render import render_scene
+
+    out = tmp_path_factory.mktemp("demo_room")
+    dirs = render_scene(generate_scene("meeting-room-1", 0), out, width=160, height=120, noise=False)
+    omap = build_object_map([load_sweep(d) for d in dirs])
+    omap.save(out / "objects.json")
+    return out

@@ -122,8 +122,10 @@ def test_plan_bad_input(meeting_room):
         plan(build_costmap(type(grid)(walled, grid.resolution, grid.origin)), Pose2D(1.5, 1.5), Pose2D(6.5, 5.5))
     unknown = grid.data.copy()
     unknown[:] = UNKNOWN
+    blind = type(grid)(unknown, grid.resolution, grid.origin)
     with pytest.raises(InputError, match="inside an obstacle"):
-        plan(build_costmap(type(grid)(unknown, grid.resolution, grid.origin)), Pose2D(1.5, 1.5), Pose2D(6.5, 5.5))
+        plan(build_costmap(blind, unknown_is_obstacle=True), Pose2D(1.5, 1.5), Pose2D(6.5, 5.5))
+    assert len(plan(build_costmap(blind), Pose2D(1.5, 1.5), Pose2D(6.5, 5.5))) == 2  # unknown: passable
 
 
 def test_start_inside_the_soft_zone_can_leave_it(meeting_room):

@@ -25,6 +25,7 @@ ROBOT_RADIUS = 0.25  # m, the simulated robot's (sim/scene.py uses the same)
 ROBOT_HEIGHT = 1.3  # m; an object whose bottom is higher (a wall TV) does not block the robot
 INFLATION = 0.35  # m beyond the radius where paths pay extra to keep away from obstacles
 INFLATION_COST = 8.0  # extra cost per cell right at the lethal border, falling to 0 at INFLATION
+UNKNOWN_COST = 10.0  # extra cost of an unknown cell when unknown space is passable
 
 
 @dataclass
@@ -66,6 +67,11 @@ class Costmap:
     def inside(self, rc) -> np.ndarray:
         return self.grid.inside(rc)
 
+    @property
+    def unknown(self) -> np.ndarray:
+        """(rows, cols) bool: cells the map has no reading for (and that are not obstacles)."""
+        return (np.asarray(self.grid.data) == UNKNOWN) & ~self.obstacle
+
     def clearance_at(self, xy) -> np.ndarray:
         """(n,) clearance (m) at map-frame points; -inf off the map."""
         rc = self.to_cells(xy)
@@ -77,9 +83,13 @@ class Costmap:
 
 def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
                   robot_radius: float = ROBOT_RADIUS, inflation: float = INFLATION,
-                  unknown_is_obstacle: bool = True, exclude: tuple[str, ...] = ()) -> Costmap:
-    """Obstacles = occupied cells (+ unknown ones) + object footprints (except ``exclude`` ids),
-    lethal where the clearance is below ``robot_radius``, a soft cost up to ``inflation`` beyond."""
+                  unknown_is_obstacle: bool = False, exclude: tuple[str, ...] = ()) -> Costmap:
+    """Obstacles = occupied cells + object footprints (except ``exclude`` ids), lethal where the
+    clearance is below ``robot_radius``, a soft cost up to ``inflation`` beyond.
+
+    Unknown cells (LiDAR shadows behind furniture, seen by the camera but not the scanner) are
+    passable at ``UNKNOWN_COST`` extra, like Nav2's ``allow_unknown``; with
+    ``unknown_is_obstacle`` they are obstacles instead."""
     if not math.isfinite(robot_radius) or robot_radius <= 0:
         raise InputError(f"robot radius must be a positive number of metres, got {robot_radius!r}.")
     data = np.asarray(grid.data)
@@ -88,7 +98,10 @@ def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
         obstacle |= data == UNKNOWN
     if omap is not None:
         obstacle |= footprint_mask(grid, [o for o in omap.objects if o.id not in exclude])
-    return costmap_from_obstacles(grid, obstacle, robot_radius=robot_radius, inflation=inflation)
+    cmap = costmap_from_obstacles(grid, obstacle, robot_radius=robot_radius, inflation=inflation)
+    if not unknown_is_obstacle:
+        cmap.weights[(data == UNKNOWN) & np.isfinite(cmap.weights)] += UNKNOWN_COST
+    return cmap
 
 
 def costmap_from_obstacles(grid: OccupancyGrid, obstacle: np.ndarray, *, robot_radius: float = ROBOT_RADIUS,

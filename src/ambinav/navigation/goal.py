@@ -26,6 +26,7 @@ from ambinav.mapping.occupancy import OccupancyGrid
 from ambinav.navigation.costmap import ROBOT_RADIUS, Costmap, build_costmap, footprint_mask
 
 MARGIN = 0.15  # m between the robot's body and the object's footprint
+UNSEEN_PENALTY = 0.5  # score (rad-equivalent) added to a goal cell the map has no reading for
 SIDE_TOLERANCES = (math.radians(30), math.radians(90), math.pi)  # preferred side, then fallbacks
 
 
@@ -95,7 +96,9 @@ def choose_goal(omap: ObjectMap, obj_id: str, grid: OccupancyGrid | Costmap, *,
                     continue
                 # among the acceptable cells: closest to the wanted bearing, then most clearance
                 clear = cmap.clearance[rc[ok, 0], rc[ok, 1]]
-                score = off[ok] - 0.2 * np.minimum(clear, 1.0)
+                # a cell the map saw free beats an unknown one (a LiDAR shadow may hide anything)
+                unseen = cmap.unknown[rc[ok, 0], rc[ok, 1]]
+                score = off[ok] - 0.2 * np.minimum(clear, 1.0) + UNSEEN_PENALTY * unseen
                 if origin is not None and label == "nearest":
                     score = score + 0.1 * np.hypot(xy[ok, 0] - origin.x, xy[ok, 1] - origin.y)
                 best = np.flatnonzero(ok)[int(np.argmin(score))]

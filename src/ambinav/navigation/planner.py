@@ -138,9 +138,11 @@ def _escape_start(costmap: Costmap, s: tuple[int, int]) -> np.ndarray:
 
 def segment_clear(costmap: Costmap, a, b, min_clearance: float) -> bool:
     """Whether the segment from ``a`` (2,) to ``b`` (2,) keeps ``min_clearance`` metres from
-    every obstacle along its whole length (sampled every quarter cell)."""
+    every obstacle, sampled every half cell: clearance changes by at most 1 m per metre, so
+    between samples it dips at most a quarter cell below them (the ``slack`` of ``simplify``
+    covers that)."""
     a, b = np.asarray(a, float), np.asarray(b, float)
-    k = max(2, int(math.ceil(np.linalg.norm(b - a) / (costmap.resolution / 4))) + 1)
+    k = max(2, int(math.ceil(np.linalg.norm(b - a) / (costmap.resolution / 2))) + 1)
     t = np.linspace(0.0, 1.0, k)[:, None]
     return bool((costmap.clearance_at(a + (b - a) * t) >= min_clearance - 1e-6).all())
 

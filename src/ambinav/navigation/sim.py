@@ -34,8 +34,15 @@ from ambinav.navigation.base import (
     NavResult,
     register_navigator,
 )
-from ambinav.navigation.costmap import ROBOT_HEIGHT, ROBOT_RADIUS, Costmap, build_costmap
-from ambinav.navigation.planner import path_length, plan
+from ambinav.navigation.costmap import (
+    ROBOT_HEIGHT,
+    ROBOT_RADIUS,
+    UNKNOWN_COST,
+    Costmap,
+    build_costmap,
+    costmap_from_obstacles,
+)
+from ambinav.navigation.planner import path_length, plan, segment_clear
 
 # --- the true geometry of a scene -------------------------------------------------------------
 
@@ -110,18 +117,25 @@ def scene_grid(scene, resolution: float = 0.05, pad: float = 0.5,
     world = scene if isinstance(scene, SceneWorld) else SceneWorld.from_scene(scene, robot_height)
     lo, hi = world.polygon.min(axis=0) - pad, world.polygon.max(axis=0) + pad
     cols, rows = (np.ceil((hi - lo) / resolution)).astype(int)
-    mask = np.zeros((rows, cols), np.uint8)
-    to_px = lambda p: np.round(((np.asarray(p) - lo) / resolution - 0.5) * 8).astype(np.int32)  # noqa: E731
+    grid = OccupancyGrid(np.zeros((rows, cols), np.int8), resolution, (float(lo[0]), float(lo[1]), 0.0))
+    grid.data = np.where(world_mask(world, grid), OCCUPIED, FREE).astype(np.int8)
+    return grid
+
+
+def world_mask(world: SceneWorld, grid: OccupancyGrid) -> np.ndarray:
+    """(rows, cols) bool on ``grid``'s cells: outside the room or under a blocking object."""
+    lo = np.asarray(grid.origin[:2], float)
+    res = grid.resolution
+    mask = np.zeros(grid.shape, np.uint8)
+    to_px = lambda p: np.round(((np.asarray(p) - lo) / res - 0.5) * 8).astype(np.int32)  # noqa: E731
     cv2.fillPoly(mask, [to_px(world.polygon)], 1, shift=3)
     rects = []
     for c, yaw, h in zip(world.centers, world.yaws, world.half, strict=True):
         R = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
-        corners = (np.array([[h[0], h[1]], [-h[0], h[1]], [-h[0], -h[1]], [h[0], -h[1]]]) @ R.T) + c
-        rects.append(to_px(corners))
+        rects.append(to_px((np.array([[h[0], h[1]], [-h[0], h[1]], [-h[0], -h[1]], [h[0], -h[1]]]) @ R.T) + c))
     if rects:
         cv2.fillPoly(mask, rects, 0, shift=3)
-    data = np.where(mask > 0, FREE, OCCUPIED).astype(np.int8)
-    return OccupancyGrid(data, resolution, (float(lo[0]), float(lo[1]), 0.0))
+    return mask == 0
 
 
 # --- the robot and its controller --------------------------------------------------------------
@@ -134,6 +148,9 @@ class DriveLimits:
     xy_tolerance: float = 0.08  # m: "arrived" when this close to the goal position...
     yaw_tolerance: float = 0.1  # rad: ...and facing the goal yaw this closely
     dt: float = 0.05  # s of simulated time per step
+    sensor_range: float = 1.5  # m: the obstacle-avoidance depth camera (0 = none)
+    sensor_fov: float = math.radians(90)  # rad, centred on the heading
+    sense_period: float = 0.25  # s between obstacle updates
 
 
 def pursuit_target(path: np.ndarray, xy: np.ndarray, seg: int, lookahead: float) -> tuple[np.ndarray, int]:
@@ -187,7 +204,8 @@ def step_pose(pose: Pose2D, v: float, w: float, dt: float) -> Pose2D:
 # --- the navigator -------------------------------------------------------------------------------
 
 class SimNavigator:
-    """Plans on the costmap, drives with pure pursuit, judges collisions on the scene."""
+    """Plans on the costmap, drives with pure pursuit, senses nearby obstacles the map missed
+    (as the robot's obstacle-avoidance camera would) and replans; judges collisions on the scene."""
 
     name = "sim"
 
@@ -203,8 +221,10 @@ class SimNavigator:
             omap = ObjectMap.load(omap)
         self.omap = omap
         self.grid = grid if grid is not None else (costmap.grid if costmap else scene_grid(self.world))
-        self.costmap = costmap or build_costmap(self.grid, omap, robot_radius=robot_radius)
         self.robot_radius = robot_radius
+        self.costmap = costmap or build_costmap(self.grid, omap, robot_radius=robot_radius)
+        self._truth = world_mask(self.world, self.grid)  # what the camera would see, on the map's cells
+        self._cells_xy = None
         self.limits = limits or DriveLimits()
         self.realtime = realtime  # 0 = as fast as possible, 1 = wall-clock speed
         if start is None and scene is not None:
@@ -220,23 +240,54 @@ class SimNavigator:
     def close(self) -> None:
         pass
 
+    def sense(self) -> bool:
+        """Add true obstacles inside the sensor cone to the costmap; True when something new."""
+        lim = self.limits
+        if lim.sensor_range <= 0:
+            return False
+        res, (rows, cols) = self.grid.resolution, self.grid.shape
+        r = int(math.ceil(lim.sensor_range / res))
+        c0 = self.costmap.to_cells([[self.pose.x, self.pose.y]])[0]
+        r0, r1 = max(0, c0[0] - r), min(rows, c0[0] + r + 1)
+        k0, k1 = max(0, c0[1] - r), min(cols, c0[1] + r + 1)
+        if r0 >= r1 or k0 >= k1:
+            return False
+        new = self._truth[r0:r1, k0:k1] & ~self.costmap.obstacle[r0:r1, k0:k1]
+        if not new.any():
+            return False
+        rr, kk = np.nonzero(new)
+        xy = self.costmap.to_world(np.stack([rr + r0, kk + k0], axis=1))
+        d = xy - (self.pose.x, self.pose.y)
+        seen = (np.hypot(d[:, 0], d[:, 1]) <= lim.sensor_range) & (
+            np.abs(wrap_angle(np.arctan2(d[:, 1], d[:, 0]) - self.pose.yaw)) <= lim.sensor_fov / 2)
+        if not seen.any():
+            return False
+        obstacle = self.costmap.obstacle.copy()
+        obstacle[rr[seen] + r0, kk[seen] + k0] = True
+        fresh = costmap_from_obstacles(self.grid, obstacle, robot_radius=self.robot_radius)
+        fresh.weights[fresh.unknown & np.isfinite(fresh.weights)] += UNKNOWN_COST
+        self.costmap = fresh
+        return True
+
     def navigate(self, goal: Pose2D, *, cancel: threading.Event | None = None,
                  feedback: Feedback | None = None) -> NavResult:
         lim = self.limits
+        self.sense()
         try:
             path = plan(self.costmap, self.pose, goal)
         except InputError as e:
             return NavResult(FAILED, f"no plan: {e}", self.pose)
-        length = path_length(path)
-        budget = 3.0 * length / lim.max_speed + 4.0 * math.pi / lim.max_turn + 10.0
-        t, seg, driven = 0.0, 0, 0.0
+        first_length = path_length(path)
+        budget = 3.0 * first_length / lim.max_speed + 4.0 * math.pi / lim.max_turn + 20.0
+        t, seg, driven, replans = 0.0, 0, 0.0, 0
         min_clear, min_what = math.inf, ""
         gxy = np.array([goal.x, goal.y])
-        last_fb = -1.0
+        last_fb = last_sense = 0.0
         phase = "drive"
+        stats = lambda: {"replans": replans, "plan_length": round(first_length, 3)}  # noqa: E731
         while True:
             if cancel is not None and cancel.is_set():
-                return self._result(CANCELLED, "cancelled while driving", path, driven, t, min_clear, min_what)
+                return self._result(CANCELLED, "cancelled while driving", driven, t, min_clear, min_what, stats())
             dist = float(np.hypot(*(gxy - (self.pose.x, self.pose.y))))
             yaw_err = float(wrap_angle(goal.yaw - self.pose.yaw))
             if phase == "drive" and dist <= lim.xy_tolerance * 0.5:
@@ -245,7 +296,16 @@ class SimNavigator:
                 break
             if t > budget:
                 return self._result(FAILED, f"did not arrive within {budget:.0f} s; stopped {dist:.2f} m "
-                                    "from the goal", path, driven, t, min_clear, min_what)
+                                    "from the goal", driven, t, min_clear, min_what, stats())
+            if phase == "drive" and t - last_sense >= lim.sense_period:
+                last_sense = t
+                if self.sense() and not _path_clear(self.costmap, self.pose, path[seg + 1:]):
+                    replans += 1
+                    try:
+                        path, seg = plan(self.costmap, self.pose, goal), 0
+                    except InputError as e:
+                        return self._result(FAILED, f"an obstacle the map did not show blocks the way: {e}",
+                                            driven, t, min_clear, min_what, stats())
             if phase == "drive":
                 target, seg = pursuit_target(path, np.array([self.pose.x, self.pose.y]), seg, lim.lookahead)
                 v, w = pure_pursuit(self.pose, target, dist, lim)
@@ -256,11 +316,11 @@ class SimNavigator:
             nxt = step_pose(self.pose, v, w, lim.dt)
             (clear,), (what,) = self.world.clearance(np.array([[nxt.x, nxt.y]]))
             clear -= self.robot_radius
-            if clear < min_clear:
-                min_clear, min_what = float(clear), what
             if clear <= 0.0:
                 return self._result(FAILED, f"stopped before hitting {_name(what)} at ({nxt.x:.2f}, "
-                                    f"{nxt.y:.2f})", path, driven, t, min_clear, min_what)
+                                    f"{nxt.y:.2f})", driven, t, min_clear, min_what, stats())
+            if clear < min_clear:
+                min_clear, min_what = float(clear), what
             driven += math.hypot(nxt.x - self.pose.x, nxt.y - self.pose.y)
             self.pose = nxt
             self.trajectory.append(nxt)
@@ -273,12 +333,16 @@ class SimNavigator:
         dist = float(np.hypot(goal.x - self.pose.x, goal.y - self.pose.y))
         yaw_err = abs(float(wrap_angle(goal.yaw - self.pose.yaw)))
         return self._result(SUCCEEDED, f"arrived {dist:.2f} m and {math.degrees(yaw_err):.0f} deg from the goal",
-                            path, driven, t, min_clear, min_what)
+                            driven, t, min_clear, min_what, stats())
 
-    def _result(self, status, reason, path, driven, t, min_clear, min_what) -> NavResult:
-        return NavResult(status, reason, self.pose, path, round(driven, 3), round(t, 2),
-                         {"min_clearance": round(min_clear, 3), "closest": min_what,
-                          "plan_length": round(path_length(path), 3)})
+    def _result(self, status, reason, driven, t, min_clear, min_what, stats) -> NavResult:
+        return NavResult(status, reason, self.pose, None, round(driven, 3), round(t, 2),
+                         {"min_clearance": round(min_clear, 3), "closest": min_what, **stats})
+
+
+def _path_clear(cmap: Costmap, pose: Pose2D, rest: np.ndarray) -> bool:
+    pts = np.vstack([[pose.x, pose.y], rest]) if len(rest) else np.array([[pose.x, pose.y]])
+    return all(segment_clear(cmap, a, b, cmap.robot_radius) for a, b in zip(pts[:-1], pts[1:], strict=True))
 
 
 def _name(what: str) -> str:
