@@ -1,28 +1,93 @@
-"""Commands of ambinav.web (registered on the main app by ambinav.cli).
+"""Commands of ambinav.web: ``demo`` and ``serve``.
 
     ambinav demo --out out/demo
+    ambinav serve --port 8000                     # then open the printed address
+    ambinav serve --backend ros2 --rosbridge ws://robot:9090 --map objects.json --grid map.yaml
 """
 
+from __future__ import annotations
+
+import sys
 from pathlib import Path
 
 import typer
 
 
+def demo(
+    out: Path = typer.Option(Path("out/demo"), "--out", help="Output directory (report.html, summary.json)."),
+    perception: str = typer.Option("ssd", "--perception", help="ssd (offline model, sim only where it must) or sim."),
+    seed: int = typer.Option(0, "--seed", help="Layout seed of the meeting room."),
+) -> None:
+    """The whole pipeline on the built-in meeting room: map, dialogue, mission, drive, report."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from ambinav.web.demo import run_demo
+
+    con = Console(highlight=False)
+    labels = {"generate": "generating the meeting room", "render": "rendering the sweep and LiDAR map",
+              "map": "Level-1: detecting, segmenting and fusing objects", "dialogue": "talking to the robot",
+              "mission": "queueing the mission", "plan": "planning the path", "drive": "driving the robot",
+              "report": "writing the report"}
+    with con.status("starting") as status:
+        s = run_demo(out, perception=perception, seed=seed,
+                     on_stage=lambda name: status.update(labels.get(name, name) + " ..."))
+    for note in s["perception"]:
+        con.print(f"[yellow]perception:[/yellow] {note}")
+    for t in s["dialogue"]:
+        con.print(f"[bold blue]you>[/bold blue] {t['user']}")
+        con.print(f"[bold]robot>[/bold] {t['robot']}  [dim]({len(t['candidates'])} candidates)[/dim]")
+    tab = Table(title=f"ambinav demo: {s['space']}", show_header=False)
+    tab.add_row("target", f"{s['target']} (scene object {s['scene_target']})")
+    tab.add_row("mission", f"{s['mission']['id']} {s['mission']['status']}: {s['mission']['reason']}")
+    tab.add_row("arrived", f"{'yes' if s['arrived'] else 'no'}, {s['distance_to_goal']:.2f} m from the goal")
+    tab.add_row("turns", str(s["turns"]))
+    tab.add_row("objects", f"{s['objects']} ({', '.join(s['categories'])})")
+    tab.add_row("path", f"planned {s['planned_length']:.2f} m, driven {s['driven_length']:.2f} m")
+    tab.add_row("timings", ", ".join(f"{k} {v:.1f} s" for k, v in s["timings"].items()))
+    con.print(tab)
+    con.print(f"report: {out / 'report.html'}\nsummary: {out / 'summary.json'}")
+    if not s["arrived"]:
+        raise SystemExit(1)
+
+
+def serve(
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to bind; anything but loopback exposes the robot."),
+    port: int = typer.Option(8000, "--port", help="TCP port."),
+    backend: str = typer.Option("sim", "--backend", help="sim (the simulated robot), ros2 or ros1."),
+    rosbridge: str = typer.Option("ws://127.0.0.1:9090", "--rosbridge", help="rosbridge address for ros2/ros1."),
+    db: Path = typer.Option(None, "--db", help="SQLite file for maps, dialogues and missions (default: DATA/console.db)."),
+    data: Path = typer.Option(Path("out/console"), "--data", help="Directory for renders and map files."),
+    scene: Path = typer.Option(None, "--scene", help="sim: scene.json to use (default: the built-in meeting room)."),
+    map_path: Path = typer.Option(None, "--map", help="objects.json to start from (a robot's map)."),
+    grid: Path = typer.Option(None, "--grid", help="map.yaml occupancy map that goes with --map."),
+    perception: str = typer.Option("ssd", "--perception", help="sim backend: ssd (sim fallback where it must) or sim."),
+    speed: float = typer.Option(1.0, "--speed", help="sim backend: how many times faster than real time the robot drives."),
+) -> None:
+    """The operator console and the robot's JSON API (OpenAPI at /openapi.json)."""
+    import uvicorn
+
+    from ambinav.web.app import create_app
+    from ambinav.web.console import ConsoleConfig, is_loopback, make_token
+
+    token, generated = make_token()
+    cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
+                        grid=grid, perception=perception, speed=speed, host=host)
+    app = create_app(cfg, token)
+    shown = "localhost" if host in ("127.0.0.1", "::1", "localhost") else host
+    url = f"http://{shown}:{port}/"
+    if not is_loopback(host):
+        print(f"warning: --host {host} exposes the robot to the network; every request then needs the "
+              "token, and the traffic is not encrypted (put it behind TLS).", file=sys.stderr)
+    if generated:
+        print(f"ambinav console: open {url}#token={token}\n(the token, for POST/DELETE as "
+              f"'Authorization: Bearer TOKEN': {token}; set AMBINAV_TOKEN to choose it)", file=sys.stderr)
+    else:
+        print(f"ambinav console: open {url} (token from AMBINAV_TOKEN)", file=sys.stderr)
+    uvicorn.run(app, host=host, port=port, log_level="warning", access_log=False)
+
+
 def register(app: typer.Typer) -> None:
     """Add this package's commands to the main app."""
-
-    @app.command()
-    def demo(out: Path = typer.Option(Path("out/demo"), "--out", help="Output directory.")) -> None:
-        """Render the built-in meeting room and write its contact sheet (provisional demo)."""
-        from ambinav.sim.cli import render_with_progress
-        from ambinav.sim.scene import SceneSpec, load_scene
-
-        try:
-            from ambinav.sim.generate import generate_scene
-
-            spec = SceneSpec.model_validate(generate_scene("meeting-room-1", 0))
-        except ImportError:
-            spec = load_scene(Path(__file__).parents[1] / "sim" / "scenes" / "meeting-room.json")
-        render_with_progress(spec, out)
-        print(f"contact sheet: {out / 'contact.png'}")
-        print(f"sweeps: {', '.join(str(out / p.id) for p in spec.snapshot_points)}; maps: {out / 'map.yaml'}")
+    app.command("demo")(demo)
+    app.command("serve")(serve)
