@@ -534,7 +534,7 @@ def classroom(rng: np.random.Generator) -> Layout | None:
     pitch_y = td + 0.5 + rng.uniform(0.2, 0.3)
     y_top = d - front_depth
     rows = int(min(6, (y_top - 0.15) // pitch_y))
-    target = int(rng.integers(38, 43))
+    target = int(rng.integers(39, 44))
     group = int(rng.choice([2, 2, 3]))
     for cols in range(int(math.ceil(target / rows)), 3, -1):
         n_groups = int(math.ceil(cols / group))
@@ -559,15 +559,17 @@ def classroom(rng: np.random.Generator) -> Layout | None:
     chair_style = str(rng.choice(["four-leg", "four-leg", "office"]))
     # All tables first, so that a chair pushed back never takes the place of the next row's table.
     tables = [_table(lay, (x, y), rng.normal(0, 0.03), (tw, td, 0.72), t_color) for _, _, x, y in slots]
+    chairs = []
     for t in tables:
         if t is None:
             continue
-        if rng.random() < 0.96:
-            chair = seat(lay, t, rect_spots(t, (1, 0))[0], color=seat_color(), style=chair_style, mess=0.25)
-            if chair is not None and rng.random() < 0.12:
-                _backpack_by(lay, chair)
+        if rng.random() < 0.98:
+            chairs.append(seat(lay, t, rect_spots(t, (1, 0))[0], color=seat_color(), style=chair_style, mess=0.25))
         if rng.random() < 0.4:
             _things_on(lay, t, int(rng.integers(1, 3)), ("book", "book", "bottle", "laptop", "cup"))
+    for chair in chairs:   # bags last: a bag on the floor must not take a neighbour's seat
+        if chair is not None and rng.random() < 0.12:
+            _backpack_by(lay, chair)
     for _ in range(20):
         if lay.against_wall("cabinet", 0, rng.uniform(0.1, 0.9), color=_color(rng, "cabinet"),
                             size=(0.45, rng.uniform(0.9, 1.6), 1.0)) is not None:
