@@ -37,16 +37,20 @@ def _backproject(depth: np.ndarray, K: CameraIntrinsics, T: np.ndarray) -> np.nd
     return _rays_map(K, T) * depth[..., None] + T[:3, 3]
 
 
-@pytest.mark.parametrize("yaw, pitch", [(0.0, 0.15), (0.5, 0.0), (-0.3, 0.3)])
-def test_wall_depth_equals_analytic_distance(yaw, pitch):
+K_ODD = CameraIntrinsics(160, 120, 150.0, 130.0, 90.0, 50.0)  # non-square pixels, off-centre
+
+
+@pytest.mark.parametrize("yaw, pitch, K", [(0.0, 0.15, K_SMALL), (0.5, 0.0, K_SMALL), (-0.3, 0.3, K_SMALL),
+                                           (0.3, 0.1, K_ODD)])
+def test_wall_depth_equals_analytic_distance(yaw, pitch, K):
     empty = SceneSpec.model_validate({"room": {"polygon": [[0, 0], [6, 0], [6, 4], [0, 4]], "height": 2.8},
                                       "snapshot_points": [{"id": "p", "pose": [2, 2, 0]}]})
     mount = CameraMount(height=1.1, pitch=pitch)
-    with Simulator(empty, K_SMALL, mount) as s:
+    with Simulator(empty, K, mount) as s:
         pose = Pose2D(2.0, 2.0, yaw)
         _, depth, inst = s.view(pose)
     T = T_map_cam_from(pose, mount)
-    ray = _rays_map(K_SMALL, T)
+    ray = _rays_map(K, T)
     with np.errstate(divide="ignore", invalid="ignore"):
         t = (6.0 - T[0, 3]) / ray[..., 0]  # z-depth where each ray meets the wall x = 6
     hit = T[:3, 3] + ray * t[..., None]

@@ -49,15 +49,18 @@ class Simulator:
                  mount: CameraMount = DEFAULT_MOUNT):
         self.scene = as_scene(scene)
         K = intrinsics or CameraIntrinsics.from_fov(640, 480, DEFAULT_HFOV)
-        if abs(K.fx - K.fy) > 1e-6 * K.fx or abs(K.cx - K.width / 2) > 1e-6 or abs(K.cy - K.height / 2) > 1e-6:
-            raise InputError("intrinsics: the simulator renders square pixels with the principal point "
-                             "at the image centre (fx = fy, cx = W/2, cy = H/2).")
         self.intrinsics, self.mount = K, mount
         fovy = math.degrees(K.vfov)
         self.world = build_world(self.scene, K.width, K.height, fovy)
         m = self.world.model
         self.cam = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, "eye")
         m.cam_fovy[self.cam] = fovy
+        # Any pinhole K: a sensor of 0.1 mm pixels; MuJoCo's principal offset is measured from
+        # the principal point to the image centre (checked against analytic depth in the tests).
+        px = 1e-4
+        m.cam_resolution[self.cam] = (K.width, K.height)
+        m.cam_sensorsize[self.cam] = (K.width * px, K.height * px)
+        m.cam_intrinsic[self.cam] = (K.fx * px, K.fy * px, (K.width / 2 - K.cx) * px, (K.height / 2 - K.cy) * px)
         self._gl = mujoco.GLContext(K.width, K.height)
         self._gl.make_current()
         self._con = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_100)
@@ -142,9 +145,11 @@ class Simulator:
 
 def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, noise: bool = True,
                  omega: int = 8, width: int = 640, height: int = 480, hfov: float = DEFAULT_HFOV,
-                 mount: CameraMount = DEFAULT_MOUNT,
+                 mount: CameraMount = DEFAULT_MOUNT, intrinsics: CameraIntrinsics | None = None,
                  progress: Callable[[int, int, str], None] | None = None) -> list[Path]:
     """Render every snapshot point of a scene; returns the sweep directories.
+
+    ``intrinsics`` (any pinhole K) overrides ``width``, ``height`` and ``hfov`` (radians).
 
     ``progress(done, total, label)`` is called after each view. Noise is seeded by the scene's
     seed and the point id, so the same scene renders the same bytes."""
@@ -153,6 +158,8 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
     scene = as_scene(scene)
     if omega < 1:
         raise InputError(f"omega must be at least 1, got {omega}.")
+    if intrinsics is not None:
+        width, height = intrinsics.width, intrinsics.height
     if not (16 <= width <= 4096 and 16 <= height <= 4096):
         raise InputError(f"image size {width}x{height} must be between 16 and 4096 pixels a side.")
     if not scene.snapshot_points:
@@ -162,7 +169,7 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
         raise InputError(f"{out}: exists and is not a directory; --out needs a directory.")
     out.mkdir(parents=True, exist_ok=True)
     (out / "scene.json").write_text(json.dumps(scene.to_dict(), indent=1), encoding="utf-8")
-    K = CameraIntrinsics.from_fov(width, height, hfov)
+    K = intrinsics or CameraIntrinsics.from_fov(width, height, hfov)
     total = omega * len(scene.snapshot_points)
     paths, sheets = [], []
     with Simulator(scene, K, mount) as sim:
