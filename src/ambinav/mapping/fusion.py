@@ -313,7 +313,10 @@ def _holds(fp: np.ndarray, visible: np.ndarray, margin: float = 0.05) -> bool:
 def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
     """(center (3,), size (3,), yaw, score) of one cluster's observations ``idx``.
 
-    Untruncated views are trusted over views cut by the image border when there are any.
+    Untruncated views are trusted over views cut by the image border when there are any. An
+    object too large for any one view (a long table across three views) shows more of itself
+    in the union of the views' seen footprints: when that union's rectangle is larger than the
+    best single estimate, its footprint is used.
     """
     full = idx[~obs.truncated[idx]]
     use = full if len(full) else idx
@@ -321,4 +324,12 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     center = (obs.center[use] * w[:, None]).sum(axis=0)
     size = (obs.size[use] * w[:, None]).sum(axis=0)
     best = use[np.argmax(obs.weight[use])]
-    return center, size, float(obs.yaw[best]), float(obs.score[idx].max())
+    yaw = float(obs.yaw[best])
+    if len(idx) > 1:
+        (cx, cy), (a, b), ang = cv2.minAreaRect(obs.visible[idx].reshape(-1, 2).astype(np.float32))
+        if a * b > 1.2 * size[0] * size[1] and max(a, b) > max(size[0], size[1]):
+            long_x = (size[0] >= size[1]) == (a >= b)  # keep the object's own x on its longer side
+            yaw = float(wrap_angle(2 * (math.radians(ang) + (0 if long_x else math.pi / 2))) / 2)
+            center = np.array([cx, cy, center[2]])
+            size = np.array([a, b, size[2]] if long_x else [b, a, size[2]])
+    return center, size, yaw, float(obs.score[idx].max())
