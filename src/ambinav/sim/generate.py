@@ -47,6 +47,7 @@ def generate_scene(space: str, seed: int = 0) -> dict:
         lay = spec.build(rng)
         if lay is None or not _counts_ok(lay, spec):
             continue
+        _odd_chairs(lay)
         lay = _turn(lay, int(rng.integers(8)))
         points = choose_points(lay, spec.points, clearance=spec.clearance, min_sep=spec.min_sep)
         if len(points) < spec.points:
@@ -77,6 +78,18 @@ def space_counts(scene: dict) -> dict[str, int]:
 
 def _counts_ok(lay: Layout, spec: Space) -> bool:
     return all(lo <= lay.count(cat) <= hi for cat, (lo, hi) in spec.counts.items())
+
+
+def _odd_chairs(lay: Layout) -> None:
+    """When all chairs came out one colour, give one or two another, so that "the red chair"
+    picks something out."""
+    chairs = [o for o in lay.objects if o["category"] == "chair"]
+    colors = {c["color"] for c in chairs}
+    if len(colors) != 1:
+        return
+    others = [c for c in CATEGORIES["chair"].colors if c not in colors]
+    for k in lay.rng.choice(len(chairs), size=min(len(chairs), int(lay.rng.integers(1, 3))), replace=False):
+        chairs[k]["color"] = others[int(lay.rng.integers(len(others)))]
 
 
 def _turn(lay: Layout, k: int) -> Layout:

@@ -323,9 +323,10 @@ def seat(lay: Layout, table: dict, spot: Spot, *, color: str, style: str, size=N
     for k in range(n_messy + len(tidy_push)):
         turn = lay.rng.normal(0.0, 0.05)
         if k < n_messy:
-            push = lay.rng.uniform(0.15, 0.6)
-            turn += lay.rng.uniform(-0.7, 0.7)
-            slide = lay.rng.uniform(-0.15, 0.15)
+            f = 1.0 - 0.75 * k / n_messy       # less and less mess where a big one does not fit
+            push = f * lay.rng.uniform(0.15, 0.6)
+            turn += f * float(lay.rng.choice([-1, 1])) * lay.rng.uniform(0.2, 0.7)
+            slide = f * lay.rng.uniform(-0.15, 0.15)
         else:
             push, slide = tidy_push[k - n_messy] + lay.rng.uniform(0.0, 0.03), 0.0
         along = np.array([-out[1], out[0]])
