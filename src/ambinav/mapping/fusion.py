@@ -133,7 +133,8 @@ def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> l
     As = np.sort(np.where(keep, A, np.inf), axis=1)
     rows = np.arange(len(A))
     last = np.maximum(counts - 1, 0)
-    return [As[rows, np.round(q * last).astype(int)].astype(float) for q in qs]
+    # Rows with nothing kept (not placed anyway) read 0 rather than inf, to keep the math finite.
+    return [np.where(counts > 0, As[rows, np.round(q * last).astype(int)], 0.0).astype(float) for q in qs]
 
 
 def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.ndarray,
@@ -314,9 +315,9 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     """(center (3,), size (3,), yaw, score) of one cluster's observations ``idx``.
 
     Untruncated views are trusted over views cut by the image border when there are any. An
-    object too large for any one view (a long table across three views) shows more of itself
-    in the union of the views' seen footprints: when that union's rectangle is larger than the
-    best single estimate, its footprint is used.
+    object too large for any one view (a long table across three views, cut in each) shows
+    more of itself in the union of the views' seen footprints: when that union's rectangle is
+    larger than the best single estimate, its footprint is used.
     """
     full = idx[~obs.truncated[idx]]
     use = full if len(full) else idx
@@ -325,9 +326,9 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     size = (obs.size[use] * w[:, None]).sum(axis=0)
     best = use[np.argmax(obs.weight[use])]
     yaw = float(obs.yaw[best])
-    if len(idx) > 1:
+    if len(idx) > 1 and not len(full):
         (cx, cy), (a, b), ang = cv2.minAreaRect(obs.visible[idx].reshape(-1, 2).astype(np.float32))
-        if a * b > 1.2 * size[0] * size[1] and max(a, b) > max(size[0], size[1]):
+        if a * b > 1.2 * size[0] * size[1] and max(a, b) > 1.1 * max(size[0], size[1]):
             long_x = (size[0] >= size[1]) == (a >= b)  # keep the object's own x on its longer side
             yaw = float(wrap_angle(2 * (math.radians(ang) + (0 if long_x else math.pi / 2))) / 2)
             center = np.array([cx, cy, center[2]])
