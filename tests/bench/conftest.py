@@ -59,3 +59,8 @@ def small_dataset(tmp_path_factory):
     out = tmp_path_factory.mktemp("visdia")
     generate_dataset(out, 1, width=160, height=120, plan=SMALL_PLAN, scene_factory=room_factory)
     return out
+
+
+@pytest.fixture(scope="session")
+def scene_factory():
+    return room_factory

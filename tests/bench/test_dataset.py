@@ -41,3 +41,24 @@ def test_bad_dataset_files(tmp_path):
     p.write_text(json.dumps({"items": [{"id": "x", "space": "s", "type": "B", "turns": []}]}))
     with pytest.raises(InputError, match="non-empty list"):
         load_dataset(p)
+
+
+def test_scale_makes_more_items_from_other_seeds(tmp_path, scene_factory):
+    from ambinav.bench.generate import generate_dataset
+
+    ds = generate_dataset(tmp_path, 2, width=64, height=48, plan=[("meeting-room-2", "B", 2)],
+                          scene_factory=scene_factory)
+    assert [it.id for it in ds.items] == ["mr2-b-01", "mr2-b-02", "mr2-s1-b-01", "mr2-s1-b-02"]
+    assert {it.scene for it in ds.items} == {"scenes/meeting-room-2.json", "scenes/meeting-room-2-s1.json"}
+    assert ds.items[2].extra["seed"] == 1
+
+
+def test_command_line_errors_are_one_sentence(tmp_path):
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "ambinav.cli", "bench", "run", str(tmp_path / "none.json"),
+                        "--out", str(tmp_path / "o")], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2
+    assert r.stderr.strip().startswith("error:") and "no such dataset" in r.stderr
+    assert "Traceback" not in r.stderr
