@@ -169,6 +169,8 @@ def intrinsics_from_ros(msg: dict) -> CameraIntrinsics:
 def _bytes(data) -> bytes:
     if isinstance(data, str):
         return base64.b64decode(data)
+    if isinstance(data, bytes | bytearray | memoryview):
+        return bytes(data)
     return bytes(bytearray(np.asarray(data, np.uint8)))
 
 
