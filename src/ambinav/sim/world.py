@@ -186,7 +186,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
  <statistic extent="{extent:.3f}" center="{ctr[0]:.3f} {ctr[1]:.3f} {H / 2:.3f}"/>
  <visual>
   <global offwidth="{max(width, 64)}" offheight="{max(height, 64)}" fovy="{fovy_deg:.6f}"/>
-  <quality shadowsize="1024" offsamples="4" numslices="16" numstacks="8" numquads="1"/>
+  <quality shadowsize="1024" offsamples="2" numslices="12" numstacks="6" numquads="1"/>
   <headlight ambient="0.42 0.42 0.42" diffuse="0.25 0.25 0.25" specular="0.02 0.02 0.02"/>
   <map znear="{0.02 / extent:.6f}" zfar="{60.0 / extent:.6f}" shadowclip="1.2" shadowscale="0.8"/>
  </visual>
