@@ -110,6 +110,10 @@ def test_render_rejects_bad_options(room_dict, tmp_path, capsys):
     assert code == 2 and "omega" in err
     code, _, err = _run(["sim", "render", str(path), "--out", str(tmp_path / "o"), "--width", "5"], capsys)
     assert code == 2 and "image size" in err
+    code, _, err = _run(["sim", "render", str(path), "--out", str(tmp_path / "o"), "--cam-height", "nan"], capsys)
+    assert code == 2 and "camera height" in err
+    code, _, err = _run(["sim", "render", str(path), "--out", str(tmp_path / "o"), "--pitch", "2"], capsys)
+    assert code == 2 and "pitch" in err
 
 
 def test_render_into_a_file_path_is_a_user_error(room_dict, tmp_path, capsys):

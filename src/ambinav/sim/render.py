@@ -77,10 +77,16 @@ class Simulator:
         self._far = np.float32(m.vis.map.zfar * extent)
 
     def close(self) -> None:
-        if self._gl is not None:
+        if getattr(self, "_gl", None) is not None:
             self._con.free()
             self._gl.free()
             self._gl = None
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown: GL may already be gone
+            pass
 
     def __enter__(self) -> Simulator:
         return self
@@ -162,6 +168,13 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
         width, height = intrinsics.width, intrinsics.height
     if not (16 <= width <= 4096 and 16 <= height <= 4096):
         raise InputError(f"image size {width}x{height} must be between 16 and 4096 pixels a side.")
+    if not (math.isfinite(mount.height) and 0.05 <= mount.height < scene.room.height):
+        raise InputError(f"camera height {mount.height} m must lie between 0.05 m and the ceiling "
+                         f"({scene.room.height} m).")
+    if not (math.isfinite(mount.pitch) and abs(mount.pitch) < math.pi / 2):
+        raise InputError(f"camera pitch {mount.pitch} rad must be finite and within ±pi/2.")
+    if not (math.isfinite(hfov) and 0 < hfov < math.pi):
+        raise InputError(f"horizontal field of view {hfov} rad must be between 0 and pi.")
     if not scene.snapshot_points:
         raise InputError(f"scene {scene.name!r} has no snapshot points to render from.")
     out = Path(out_dir)
