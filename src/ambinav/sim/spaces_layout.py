@@ -282,16 +282,18 @@ class Spot:
 
 
 def rect_spots(table: dict, per_side: tuple[int, int], heads: tuple[bool, bool] = (False, False),
-               chair_depth: float = 0.55, spread: float = 0.85) -> list[Spot]:
+               chair_depth: float = 0.55, spread: float = 0.85, chair_width: float = 0.55) -> list[Spot]:
     """Chair spots around a rectangular table: ``per_side`` on its -y and +y long sides, ``heads``
-    at its -x and +x ends; chairs are spread over ``spread`` of the long side."""
+    at its -x and +x ends; chairs are spread over ``spread`` of the long side, or more when
+    chairs ``chair_width`` wide need it."""
     sx, sy = table["size"][0], table["size"][1]
     off_y, off_x = sy / 2.0 + GAP + chair_depth / 2.0, sx / 2.0 + GAP + chair_depth / 2.0
     spots = []
     for side, n in zip((-1, 1), per_side, strict=True):
         if n <= 0:
             continue
-        xs = (np.arange(n) + 0.5) / n * sx * spread - sx * spread / 2.0
+        use = min(max(spread, n * (chair_width + 0.06) / sx), 1.0)
+        xs = (np.arange(n) + 0.5) / n * sx * use - sx * use / 2.0
         spots += [Spot(float(x), side * off_y, -side * math.pi / 2) for x in xs]
     for side, on in zip((-1, 1), heads, strict=True):
         if on:
@@ -319,8 +321,8 @@ def seat(lay: Layout, table: dict, spot: Spot, *, color: str, style: str, size=N
     # A messy chair gets a few pushed-back, turned draws; then tidy ones, each a little further
     # out (a neighbour's chair or a round table's corner in the way).
     n_messy = tries // 2 if lay.rng.random() < mess else 0
-    tidy_push = (0.0, 0.03, 0.06, 0.1, 0.14, 0.2, 0.26)
-    for k in range(n_messy + len(tidy_push)):
+    tidy = [(p, sl) for p in (0.0, 0.05, 0.1, 0.16, 0.24) for sl in (0.0, 0.1, -0.1)]
+    for k in range(n_messy + len(tidy)):
         turn = lay.rng.normal(0.0, 0.05)
         if k < n_messy:
             f = 1.0 - 0.75 * k / n_messy       # less and less mess where a big one does not fit
@@ -328,7 +330,8 @@ def seat(lay: Layout, table: dict, spot: Spot, *, color: str, style: str, size=N
             turn += f * float(lay.rng.choice([-1, 1])) * lay.rng.uniform(0.2, 0.7)
             slide = f * lay.rng.uniform(-0.15, 0.15)
         else:
-            push, slide = tidy_push[k - n_messy] + lay.rng.uniform(0.0, 0.03), 0.0
+            push, slide = tidy[k - n_messy]
+            push += lay.rng.uniform(0.0, 0.03)
         along = np.array([-out[1], out[0]])
         lxy = base + out * push + along * slide
         x, y = tx + c * lxy[0] - s * lxy[1], ty + s * lxy[0] + c * lxy[1]
