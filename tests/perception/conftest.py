@@ -87,8 +87,10 @@ def room_xml(cams: list[str]) -> str:
 
 
 def render_sweep(yaws: list[float], width: int = 320, height: int = 240, hfov: float = math.radians(70),
-                 noise: float = 0.0, seed: int = 0) -> Sweep:
-    """Render one view per robot heading at ROBOT's position; instance values index OBJECTS (1-based)."""
+                 noise: float | str = 0.0, seed: int = 0) -> Sweep:
+    """Render one view per robot heading at ROBOT's position; instance values index OBJECTS (1-based).
+
+    noise: a relative depth error (Gaussian, per pixel), or "sim" for the simulator's sensor model."""
     import mujoco
 
     K = CameraIntrinsics.from_fov(width, height, hfov)
@@ -117,7 +119,11 @@ def render_sweep(yaws: list[float], width: int = 320, height: int = 240, hfov: f
             geom = seg[..., 0]
             is_geom = (seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM) & (geom >= 0)
             inst = np.where(is_geom, geom_value[np.clip(geom, 0, None)], 0).astype(np.uint16)
-            if noise:
+            if noise == "sim":
+                from ambinav.sim.noise import add_depth_noise
+
+                depth = add_depth_noise(depth, rng)
+            elif noise:
                 depth = depth * (1 + noise * rng.standard_normal(depth.shape)).astype(np.float32)
             views.append(View(i, rgb, depth, K, pose, MOUNT, inst))
     return Sweep("p1", ROBOT, views, {v: sid for v, sid in enumerate(ids, start=1)})

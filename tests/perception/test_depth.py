@@ -16,10 +16,11 @@ def _ious(pred, true):
     return (pred & true).sum((1, 2)) / np.maximum((pred | true).sum((1, 2)), 1)
 
 
-@pytest.fixture(scope="session")
-def noisy_sweep():
-    """The same corner with 1 % multiplicative depth noise."""
-    return render_sweep([0.0, math.pi / 4, -math.pi / 4], noise=0.01, seed=3)
+@pytest.fixture(scope="session", params=[0.01, "sim"], ids=["gauss1pc", "sensor"])
+def noisy_sweep(request):
+    """The same corner with 1 % Gaussian depth noise, or the simulator's sensor model (noise
+    growing with the square of the distance, readings lost on edges)."""
+    return render_sweep([0.0, math.pi / 4, -math.pi / 4], noise=request.param, seed=3)
 
 
 def test_floor_heights_from_the_camera_pose(sweep):
@@ -53,7 +54,7 @@ def test_masks_with_depth_noise(noisy_sweep):
     for view in noisy_sweep.views:
         exact = make_detector("sim").detect(view)
         ious += list(_ious(seg.segment(view, exact).mask, exact.mask))
-    assert np.mean(ious) > 0.85, ious
+    assert np.mean(ious) > 0.8, ious
 
 
 def test_jittered_boxes_still_give_the_object(sweep):

@@ -59,17 +59,51 @@ def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
     return pixel_points(view, depth)[2]
 
 
-def size_prior(category: str) -> float | None:
-    """The largest footprint diagonal (m) of a category's sizes, from ambinav.sim.scene.CATEGORIES."""
+def category_prior(category: str) -> tuple[float | None, bool]:
+    """(largest footprint diagonal in m, whether it stands on other things) of a category, from
+    ambinav.sim.scene.CATEGORIES; (None, False) for a category it does not know."""
     try:
         from ambinav.sim.scene import CATEGORIES
     except ImportError:
-        return None
+        return None, False
     info = CATEGORIES.get(str(category))
     if info is None:
-        return None
+        return None, False
     sizes = [info.size, *info.style_sizes.values()]
-    return max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes)
+    diag = max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes)
+    # Small things nothing stands on (cups, laptops, books) usually stand on a table or shelf.
+    return diag, info.surface is None and not info.wall and info.size[2] <= 0.6
+
+
+def horizontal_surfaces(xyz: np.ndarray) -> np.ndarray:
+    """Pixels (H, W) whose surface faces up (normal within 25 degrees of map z), from map points (3, H, W)."""
+    pts = np.nan_to_num(xyz).astype(np.float32)
+    du = np.stack([cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=5) for c in pts])
+    dv = np.stack([cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=5) for c in pts])
+    n = np.cross(du, dv, axis=0)
+    norm = np.linalg.norm(n, axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        up = np.abs(n[2]) / norm > 0.9
+    return up & np.isfinite(xyz).all(axis=0)
+
+
+def support_surface(z: np.ndarray, up: np.ndarray, floor: np.ndarray, sl, margin: float = 0.5) -> np.ndarray | None:
+    """The top of what a small object in box ``sl`` stands on: the pixels (H, W) of the most common
+    height among upward-facing surfaces around the lower half of the box, or None when there is
+    none (a bin on the floor: its own rim is in the upper half)."""
+    H, W = z.shape
+    r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+    mr, mc = int(margin * (r1 - r0)) + 1, int(margin * (c1 - c0)) + 1
+    area = (slice((r0 + r1) // 2, min(r1 + mr, H)), slice(max(c0 - mc, 0), min(c1 + mc, W)))
+    cand = up[area] & ~floor[area]
+    if cand.sum() < 0.1 * cand.size:
+        return None
+    heights = z[area][cand]
+    hist, edges = np.histogram(heights, bins=max(1, int(np.ceil(np.ptp(heights) / 0.02))) + 1)
+    top = 0.5 * (edges[np.argmax(hist)] + edges[np.argmax(hist) + 1])
+    out = np.zeros_like(up)
+    out[area] = cand & (np.abs(z[area] - top) < 0.025)
+    return out
 
 
 class DepthSegmenter:
@@ -86,7 +120,7 @@ class DepthSegmenter:
 
     name = "depth"
 
-    def __init__(self, *, floor: float = 0.03, step: float = 5.0, bin: float = 0.05, grabcut: bool = True,
+    def __init__(self, *, floor: float = 0.03, step: float = 4.0, bin: float = 0.05, grabcut: bool = True,
                  iterations: int = 2, max_side: int = 128, max_range: float = 10.0):
         self.floor, self.step, self.bin, self.grabcut = float(floor), float(step), float(bin), bool(grabcut)
         self.iterations, self.max_side, self.max_range = int(iterations), int(max_side), float(max_range)
@@ -105,6 +139,7 @@ class DepthSegmenter:
         z = xyz[2]
         inv_step = self.step / (0.5 * (view.intrinsics.fx + view.intrinsics.fy))
         floor = z < self.floor + 0.01 * d  # NaN compares False: no reading is not floor
+        up = None
         n = len(detections)
         masks = np.zeros((n, h, w), bool)
         warnings = list(detections.meta.get("warnings", []))
@@ -113,8 +148,14 @@ class DepthSegmenter:
             if sl is None:
                 warnings.append(f"view {view.index}: box {i} lies outside the image; empty mask.")
                 continue
-            m = self._segment_box(d, floor, rgb, sl, inv_step, xyz, size_prior(detections.category[i]),
-                                  measured)
+            diag, small = category_prior(detections.category[i])
+            ground = floor
+            if small:
+                # A cup touches the table it stands on; cut it off like the floor.
+                up = horizontal_surfaces(xyz) if up is None else up
+                support = support_surface(z, up, floor, sl)
+                ground = floor if support is None else floor | support
+            m = self._segment_box(d, ground, rgb, sl, inv_step, xyz, diag, measured)
             if m is None:
                 warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) has no valid "
                                 "depth above the floor; empty mask.")
@@ -134,26 +175,31 @@ class DepthSegmenter:
         valid = np.isfinite(dc) & ~fc
         if valid.sum() < max(4, 0.01 * dc.size):
             return None
-        parts = _Parts(dc, valid, d, floor, sl, inv_step)
+        parts = _Parts(d, floor, sl, inv_step)
         # Candidates: the depth-connected region around each depth mode, and everything in the
         # box that stays inside it (an occluded object split into pieces).
         candidates = [(parts.around(d0), share) for d0, share in self._depth_modes(dc, valid)]
         candidates.append((parts.contained(), 0.0))
-        best, best_score = None, -np.inf
-        for region, share in candidates:
+        best, best_score, best_out = None, -np.inf, 1.0
+        for keep, share in candidates:
+            region = keep[parts.labels]
             if region.sum() < 4:
                 continue
-            # A tight box holds its object: the object fills the box and does not go on past its
-            # edges at the same depth. An occluder in front, the wall behind or the next object
-            # at the side all spill out of the box.
-            spilled, _ = _spill(region, d, floor, sl, inv_step)
-            score = _fill(region) - 1.0 * spilled / (2 * sum(region.shape)) + 0.25 * share
+            # A tight box holds its object: the object fills the box and does not go on far past
+            # it. An occluder in front, the wall behind or the next object at the side fill much
+            # of a box too, but most of each lies outside it.
+            score = _fill(region) - parts.outside(keep) + 0.25 * share
             if diag:
                 # A region wider than the category can be is something else (a table top
                 # in front of a chair, the floor-to-wall sweep behind a cup).
                 score -= max(0.0, _extent(xyz[:2, sl[0], sl[1]], region) / (1.3 * diag + 0.2) - 1.0)
             if score > best_score:
-                best, best_score = region, score
+                best, best_score, best_out = region, score, parts.outside(keep)
+        if self.grabcut and min(dc.shape) >= 8 and (best is None or best_out > 0.5):
+            # Depth finds nothing of its own in the box (a whiteboard flush with its wall):
+            # colour alone, GrabCut seeded with the box against what surrounds it.
+            return self._refine(rgb, sl, np.zeros_like(valid), fc, measured[sl], np.ones_like(valid),
+                                from_box=True)
         if best is None:
             return None
         if self.grabcut and min(dc.shape) >= 8:
@@ -186,8 +232,9 @@ class DepthSegmenter:
             out.append((float(np.median(dv[near])) if near.any() else float(edges[p]), float(hist[p] / total)))
         return out
 
-    def _refine(self, rgb, sl, region, background, measured, plausible) -> np.ndarray:
-        """GrabCut over the box crop and a margin around it, seeded with the depth region."""
+    def _refine(self, rgb, sl, region, background, measured, plausible, from_box: bool = False) -> np.ndarray:
+        """GrabCut over the box crop and a margin around it, seeded with the depth region (or,
+        from_box, with the whole box as probable foreground, as GrabCut's own rectangle mode)."""
         H, W = rgb.shape[:2]
         r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
         bh, bw = r1 - r0, c1 - c0
@@ -195,12 +242,12 @@ class DepthSegmenter:
         R0, R1, C0, C1 = max(r0 - m, 0), min(r1 + m, H), max(c0 - m, 0), min(c1 + m, W)
         gc = np.full((R1 - R0, C1 - C0), cv2.GC_BGD, np.uint8)
         inner = gc[r0 - R0: r1 - R0, c0 - C0: c1 - C0]
-        inner[:] = cv2.GC_PR_BGD
+        inner[:] = cv2.GC_PR_FGD if from_box else cv2.GC_PR_BGD
         inner[region] = cv2.GC_PR_FGD
         core = cv2.erode(region.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
         inner[core] = cv2.GC_FGD
         inner[background & ~region] = cv2.GC_BGD
-        if (gc == cv2.GC_BGD).sum() < 8 or not (inner == cv2.GC_FGD).any():
+        if (gc == cv2.GC_BGD).sum() < 8 or not (from_box or (inner == cv2.GC_FGD).any()):
             return region
         img = np.ascontiguousarray(rgb[R0:R1, C0:C1, ::-1])
         s = min(1.0, self.max_side / max(img.shape[:2]))
@@ -221,9 +268,9 @@ class DepthSegmenter:
         # GrabCut fills what depth missed (holes, edges) where the depth does not contradict it; it
         # does not take away the depth region, whose thin parts (legs) it tends to lose to the floor.
         fg = (fg & ~background & (plausible | ~measured)) | region
-        # Keep the connected parts of the result that hold the depth region.
+        # Keep the connected parts of the result that hold the depth region (from_box: the largest).
         n, labels = cv2.connectedComponents(fg.astype(np.uint8), connectivity=8)
-        hits = np.bincount(labels[region & fg], minlength=n)
+        hits = np.bincount(labels[(fg if from_box else region) & fg], minlength=n)
         hits[0] = 0
         if hits.max(initial=0) == 0:
             return region
@@ -231,14 +278,19 @@ class DepthSegmenter:
 
 
 class _Parts:
-    """The depth-connected parts of a box crop: components of the valid pixels cut at depth
-    steps (only the far side of a step is cut, so thin near parts such as legs survive)."""
+    """The depth-connected parts of a box and the area around it (half the box size on each
+    side): components of the valid pixels cut at depth steps (only the far side of a step is
+    cut, so thin near parts such as legs survive). ``labels`` (h, w) covers the box only."""
 
-    def __init__(self, dc: np.ndarray, valid: np.ndarray, d: np.ndarray, floor: np.ndarray, sl,
-                 inv_step: float):
-        self.dc, self.valid, self.d, self.floor, self.sl, self.inv_step = dc, valid, d, floor, sl, inv_step
-        dd = np.where(valid, dc, 1e6)  # no reading: a step to every neighbour
-        inv = np.where(valid, 1.0 / np.where(valid, dc, 1.0), -1.0)
+    def __init__(self, d: np.ndarray, floor: np.ndarray, sl, inv_step: float, margin: float = 0.5):
+        H, W = d.shape
+        r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+        mr, mc = int(margin * (r1 - r0)) + 1, int(margin * (c1 - c0)) + 1
+        R0, R1, C0, C1 = max(r0 - mr, 0), min(r1 + mr, H), max(c0 - mc, 0), min(c1 + mc, W)
+        de = d[R0:R1, C0:C1]
+        valid = np.isfinite(de) & ~floor[R0:R1, C0:C1]
+        dd = np.where(valid, de, 1e6)  # no reading: a step to every neighbour
+        inv = np.where(valid, 1.0 / np.where(valid, de, 1.0), -1.0)
         step = np.zeros_like(valid)
         dx = np.abs(np.diff(inv, axis=1)) > inv_step
         dy = np.abs(np.diff(inv, axis=0)) > inv_step
@@ -247,26 +299,27 @@ class _Parts:
         step[:, :-1] |= dx & ~right_far
         step[1:, :] |= dy & down_far
         step[:-1, :] |= dy & ~down_far
-        self.smooth = valid & ~step
-        self.n, self.labels = cv2.connectedComponents(self.smooth.astype(np.uint8), connectivity=4)
-        self.size = np.bincount(self.labels.ravel(), minlength=self.n)
-        self.size[0] = 0
+        smooth = valid & ~step
+        self.n, labels = cv2.connectedComponents(smooth.astype(np.uint8), connectivity=4)
+        inner = (slice(r0 - R0, r1 - R0), slice(c0 - C0, c1 - C0))
+        self.labels, self.smooth, self.dc = labels[inner], smooth[inner], de[inner]
+        self.total = np.bincount(labels.ravel(), minlength=self.n)  # pixels in the box and around it
+        self.size = np.bincount(self.labels.ravel(), minlength=self.n)  # pixels in the box
+        self.total[0] = self.size[0] = 0
         self.med = np.full(self.n, np.inf)
-        if self.n > 1:
-            self.med[1:] = ndimage.median(dd, self.labels, np.arange(1, self.n))
-        self.big = self.size >= max(4, 0.005 * dc.size)
-        self._leaks: dict[int, float] = {}
+        present = np.flatnonzero(self.size)
+        if len(present):
+            self.med[present] = ndimage.median(dd[inner], self.labels, present)
+        self.big = self.size >= max(4, 0.005 * self.labels.size)
 
-    def leak(self, k: int) -> float:
-        """Share of component k's pixels on the box edges that go on outside the box."""
-        if k not in self._leaks:
-            spilled, edge = _spill(self.labels == k, self.d, self.floor, self.sl, self.inv_step)
-            self._leaks[k] = spilled / edge if edge else 0.0
-        return self._leaks[k]
+    def outside(self, keep: np.ndarray) -> float:
+        """Share of the kept components' pixels that lie around the box rather than in it."""
+        total = self.total[keep].sum()
+        return float(1.0 - self.size[keep].sum() / total) if total else 0.0
 
     def around(self, d0: float) -> np.ndarray:
-        """The components holding the pixels near depth d0 close to the box centre, plus smaller
-        pieces at the same depth that stay inside the box (parts split by an occluder)."""
+        """Components (bool (n,)) holding the pixels near depth d0 close to the box centre, plus
+        smaller pieces at the same depth that stay in the box (parts split by an occluder)."""
         bh, bw = self.dc.shape
         band_width = 0.1 + 0.03 * d0
         band = self.smooth & (np.abs(self.dc - d0) < band_width)
@@ -275,25 +328,25 @@ class _Parts:
         seed = band & core if (band & core).any() else band
         hits = np.bincount(self.labels[seed], minlength=self.n)
         hits[0] = 0
-        if hits.max(initial=0) == 0:
-            return band
-        keep = hits >= 0.2 * hits.max()
-        lo, hi = self.med[keep].min() - band_width, self.med[keep].max() + band_width
-        for k in np.flatnonzero(~keep & self.big & (self.med >= lo) & (self.med <= hi)):
-            keep[k] = self.leak(k) < 0.3
+        keep = hits >= 0.2 * hits.max(initial=0)
         keep[0] = False
-        return keep[self.labels]
+        if not keep.any():
+            return keep
+        lo, hi = self.med[keep].min() - band_width, self.med[keep].max() + band_width
+        keep |= self.big & (self.med >= lo) & (self.med <= hi) & (self._out() < 0.3)
+        return keep
 
     def contained(self) -> np.ndarray:
-        """The sizeable components that do not go on past the box edges and lie at about the
-        depth of the largest of them (one object seen in pieces around an occluder)."""
-        keep = np.zeros(self.n, bool)
-        for k in np.flatnonzero(self.big):
-            keep[k] = self.leak(k) < 0.3
+        """The sizeable components (bool (n,)) that lie mostly in the box, at about the depth of
+        the largest of them (one object seen in pieces around an occluder)."""
+        keep = self.big & (self._out() < 0.3)
         if keep.any():
             d0 = self.med[np.flatnonzero(keep)[np.argmax(self.size[keep])]]
             keep &= np.abs(self.med - d0) < 0.3 + 0.1 * d0
-        return keep[self.labels]
+        return keep
+
+    def _out(self) -> np.ndarray:
+        return 1.0 - self.size / np.maximum(self.total, 1)
 
 
 def _extent(xy: np.ndarray, region: np.ndarray) -> float:
@@ -312,26 +365,6 @@ def _fill(region: np.ndarray) -> float:
     rows, cols = np.flatnonzero(region.any(axis=1)), np.flatnonzero(region.any(axis=0))
     bbox = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
     return bbox / region.size * np.sqrt(region.sum() / bbox)
-
-
-def _spill(region: np.ndarray, d: np.ndarray, floor: np.ndarray, sl, inv_step: float) -> tuple[int, int]:
-    """(pixels of the region on the box edges that go on outside the box at the same depth, in
-    the full image d; pixels of the region on the box edges). A box edge on the image edge never spills."""
-    r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
-    H, W = d.shape
-    spilled = edge = 0
-    sides = [(region[0], r0 > 0, lambda: (d[r0 - 1, c0:c1], floor[r0 - 1, c0:c1], d[r0, c0:c1])),
-             (region[-1], r1 < H, lambda: (d[r1, c0:c1], floor[r1, c0:c1], d[r1 - 1, c0:c1])),
-             (region[:, 0], c0 > 0, lambda: (d[r0:r1, c0 - 1], floor[r0:r1, c0 - 1], d[r0:r1, c0])),
-             (region[:, -1], c1 < W, lambda: (d[r0:r1, c1], floor[r0:r1, c1], d[r0:r1, c1 - 1]))]
-    for inside, has_outside, pixels in sides:
-        edge += int(inside.sum())
-        if has_outside:
-            out_d, out_floor, in_d = pixels()
-            with np.errstate(invalid="ignore", divide="ignore"):
-                same = np.abs(1.0 / out_d - 1.0 / in_d) <= inv_step  # NaN: no reading, no spill
-            spilled += int((inside & ~out_floor & same).sum())
-    return spilled, edge
 
 
 def _flag(value: str) -> bool:
