@@ -15,11 +15,14 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 import threading
 
 import websockets
 
 NAV2_TYPE = "nav2_msgs/action/NavigateToPose"
+ROBOT_TOPICS = {"/amcl_pose", "/odom", "/camera/color/image_raw", "/camera/depth/image_raw",
+                "/camera/color/camera_info"}
 
 
 def _pose_stamped(x: float, y: float, ros: int = 2) -> dict:
@@ -46,6 +49,10 @@ class FakeRosbridge:
         self._cancelled: set[str] = set()
         self._goal_count = 0
         self.port = 0
+        self.yaw, self.turn_rate, self.turn_gain, self._tick = 0.0, 0.0, 1.0, 0
+        self.camera = True  # False: the camera topics stay silent
+        self._robot_subs: dict[int, set] = {}
+        self._robot_loops: set[int] = set()
 
     # -- lifecycle ---------------------------------------------------------------------------
     def __enter__(self) -> FakeRosbridge:
@@ -93,10 +100,14 @@ class FakeRosbridge:
                     tasks.append(asyncio.ensure_future(self._move_base_goal(ws, msg["msg"])))
                 elif op == "publish" and msg["topic"] == "/move_base/cancel":
                     self._cancelled.add(msg["msg"].get("id", ""))
+                elif op == "publish" and msg["topic"] == "/cmd_vel":
+                    self.turn_rate = float(msg["msg"]["angular"]["z"])
         except websockets.ConnectionClosed:
             pass
         finally:
             self._clients.discard(ws)
+            self._robot_loops.discard(id(ws))
+            self._robot_subs.pop(id(ws), None)
             for t in tasks:
                 t.cancel()
 
@@ -110,15 +121,60 @@ class FakeRosbridge:
 
     async def _on_subscribe(self, ws, msg: dict) -> None:
         topic = msg["topic"]
-        if topic == "/amcl_pose":
-            pose = _pose_stamped(1.0, 1.0)
-            pose["pose"] = {"pose": pose["pose"], "covariance": [0.0] * 36}
-            await self._send(ws, {"op": "publish", "topic": topic, "msg": pose})
-        elif topic == "/move_base/status":
+        if topic == "/move_base/status":
             while True:  # actionlib servers publish their status list continuously
                 await self._send(ws, {"op": "publish", "topic": topic,
                                       "msg": {"header": {}, "status_list": self._status_list}})
                 await asyncio.sleep(0.1)
+        elif topic in ROBOT_TOPICS:
+            self._robot_subs.setdefault(id(ws), set()).add(topic)
+            if id(ws) not in self._robot_loops:
+                self._robot_loops.add(id(ws))
+                await self._robot_loop(ws)
+
+    async def _robot_loop(self, ws) -> None:
+        """The robot: turns at the commanded rate; publishes pose, odometry and a camera pair
+        (same stamp) whose red channel is the heading in degrees."""
+        import base64
+        import time as _time
+
+        import numpy as np
+
+        dt = 0.02
+        while True:
+            self.yaw += self.turn_rate * dt * self.turn_gain
+            subs = self._robot_subs.get(id(ws), set())
+            stamp = _time.time()
+            st = {"sec": int(stamp), "nanosec": int((stamp % 1) * 1e9)}
+            pose = _pose_stamped(1.0, 1.0)
+            pose["header"]["stamp"] = st
+            pose["pose"]["orientation"] = {"x": 0.0, "y": 0.0, "z": math.sin(self.yaw / 2), "w": math.cos(self.yaw / 2)}
+            if "/amcl_pose" in subs:
+                await self._send(ws, {"op": "publish", "topic": "/amcl_pose", "msg": {
+                    "header": pose["header"], "pose": {"pose": pose["pose"], "covariance": [0.0] * 36}}})
+            if "/odom" in subs:
+                await self._send(ws, {"op": "publish", "topic": "/odom", "msg": {
+                    "header": pose["header"], "child_frame_id": "base_link",
+                    "pose": {"pose": pose["pose"], "covariance": [0.0] * 36}}})
+            self._tick += 1
+            if self._tick % 5 == 0 and self.camera:
+                h, w = 6, 8
+                if "/camera/color/image_raw" in subs:
+                    rgb = np.zeros((h, w, 3), np.uint8)
+                    rgb[..., 0] = int(round(math.degrees(self.yaw))) % 256
+                    await self._send(ws, {"op": "publish", "topic": "/camera/color/image_raw", "msg": {
+                        "header": {"stamp": st, "frame_id": "camera"}, "height": h, "width": w, "encoding": "rgb8",
+                        "is_bigendian": 0, "step": w * 3, "data": base64.b64encode(rgb.tobytes()).decode()}})
+                if "/camera/depth/image_raw" in subs:
+                    depth = np.full((h, w), 2000, "<u2")
+                    await self._send(ws, {"op": "publish", "topic": "/camera/depth/image_raw", "msg": {
+                        "header": {"stamp": st, "frame_id": "camera"}, "height": h, "width": w, "encoding": "16UC1",
+                        "is_bigendian": 0, "step": w * 2, "data": base64.b64encode(depth.tobytes()).decode()}})
+                if "/camera/color/camera_info" in subs:
+                    await self._send(ws, {"op": "publish", "topic": "/camera/color/camera_info", "msg": {
+                        "header": {"stamp": st, "frame_id": "camera"}, "height": h, "width": w,
+                        "k": [5.0, 0, 4.0, 0, 5.0, 3.0, 0, 0, 1]}})
+            await asyncio.sleep(dt)
 
     _status_list: list = []
 
