@@ -19,7 +19,9 @@ import numpy as np
 
 from ambinav.sim.scene import CATEGORIES
 from ambinav.sim.spaces_layout import (
+    GAP,
     Layout,
+    Spot,
     default_size,
     facing,
     rect_corners,
@@ -418,6 +420,12 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
         lay.add_on_wall("whiteboard", int(rng.choice([1, 3])), rng.uniform(0.3, 0.7), color="white", style="wall",
                         size=(0.05, rng.uniform(1.2, 1.8), 1.0), writing=bool(rng.random() < 0.6))
 
+    if rng.random() < 0.3:
+        groups, lows = _u_and_counter(lay, color, style)
+        if groups is None:
+            return None
+        return _seat_and_finish(lay, groups, lows, color, style)
+
     # The high table along the north wall, with bar chairs facing it.
     n_high = int(rng.integers(3, 5))
     hl = 0.55 * n_high + rng.uniform(0.1, 0.4)
@@ -483,6 +491,58 @@ def meeting_room_2(rng: np.random.Generator) -> Layout | None:
             lows.append(t)
         groups = [(t, rect_spots(t, _halves(k), spread=0.9))
                   for t, k in zip(lows, (n_low - n_low // 2, n_low // 2), strict=True)]
+    return _seat_and_finish(lay, groups, lows, color, style)
+
+
+def _u_and_counter(lay: Layout, color: Callable[[], str], style: str) -> tuple[list | None, list]:
+    """Meeting room II as a U of three tables, with bar stools at a coffee counter by a wall.
+
+    Returns the (table, spots) groups still to seat and the tables, or (None, []) when it does
+    not fit.
+    """
+    rng, w, d = lay.rng, lay.width, lay.depth
+    # The counter and its high chairs on the east or west wall, stools facing it.
+    wall = int(rng.choice([1, 3]))
+    n_high = int(rng.integers(2, 4))
+    c_len = 0.55 * n_high + rng.uniform(0.2, 0.5)
+    counter = lay.against_wall("counter", wall, rng.uniform(0.35, 0.65), color=_color(rng, "counter"),
+                               size=(0.55, c_len, 1.0))
+    if counter is None:
+        return None, []
+    stools = chair_colors(rng, n_main=1, odd=0.15)
+    off = 0.55 / 2 + GAP + 0.45 / 2
+    for k in range(n_high):
+        y = (k + 0.5) / n_high * c_len * 0.9 - c_len * 0.45
+        seat(lay, counter, Spot(off, float(y), math.pi), color=stools(), style="high", mess=0.4)
+    _things_on(lay, counter, int(rng.integers(1, 4)), ("cup", "mug", "bottle", "cup"))
+    # The U opens away from the counter: a head table and two arms.
+    hl, al, tw = rng.uniform(1.4, 1.8), rng.uniform(1.1, 1.4), rng.uniform(0.6, 0.7)
+    color_t = _color(rng, "table")
+    for _ in range(25):
+        cx = w / 2 + rng.uniform(-0.4, 0.4) + (0.3 if wall == 3 else -0.3)
+        hy = d - 0.1 - 0.62 - tw / 2 - rng.uniform(0.0, 0.2)
+        ax = hl / 2 - tw / 2
+        u = [_table(lay, (cx, hy), 0.0, (hl, tw, 0.75), color_t),
+             _table(lay, (cx - ax - tw - 0.031, hy + tw / 2 - al / 2), math.pi / 2, (al, tw, 0.75), color_t),
+             _table(lay, (cx + ax + tw + 0.031, hy + tw / 2 - al / 2), math.pi / 2, (al, tw, 0.75), color_t)]
+        if None not in u:
+            break
+        for t in u:
+            if t is not None:
+                lay.remove(t)
+    else:
+        return None, []
+    n_head = 10 - lay.count("chair") - 4
+    # Seats on the outside of the U, facing in: the head's far side, the arms' outer sides.
+    groups = [(u[0], rect_spots(u[0], (0, max(n_head, 1)))),
+              (u[1], rect_spots(u[1], (2, 0))), (u[2], rect_spots(u[2], (0, 2)))]
+    return groups, u
+
+
+def _seat_and_finish(lay: Layout, groups: list, lows: list[dict], color: Callable[[], str],
+                     style: str) -> Layout | None:
+    """Seat meeting room II's tables, top up to ten chairs, and add the everyday things."""
+    rng = lay.rng
     for t, spots in groups:
         for spot in spots:
             seat(lay, t, spot, color=color(), style=style, mess=0.35)
