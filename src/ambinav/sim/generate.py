@@ -4,7 +4,7 @@
     spec = generate_scene("meeting-room-2", seed=7)   # a scene.json dict (DESIGN.md)
 
 Each seed draws a different room: its size (about the paper's area), the arrangement of the
-tables (a long table, tables joined or in an L, desk grids or pods, rows, clusters of square,
+tables (a long table, tables joined, in an L or a U, desk grids or pods, rows, clusters of square,
 round and long tables), chairs pushed back and turned, colours, what stands on the tables,
 and the room's turn and mirror image. Every object comes with explicit position, yaw, size,
 colour and style; small things stand ``on`` a table; chairs name the table they face in
