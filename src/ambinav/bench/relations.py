@@ -28,7 +28,7 @@ SIDE_MIN_LATERAL = 0.3  # ... and this far sideways from the line of sight to X
 ORDER_MIN_DEG = 9.0  # neighbours in a left-to-right order differ by this much bearing
 HEIGHT_GAP = 0.12  # "the high chair": its top is this much above every other's
 AREA_RATIO = 1.6  # "the big table": footprint area this many times every other's
-COLOR_DELTA_E = 25.0  # colours closer than this (CIELAB ΔE) could be mistaken for each other
+COLOR_DELTA_E = 40.0  # colours closer than this (CIELAB ΔE) could be mistaken for each other
 
 # Colour words people use; the scene's finer names ("dark wood", "cream") are not said.
 SPOKEN_COLORS = ("black", "white", "gray", "red", "orange", "yellow", "green", "blue", "purple",

@@ -55,7 +55,7 @@ class RunConfig:
             raise InputError(f"unknown weight {sorted(bad)[0]!r}; use lambda_sr, lambda_as, lambda_ar, lambda_ns.")
 
     def map_key(self) -> str:
-        return f"{self.detector}-{self.segmenter}-{self.projection}".replace(":", "_").replace("/", "_")
+        return f"{self.detector}-{self.segmenter}-{self.projection}-c".replace(":", "_").replace("/", "_")
 
     def item_key(self) -> str:
         """What an item's cached result depends on (the weights do not: they are applied later)."""
@@ -115,6 +115,7 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     if item.scene is None or item.render is None:
         raise InputError(f"item {item.id!r} names neither a map nor a scene with its render folder.")
     from ambinav.bench.generate import render_stamp, visible_ids
+    from ambinav.mapping.colors import name_colors
     from ambinav.mapping.error import TruthObject, match
     from ambinav.mapping.level1 import build_object_map
     from ambinav.mapping.sweep import load_sweep
@@ -136,6 +137,7 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
         sweeps = [load_sweep(d) for d in sweep_dirs]
         omap = build_object_map(sweeps, detector=cfg.detector, segmenter=cfg.segmenter,
                                 projection=cfg.projection)
+        name_colors(omap, sweeps, projection=cfg.projection)  # only where Level-1 gave no colour
         omap.save(cache)
     omap.extra["sweeps"] = [str(d) for d in sweep_dirs]  # for resolvers that look at the views
     truth_xy = {o.id: np.asarray(o.position, float) for o in scene.objects}
@@ -183,7 +185,8 @@ def play_fixed(item: Item, space: Space, resolver: str) -> dict:
 
 
 def play_interactive(item: Item, space: Space, resolver: str, max_turns: int) -> dict:
-    """The item's first turn, then the simulated user's answers to the robot's questions."""
+    """The item's first turn, then the simulated user's answers to the robot's questions (and
+    corrections of a wrong single answer) until the robot names the target or ``max_turns`` pass."""
     from ambinav.dialogue.session import DialogueSession
     from ambinav.dialogue.simuser import SimulatedUser
 
@@ -199,8 +202,9 @@ def play_interactive(item: Item, space: Space, resolver: str, max_turns: int) ->
         res = session.turn(text)
         texts.append(text)
         preds.append(to_scene_ids(res.candidates, space.idmap))
-        if len(res.candidates) == 1:
+        if preds[-1] == [item.target]:
             break
+        # a wrong single answer is corrected too: the user sees which object the robot means
         text = user.answer(res)
         if not text:
             break
