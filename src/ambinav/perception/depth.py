@@ -121,7 +121,7 @@ class DepthSegmenter:
     name = "depth"
 
     def __init__(self, *, floor: float = 0.03, step: float = 4.0, bin: float = 0.05, grabcut: bool = True,
-                 iterations: int = 2, max_side: int = 128, max_range: float = 10.0):
+                 iterations: int = 2, max_side: int = 96, max_range: float = 10.0):
         self.floor, self.step, self.bin, self.grabcut = float(floor), float(step), float(bin), bool(grabcut)
         self.iterations, self.max_side, self.max_range = int(iterations), int(max_side), float(max_range)
 
