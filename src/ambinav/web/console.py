@@ -1,0 +1,624 @@
+"""The console's service: the current map, dialogues, the mission runner, the robot, sweep jobs.
+
+    console = Console(ConsoleConfig(data=Path("out/console")))
+    console.start()                      # maps the room (sim) in a job, starts the mission runner
+    d = console.new_dialogue(); console.say(d, "Please go to the chair.")
+    console.stop()
+
+Everything a restart must show again is written to the SQLite file (``Store`` + the
+scheduler's missions); the rest (jobs, the live path) is rebuilt or simply starts afresh.
+"""
+
+from __future__ import annotations
+
+import ipaddress
+import logging
+import math
+import os
+import secrets
+import threading
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import urlparse
+
+import numpy as np
+
+from ambinav.errors import AmbinavError, InputError, NotFoundError
+from ambinav.geometry.camera import Pose2D
+from ambinav.mapping.objectmap import ObjectMap
+from ambinav.web.store import MapRecord, Store
+
+LOG = logging.getLogger(__name__)
+MAX_DRIVEN = 4000  # poses kept of the live driven path
+BACKENDS = ("sim", "ros2", "ros1")
+
+
+class ConflictError(AmbinavError):
+    """The request is fine but the robot cannot do it now (busy driving, a job running)."""
+
+
+def make_token() -> tuple[str, bool]:
+    """The API token: AMBINAV_TOKEN, else a fresh random one (and True: it was generated)."""
+    env = os.environ.get("AMBINAV_TOKEN", "").strip()
+    if env:
+        return env, False
+    return secrets.token_urlsafe(24), True
+
+
+def is_loopback(host: str) -> bool:
+    if host in ("localhost", ""):
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+@dataclass
+class ConsoleConfig:
+    data: Path = Path("out/console")
+    db: Path | None = None
+    backend: str = "sim"
+    rosbridge: str = "ws://127.0.0.1:9090"
+    scene: Path | None = None
+    map_path: Path | None = None
+    grid: Path | None = None
+    perception: str = "ssd"
+    speed: float = 1.0  # sim: times real time
+    host: str = "127.0.0.1"
+    space: str = "meeting-room-1"
+    seed: int = 0
+    width: int = 640
+    height: int = 480
+
+    def __post_init__(self):
+        self.data = Path(self.data)
+        self.db = Path(self.db) if self.db else self.data / "console.db"
+        if self.backend not in BACKENDS:
+            raise InputError(f"--backend {self.backend!r}: choose one of {', '.join(BACKENDS)}.")
+        if self.perception not in ("ssd", "sim"):
+            raise InputError(f"--perception {self.perception!r}: choose ssd or sim.")
+        if not (math.isfinite(self.speed) and 0 < self.speed <= 1000):
+            raise InputError(f"--speed must be a number between 0 and 1000, got {self.speed}.")
+        if (self.map_path is None) != (self.grid is None):
+            raise InputError("--map and --grid go together: the object map and its occupancy map.")
+        if self.backend != "sim" and self.map_path is None:
+            raise InputError(f"--backend {self.backend} needs the robot's map: --map objects.json --grid map.yaml.")
+
+
+@dataclass
+class Job:
+    """A long task (mapping, a sweep) the page shows with its progress."""
+
+    id: str
+    kind: str
+    state: str = "running"  # running, done, failed
+    progress: float = 0.0
+    message: str = ""
+    error: str | None = None
+    started: float = field(default_factory=time.time)
+    finished: float | None = None
+
+    def to_dict(self) -> dict:
+        return {"id": self.id, "kind": self.kind, "state": self.state, "progress": round(self.progress, 3),
+                "message": self.message, "error": self.error, "started": self.started, "finished": self.finished}
+
+
+class Robot:
+    """The navigator the missions drive, with what the page shows live: the pose, the goal,
+    the planned path and the path driven in the current (or last) mission."""
+
+    name = "console"
+
+    def __init__(self, console: Console, navigator):
+        self.console = console
+        self.inner = navigator
+        self.name = navigator.name
+        self.goal: Pose2D | None = None
+        self.planned: np.ndarray | None = None
+        self.driven: list[list[float]] = []
+        self.remaining: float | None = None
+        self.moving = False
+        self.mission: str | None = None
+        self._fallback_pose: Pose2D | None = None
+
+    def current_pose(self) -> Pose2D | None:
+        return self.inner.current_pose() or self._fallback_pose
+
+    def navigate(self, goal: Pose2D, *, cancel=None, feedback=None):
+        from ambinav.navigation.planner import plan
+
+        start = self.current_pose()
+        self.goal, self.driven, self.remaining = goal, [], None
+        self.planned = None
+        cmap = self.console.costmap()
+        if start is not None and cmap is not None:
+            try:
+                self.planned = plan(cmap, start, goal)
+            except InputError:
+                self.planned = None
+        traj = getattr(self.inner, "trajectory", None)
+        mark = len(traj) if traj is not None else 0
+
+        def on_feedback(info: dict) -> None:
+            if info.get("pose") is not None:
+                self._fallback_pose = Pose2D(*info["pose"][:3])
+                if traj is None and len(self.driven) < MAX_DRIVEN:
+                    self.driven.append([round(v, 3) for v in info["pose"][:2]])
+            if info.get("distance_remaining") is not None:
+                self.remaining = float(info["distance_remaining"])
+            if feedback is not None:
+                feedback(info)
+
+        self.moving = True
+        follower = None
+        if traj is not None:  # the simulator records every step: show it while it drives
+            stop = threading.Event()
+
+            def follow():
+                while not stop.wait(0.1):
+                    self.driven = [[round(p.x, 3), round(p.y, 3)] for p in traj[mark::2][-MAX_DRIVEN:]]
+            follower = threading.Thread(target=follow, daemon=True)
+            follower.start()
+        try:
+            result = self.inner.navigate(goal, cancel=cancel, feedback=on_feedback)
+        finally:
+            self.moving = False
+            if follower is not None:
+                stop.set()
+                follower.join()
+                self.driven = [[round(p.x, 3), round(p.y, 3)] for p in traj[mark::2][-MAX_DRIVEN:]]
+                if len(traj) > mark:
+                    self.driven.append([round(traj[-1].x, 3), round(traj[-1].y, 3)])
+            pose = self.current_pose()
+            if pose is not None:
+                self.console.store.put("robot_pose", pose.as_list())
+        return result
+
+    def close(self) -> None:
+        self.inner.close()
+
+    def to_dict(self) -> dict:
+        pose = self.current_pose()
+        return {"backend": self.name, "pose": None if pose is None else [round(v, 3) for v in pose.as_list()],
+                "moving": self.moving, "mission": self.mission,
+                "goal": None if self.goal is None else [round(v, 3) for v in self.goal.as_list()],
+                "planned": None if self.planned is None else np.round(self.planned, 3).tolist(),
+                "driven": self.driven, "remaining": None if self.remaining is None else round(self.remaining, 2)}
+
+
+class Console:
+    """See the module docstring. Public methods raise AmbinavError subclasses for user errors."""
+
+    def __init__(self, cfg: ConsoleConfig):
+        from ambinav.mission.execute import MapCache
+        from ambinav.mission.scheduler import Scheduler
+
+        self.cfg = cfg
+        cfg.data.mkdir(parents=True, exist_ok=True)
+        self.sched = Scheduler(cfg.db)
+        self.store = Store(cfg.db)
+        self.lock = threading.RLock()
+        self.map: MapRecord | None = None
+        self.robot: Robot | None = None
+        self.jobs: dict[str, Job] = {}
+        self._sessions: dict[str, object] = {}
+        self._sweeps: dict[tuple[int, str], object] = {}
+        self._cache = MapCache(None, None)  # object maps and costmaps by file, for every map version
+        self._stop = threading.Event()
+        self._runner: threading.Thread | None = None
+        self._job_seq = 0
+
+    # -- life cycle ------------------------------------------------------------------------------
+
+    def start(self, block: bool = False) -> Job:
+        """Load (or build) the map, connect the robot, start the mission runner, in a job."""
+        job = self._new_job("start-up")
+        t = threading.Thread(target=self._run_job, args=(job, self._start_up), daemon=True)
+        t.start()
+        if block:
+            t.join()
+        return job
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._runner is not None:
+            self._runner.join(timeout=10)
+        if self.robot is not None:
+            self.robot.close()
+        self.sched.close()
+
+    def _start_up(self, job: Job) -> None:
+        cfg = self.cfg
+        rec = self.store.latest_map()
+        if cfg.map_path is not None:
+            omap = ObjectMap.load(cfg.map_path)
+            from ambinav.mapping.occupancy import OccupancyGrid
+
+            OccupancyGrid.load(cfg.grid)  # a clear error now rather than at the first mission
+            if rec is None or self.store.find_map(omap) != rec.id:
+                sweeps = {s: str(Path(s)) for s in omap.extra.get("sweeps", []) if Path(s).is_dir()}
+                mid = self.store.add_map(omap, label=f"loaded from {cfg.map_path.name}", grid=cfg.grid.resolve(),
+                                         scene=cfg.scene.resolve() if cfg.scene else None,
+                                         sweeps={_sweep_id(p): p for p in sweeps}, notes=[f"Loaded from {cfg.map_path}."])
+                rec = self.store.get_map(mid)
+        elif rec is None:
+            rec = self._map_new_room(job)
+        with self.lock:
+            self._set_map(rec)
+        job.message, job.progress = "connecting to the robot", 0.97
+        self.robot = Robot(self, self._navigator(rec))
+        self._runner = threading.Thread(target=self._run_missions, daemon=True, name="missions")
+        self._runner.start()
+        job.message = f"ready: map {rec.id} with {len(rec.omap.objects)} objects"
+
+    def _map_new_room(self, job: Job) -> MapRecord:
+        """sim: generate (or read) the scene, render it, map it; store the map."""
+        import json
+
+        from ambinav.mapping.sweep import load_sweep
+        from ambinav.sim.generate import generate_scene
+        from ambinav.web.pipeline import map_room, render_room
+
+        cfg = self.cfg
+        if cfg.scene is not None:
+            from ambinav.sim.scene import load_scene
+
+            spec = load_scene(cfg.scene).to_dict()
+        else:
+            job.message = f"generating {cfg.space}"
+            spec = generate_scene(cfg.space, cfg.seed)
+        render = cfg.data / "render"
+        done = render / "DONE"
+        key = json.dumps([spec, cfg.width, cfg.height], sort_keys=True)
+        if done.is_file() and done.read_text(encoding="utf-8") == key:
+            paths = sorted(p.parent for p in render.glob("*/sweep.json"))
+        else:
+            paths = render_room(spec, render, width=cfg.width, height=cfg.height,
+                                progress=lambda f, msg: _progress(job, 0.05 + 0.55 * f, msg))
+            done.write_text(key, encoding="utf-8")
+        _progress(job, 0.62, f"Level-1 mapping ({cfg.perception})")
+        sweeps = [load_sweep(p) for p in paths]
+        omap, notes = map_room(sweeps, cfg.perception)
+        mid = self.store.add_map(omap, label=f"{spec['name']}: first sweep", grid=(render / "map.yaml").resolve(),
+                                 scene=(render / "scene.json").resolve(),
+                                 sweeps={s.id: str(p.resolve()) for s, p in zip(sweeps, paths, strict=True)},
+                                 notes=notes)
+        return self.store.get_map(mid)
+
+    def _navigator(self, rec: MapRecord):
+        from ambinav.mapping.occupancy import OccupancyGrid
+        from ambinav.navigation.base import make_navigator
+
+        cfg = self.cfg
+        if cfg.backend == "sim":
+            if rec.scene is None:
+                raise InputError("the sim backend needs the scene the map was made in (--scene scene.json).")
+            saved = self.store.get("robot_pose")
+            start = Pose2D(*saved) if saved else rec.omap.viewpoint()
+            return make_navigator("sim", scene=rec.scene, grid=OccupancyGrid.load(rec.grid), omap=rec.omap,
+                                  start=start, realtime=cfg.speed)
+        u = urlparse(cfg.rosbridge)
+        if u.scheme not in ("ws", "wss") or not u.hostname:
+            raise InputError(f"--rosbridge {cfg.rosbridge!r}: expected ws://host:port.")
+        return make_navigator(cfg.backend, host=u.hostname, port=u.port or 9090)
+
+    def _set_map(self, rec: MapRecord) -> None:
+        path = self.map_file(rec)
+        if not path.is_file():
+            rec.omap.save(path)
+        self.map = rec
+        if self.robot is not None and self.cfg.backend == "sim" and not self.robot.moving:
+            self.robot.inner = self._navigator(rec)  # its costmap follows the new map
+
+    def map_file(self, rec: MapRecord) -> Path:
+        return self.cfg.data / "maps" / str(rec.id) / "objects.json"
+
+    def costmap(self):
+        rec, cache = self.map, self._cache
+        if rec is None or rec.grid is None or cache is None:
+            return None
+        from ambinav.mission.model import Mission
+
+        try:
+            return cache.costmap(Mission(target="-", map=str(self.map_file(rec)), grid=rec.grid))
+        except AmbinavError:
+            return None
+
+    # -- missions ------------------------------------------------------------------------------
+
+    def _run_missions(self) -> None:
+        from ambinav.mission.execute import NavigationExecutor
+
+        cache = self._cache
+        executor = NavigationExecutor(self.robot, cache=cache)
+
+        def run(m, cancel):
+            self.robot.mission = m.id
+            return executor(m, cancel)
+
+        while not self._stop.is_set():
+            try:
+                self.sched.run(run, stop=self._stop, poll=0.2)
+            except Exception:  # keep the queue alive; the mission itself is failed by the scheduler
+                LOG.error("mission runner: %s", traceback.format_exc())
+                self._stop.wait(1.0)
+
+    def add_mission(self, target: str, *, action: str = "go_to", when: str | None = None,
+                    position: str | None = None, priority: int = 0, dialogue: str | None = None):
+        from ambinav.mission.execute import check_mission
+        from ambinav.mission.model import ACTIONS, Mission, parse_when
+
+        rec = self._need_map()
+        rec.omap.get(target)  # NotFoundError names the id
+        if action not in ACTIONS:
+            raise InputError(f"unknown action {action!r}; choose one of: {', '.join(ACTIONS)}.")
+        m = Mission(target=target, action=action, time=parse_when(when), time_text=when, position=position,
+                    priority=priority, map=str(self.map_file(rec)), grid=rec.grid,
+                    extra={"dialogue": dialogue} if dialogue else {})
+        return self.sched.add(m, validate=check_mission(self._cache))
+
+    def missions(self) -> list[dict]:
+        out = []
+        live = self.robot.to_dict() if self.robot else {}
+        for m in self.sched.list():
+            d = m.to_dict()
+            d.pop("map", None)
+            d.pop("grid", None)
+            if m.status.value == "active" and live.get("mission") == m.id:
+                d["remaining"] = live.get("remaining")
+            out.append(d)
+        return out
+
+    def cancel(self, mission_id: str):
+        return self.sched.cancel(mission_id, "cancelled by the operator")
+
+    # -- dialogues -----------------------------------------------------------------------------
+
+    def new_dialogue(self) -> str:
+        rec = self._need_map()
+        with self.lock:
+            did = self.store.add_dialogue(rec.id)
+            self._sessions[did] = self._session(rec)
+        return did
+
+    def _session(self, rec: MapRecord):
+        from ambinav.dialogue.session import DialogueSession
+
+        # "left" and "right" as seen in the map's first sweep: the views the operator looks at
+        return DialogueSession(rec.omap, "map", viewpoint=rec.omap.viewpoint())
+
+    def dialogue(self, did: str) -> dict:
+        d = self.store.get_dialogue(did)
+        return {"id": d.id, "map": d.map_id, "created": d.created, "updated": d.updated, "turns": d.turns,
+                "transcript": d.transcript, "target": d.target, "mission": d.mission,
+                "candidates": (d.transcript.get("turns") or [{}])[-1].get("candidates", []) if d.turns else []}
+
+    def say(self, did: str, text: str) -> dict:
+        """One user turn: the robot's resolution; a single target queues (or re-targets) the mission."""
+        text = " ".join(str(text).split())
+        if not text:
+            raise InputError("say something: the turn is empty.")
+        with self.lock:
+            rec = self.store.get_dialogue(did)
+            session = self._sessions.get(did)
+            if session is None:  # after a restart: replay what was said
+                m = self.store.get_map(rec.map_id)
+                session = self._session(m)
+                for t in rec.turns:
+                    session.turn(t)
+                self._sessions[did] = session
+            if rec.map_id != (self.map.id if self.map else None):
+                raise ConflictError(f"dialogue {did} was held on map {rec.map_id}, and the robot now uses "
+                                    f"map {self.map.id}; start a new request.")
+            res = session.turn(text)
+            mission, note = rec.mission, None
+            if session.target is not None:
+                mission, note = self._mission_for(did, session, rec.mission)
+            turns = rec.turns + [text]
+            self.store.save_dialogue(did, turns, session.transcript(), session.target, mission)
+        out = res.to_dict()
+        out["reply"] = out["reply"] + (f" {note}" if note else "")
+        return {"dialogue": did, "resolution": out, "target": session.target, "mission": mission,
+                "turn": len(turns)}
+
+    def _mission_for(self, did: str, session, current: str | None) -> tuple[str | None, str | None]:
+        """Queue the dialogue's mission, or move it to a corrected target."""
+        from ambinav.mission.model import TERMINAL
+
+        if current is not None:
+            old = self.sched.get(current)
+            if old.target == session.target:
+                return current, None
+            if old.status not in TERMINAL:
+                self.sched.cancel(current, f"replaced: the user meant {session.target}")
+        spec = session.mission
+        try:
+            m = self.add_mission(session.target, action=_action(spec.action if spec else None),
+                                 when=spec.time if spec else None, position=spec.position if spec else None,
+                                 dialogue=did)
+        except AmbinavError as e:
+            return current, f"I cannot go there: {e}"
+        when = "now" if m.time is None else f"at {m.time.astimezone().strftime('%H:%M')}"
+        return m.id, f"Mission {m.id} queued ({when})."
+
+    # -- sweeps --------------------------------------------------------------------------------
+
+    def start_sweep(self) -> Job:
+        if self.cfg.backend != "sim":
+            raise ConflictError(f"taking a sweep needs the robot's cameras; with --backend {self.cfg.backend} "
+                                "record it on the robot and start the console with --map.")
+        rec = self._need_map()
+        if self.robot is None or self.robot.moving:
+            raise ConflictError("the robot is driving; take the sweep when it stands still.")
+        if any(j.state == "running" for j in self.jobs.values()):
+            raise ConflictError("a sweep or mapping is already running; wait for it to finish.")
+        job = self._new_job("sweep")
+        threading.Thread(target=self._run_job, args=(job, lambda j: self._sweep(j, rec)), daemon=True).start()
+        return job
+
+    def _sweep(self, job: Job, rec: MapRecord) -> None:
+        from ambinav.mapping.sweep import load_sweep
+        from ambinav.web.pipeline import map_room, take_sweep
+
+        pose = self.robot.current_pose()
+        sid = f"s{len(rec.sweeps) + 1}"
+        while sid in rec.sweeps:
+            sid += "b"
+        out = (self.cfg.data / "sweeps" / f"{rec.id}-{sid}").resolve()
+        take_sweep(rec.scene, pose, sid, out, width=self.cfg.width, height=self.cfg.height,
+                   progress=lambda f, msg: _progress(job, 0.05 + 0.55 * f, msg))
+        _progress(job, 0.62, f"Level-1 mapping of {len(rec.sweeps) + 1} sweeps ({self.cfg.perception})")
+        dirs = {**rec.sweeps, sid: str(out)}
+        sweeps = [load_sweep(p) for p in dirs.values()]
+        omap, notes = map_room(sweeps, self.cfg.perception)
+        mid = self.store.add_map(omap, label=f"sweep {sid} at ({pose.x:.2f}, {pose.y:.2f})", grid=rec.grid,
+                                 scene=rec.scene, sweeps=dirs, notes=notes)
+        with self.lock:
+            self._set_map(self.store.get_map(mid))
+        job.message = f"map {mid}: {len(omap.objects)} objects from {len(sweeps)} sweeps"
+
+    # -- views ---------------------------------------------------------------------------------
+
+    def sweep(self, sweep_id: str):
+        """A sweep of the current map, loaded once (the id must be one of the map's)."""
+        from ambinav.mapping.sweep import load_sweep
+
+        rec = self._need_map()
+        if sweep_id not in rec.sweeps:
+            raise NotFoundError(f"the current map has no sweep {sweep_id!r}.")
+        key = (rec.id, sweep_id)
+        if key not in self._sweeps:
+            self._sweeps[key] = load_sweep(rec.sweeps[sweep_id])
+        return self._sweeps[key]
+
+    def views(self) -> list[dict]:
+        rec = self._need_map()
+        shown: dict[tuple[str, int], list[str]] = {}
+        for o in rec.omap.objects:
+            for r in o.views:
+                shown.setdefault((r.sweep, r.view), []).append(o.id)
+        out = []
+        for sid in rec.sweeps:
+            try:
+                n = len(self.sweep(sid).views)
+            except AmbinavError:
+                continue
+            out += [{"sweep": sid, "view": i, "objects": sorted(set(shown.get((sid, i), [])))} for i in range(n)]
+        return out
+
+    def marked_view(self, sweep_id: str, index: int, highlight: list[str], width: int | None = None,
+                    font_scale: float | None = None) -> np.ndarray:
+        """The view (H, W, 3) RGB, scaled to ``width`` first (so tags keep their size), with the
+        map's boxes; with ``highlight``, only those objects, emphasised."""
+        import cv2
+
+        from ambinav.marks.draw import annotate
+
+        rec = self._need_map()
+        sweep = self.sweep(sweep_id)
+        if not (0 <= index < len(sweep.views)):
+            raise NotFoundError(f"sweep {sweep_id} has no view {index}.")
+        boxes, ids = [], []
+        for o in rec.omap.objects:
+            for r in o.views:
+                if r.sweep == sweep_id and r.view == index:
+                    boxes.append(r.bbox)
+                    ids.append(o.id)
+                    break
+        hl = set(highlight)
+        if hl:  # the candidates stand out: others are drawn but faint
+            keep = [k for k, i in enumerate(ids) if i in hl]
+            boxes, ids = [boxes[k] for k in keep], [ids[k] for k in keep]
+        rgb = sweep.views[index].rgb
+        k = 1.0
+        if width is not None and width < rgb.shape[1]:
+            k = width / rgb.shape[1]
+            rgb = cv2.resize(rgb, (width, round(rgb.shape[0] * k)), interpolation=cv2.INTER_AREA)
+        return annotate(rgb, np.asarray(boxes, float).reshape(-1, 4) * k, ids, hl, font_scale=font_scale)
+
+    # -- state ---------------------------------------------------------------------------------
+
+    def map_json(self) -> dict:
+        from ambinav.mapping.fusion import footprint
+        from ambinav.marks.draw import id_color
+
+        rec = self._need_map()
+        grid = None
+        if rec.grid:
+            g = self.grid()
+            grid = {"origin": list(g.origin[:2]), "resolution": g.resolution, "width": g.shape[1],
+                    "height": g.shape[0]}
+        objs = []
+        for o in rec.omap.objects:
+            d = o.to_dict()
+            fp = o.footprint if o.footprint is not None and len(o.footprint) >= 3 else \
+                footprint(o.center, o.size if o.size is not None else np.array([0.3, 0.3, 0.0]), o.yaw or 0.0)
+            d["footprint"] = np.round(np.asarray(fp, float), 3).tolist()
+            d["rgb"] = "#{:02x}{:02x}{:02x}".format(*id_color(o.id))
+            objs.append({k: d[k] for k in ("id", "category", "center", "size", "yaw", "color", "footprint", "rgb")
+                         if k in d})
+        return {"id": rec.id, "label": rec.label, "created": rec.created, "objects": objs,
+                "snapshot_points": [s.to_dict() for s in rec.omap.snapshot_points], "grid": grid,
+                "notes": rec.notes, "warnings": len(rec.omap.warnings), "maps": self.store.list_maps()}
+
+    def grid(self):
+        from ambinav.mapping.occupancy import OccupancyGrid
+
+        rec = self._need_map()
+        key = ("grid", rec.grid)
+        if key not in self._sweeps:
+            self._sweeps[key] = OccupancyGrid.load(rec.grid)
+        return self._sweeps[key]
+
+    def state(self) -> dict:
+        rec = self.map
+        running = [j.to_dict() for j in self.jobs.values() if j.state == "running"]
+        last = max(self.jobs.values(), key=lambda j: j.started).to_dict() if self.jobs else None
+        return {"backend": self.cfg.backend, "ready": self.robot is not None and rec is not None,
+                "map": None if rec is None else {"id": rec.id, "label": rec.label, "objects": len(rec.omap.objects)},
+                "robot": None if self.robot is None else self.robot.to_dict(),
+                "job": running[0] if running else last,
+                "missions": self.missions()}
+
+    # -- internals -----------------------------------------------------------------------------
+
+    def _need_map(self) -> MapRecord:
+        if self.map is None:
+            raise ConflictError("the robot has no map yet; wait for the mapping to finish.")
+        return self.map
+
+    def _new_job(self, kind: str) -> Job:
+        self._job_seq += 1
+        job = Job(f"j{self._job_seq}", kind)
+        self.jobs[job.id] = job
+        for old in sorted(self.jobs.values(), key=lambda j: j.started)[:-20]:
+            self.jobs.pop(old.id, None)
+        return job
+
+    def _run_job(self, job: Job, work) -> None:
+        try:
+            work(job)
+            job.state, job.progress = "done", 1.0
+        except AmbinavError as e:
+            job.state, job.error = "failed", str(e)
+        except Exception as e:  # a bug: keep the console up, say what broke
+            LOG.error("job %s: %s", job.kind, traceback.format_exc())
+            job.state, job.error = "failed", f"internal error: {e.__class__.__name__}: {e}"
+        job.finished = time.time()
+
+
+def _progress(job: Job, fraction: float, message: str) -> None:
+    job.progress, job.message = min(max(fraction, 0.0), 1.0), message
+
+
+def _sweep_id(path: str) -> str:
+    return Path(path).name
+
+
+def _action(action: str | None) -> str:
+    from ambinav.mission.model import ACTIONS
+
+    return action if action in ACTIONS else "go_to"
