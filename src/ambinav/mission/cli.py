@@ -1,7 +1,189 @@
-"""Commands of ambinav.mission (registered on the main app by ambinav.cli)."""
+"""Commands of ambinav.mission: add, list, show, cancel and run missions; compute goal poses.
+
+    ambinav mission add chair7 --map out/map/objects.json --grid out/render/map.yaml --at "in 10 minutes"
+    ambinav mission list
+    ambinav mission run --navigator sim --scene out/render/scene.json --until-idle
+    ambinav mission goal chair7 --map out/map/objects.json --grid out/render/map.yaml
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
 
 import typer
+
+DEFAULT_DB = Path("out/missions.db")
+
+mission_app = typer.Typer(no_args_is_help=True, help="Missions: the robot's queue (SQLite) and its runner.")
+
+DB = typer.Option(DEFAULT_DB, "--db", envvar="AMBINAV_MISSIONS_DB", help="Mission database (SQLite, WAL).")
+
+
+@mission_app.command("add")
+def add_cmd(
+    target: str = typer.Argument(..., help="Object id in the map, e.g. chair7."),
+    map_: Path = typer.Option(..., "--map", help="objects.json the target id belongs to."),
+    grid: Path = typer.Option(..., "--grid", help="Occupancy map (map.yaml) to plan on."),
+    at: str = typer.Option(None, "--at", help="When: 'at 15:00', 'in 10 minutes', an ISO time; default now."),
+    priority: int = typer.Option(0, "--priority", help="Higher runs first among missions due together."),
+    action: str = typer.Option("go_to", "--action", help="go_to, find, take, bring, look_at, wait_at."),
+    position: str = typer.Option(None, "--position", help="The positional phrase the user said (kept for the record)."),
+    side: float = typer.Option(None, "--side", help="Approach from this side: a yaw in degrees from the object."),
+    max_attempts: int = typer.Option(2, "--max-attempts", help="Starts allowed when a runner dies mid-mission."),
+    check: bool = typer.Option(True, "--check/--no-check", help="Compute the goal pose now and refuse a bad target."),
+    db: Path = DB,
+    as_json: bool = typer.Option(False, "--json", help="Print the mission as JSON."),
+) -> None:
+    """Place a mission in the queue (immediate or scheduled)."""
+    from ambinav.errors import InputError
+    from ambinav.mission.execute import MapCache, check_mission
+    from ambinav.mission.model import ACTIONS, Mission, parse_when
+    from ambinav.mission.scheduler import Scheduler
+
+    if action not in ACTIONS:
+        raise InputError(f"unknown action {action!r}; choose one of: {', '.join(ACTIONS)}.")
+    extra = {} if side is None else {"side": math.radians(side)}
+    m = Mission(target=target, action=action, time=parse_when(at), time_text=at, position=position,
+                priority=priority, max_attempts=max_attempts, map=str(map_), grid=str(grid), extra=extra)
+    sched = Scheduler(db)
+    m = sched.add(m, validate=check_mission(MapCache(map_, grid)) if check else None)
+    _print(m, as_json)
+
+
+@mission_app.command("list")
+def list_cmd(db: Path = DB, all_: bool = typer.Option(False, "--all", help="Also finished missions."),
+             as_json: bool = typer.Option(False, "--json", help="One JSON object a line.")) -> None:
+    """The queue in run order (with --all, finished missions after it)."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from ambinav.mission.scheduler import Scheduler
+
+    missions = Scheduler(db).list(include_done=all_)
+    if as_json:
+        for m in missions:
+            print(json.dumps(m.to_dict()))
+        return
+    table = Table("id", "status", "target", "action", "time", "prio", "goal", "reason")
+    for m in missions:
+        goal = "" if m.goal is None else f"{m.goal.x:.2f}, {m.goal.y:.2f}, {math.degrees(m.goal.yaw):.0f}°"
+        when = "now" if m.time is None else m.time.astimezone().strftime("%Y-%m-%d %H:%M:%S")
+        table.add_row(m.id, m.status.value, m.target, m.action, when, str(m.priority), goal, m.reason or "")
+    Console().print(table)
+
+
+@mission_app.command("show")
+def show_cmd(mission_id: str = typer.Argument(...), db: Path = DB) -> None:
+    """One mission as JSON, with its history of status moves."""
+    from ambinav.mission.scheduler import Scheduler
+
+    sched = Scheduler(db)
+    d = sched.get(mission_id).to_dict()
+    d["events"] = sched.events(mission_id)
+    print(json.dumps(d, indent=1))
+
+
+@mission_app.command("cancel")
+def cancel_cmd(mission_id: str = typer.Argument(...), db: Path = DB,
+               reason: str = typer.Option("cancelled by the user", "--reason")) -> None:
+    """Cancel a waiting mission, or ask the runner to stop the active one."""
+    from ambinav.mission.scheduler import Scheduler
+
+    m = Scheduler(db).cancel(mission_id, reason)
+    print(f"{m.id}: {'cancel requested (it is running)' if m.status.value == 'active' else m.status.value}")
+
+
+@mission_app.command("run")
+def run_cmd(
+    db: Path = DB,
+    navigator: str = typer.Option("sim", "--navigator", help="sim, ros2, ros1 or ros2-native."),
+    scene: Path = typer.Option(None, "--scene", help="sim: scene.json the collisions are judged on."),
+    grid: Path = typer.Option(None, "--grid", help="sim: the robot's map.yaml (default: each mission's)."),
+    map_: Path = typer.Option(None, "--map", help="sim: objects.json for the costmap (default: each mission's)."),
+    start: str = typer.Option(None, "--start", help="sim: start pose 'x,y,yaw_deg' (default: first snapshot point)."),
+    host: str = typer.Option("127.0.0.1", "--host", help="ros1/ros2: rosbridge host."),
+    port: int = typer.Option(9090, "--port", help="ros1/ros2: rosbridge port."),
+    until_idle: bool = typer.Option(False, "--until-idle", help="Stop when nothing is scheduled any more."),
+    poll: float = typer.Option(0.5, "--poll", help="Seconds between queue checks."),
+) -> None:
+    """Run due missions one at a time (Ctrl-C stops; an interrupted mission is re-queued on restart)."""
+    from ambinav.errors import InputError
+    from ambinav.geometry.camera import Pose2D
+    from ambinav.mission.execute import MapCache, NavigationExecutor
+    from ambinav.mission.scheduler import Scheduler
+    from ambinav.navigation.base import make_navigator
+
+    sched = Scheduler(db)
+    if navigator == "sim":
+        if scene is None:
+            raise InputError("--navigator sim needs --scene scene.json to check collisions against.")
+        first = next((m for m in sched.list(include_done=False)), None)
+        grid = grid or (Path(first.grid) if first and first.grid else None)
+        map_ = map_ or (Path(first.map) if first and first.map else None)
+        kw = {"scene": scene, "grid": grid, "omap": map_}
+        if start:
+            vals = [float(v) for v in start.split(",")]
+            kw["start"] = Pose2D(vals[0], vals[1], math.radians(vals[2]) if len(vals) > 2 else 0.0)
+    elif navigator in ("ros1", "ros2"):
+        kw = {"host": host, "port": port}
+    else:
+        kw = {}
+    nav = make_navigator(navigator, **kw)
+
+    def on_change(m) -> None:
+        print(f"{m.id} {m.status.value:9s} {m.target}" + (f": {m.reason}" if m.reason else ""), flush=True)
+
+    try:
+        n = sched.run(NavigationExecutor(nav, cache=MapCache(map_, grid)), poll=poll, until_idle=until_idle,
+                      on_change=on_change)
+    finally:
+        nav.close()
+    print(f"{n} mission(s) run")
+
+
+@mission_app.command("goal")
+def goal_cmd(
+    target: str = typer.Argument(...),
+    map_: Path = typer.Option(..., "--map", help="objects.json."),
+    grid: Path = typer.Option(..., "--grid", help="map.yaml."),
+    side: float = typer.Option(None, "--side", help="Approach side, yaw in degrees from the object."),
+    start: str = typer.Option(None, "--from", help="Plan a path from 'x,y' too."),
+) -> None:
+    """The goal pose for an object (and a path to it with --from), as JSON."""
+    from ambinav.geometry.camera import Pose2D
+    from ambinav.mapping.objectmap import ObjectMap
+    from ambinav.mapping.occupancy import OccupancyGrid
+    from ambinav.navigation.costmap import build_costmap
+    from ambinav.navigation.goal import choose_goal
+    from ambinav.navigation.planner import path_length, plan
+
+    omap = ObjectMap.load(map_)
+    cmap = build_costmap(OccupancyGrid.load(grid), omap)
+    origin = None
+    if start:
+        x, y = (float(v) for v in start.split(",")[:2])
+        origin = Pose2D(x, y)
+    choice = choose_goal(omap, target, cmap, start=origin, side=None if side is None else math.radians(side))
+    out = {"target": target, "goal": [round(v, 4) for v in choice.pose.as_list()], "side": choice.side,
+           "standoff": round(choice.standoff, 3), "note": choice.note}
+    if origin is not None:
+        path = plan(cmap, origin, choice.pose)
+        out["path"] = [[round(float(a), 3), round(float(b), 3)] for a, b in path]
+        out["length"] = round(path_length(path), 3)
+    print(json.dumps(out))
+
+
+def _print(m, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(m.to_dict()))
+        return
+    goal = "" if m.goal is None else f" goal ({m.goal.x:.2f}, {m.goal.y:.2f}, {math.degrees(m.goal.yaw):.0f}°)"
+    when = "now" if m.time is None else m.time.astimezone().strftime("%Y-%m-%d %H:%M")
+    print(f"{m.id} {m.status.value} {m.target} at {when}{goal}")
 
 
 def register(app: typer.Typer) -> None:
     """Add this package's commands to the main app."""
+    app.add_typer(mission_app, name="mission")

@@ -179,7 +179,9 @@ def _human(dt: timedelta) -> str:
         return f"{math.floor(s)} s"
     if s < 7200:
         return f"{math.floor(s / 60)} min"
-    return f"{s / 3600:.1f} h"
+    if s < 172800:
+        return f"{s / 3600:.1f} h"
+    return f"{s / 86400:.0f} days"
 
 
 def _parse_iso(value, where: str) -> datetime | None:
@@ -192,3 +194,21 @@ def _parse_iso(value, where: str) -> datetime | None:
     except ValueError:
         raise InputError(f"{where}: expected an ISO 8601 time, got {value!r}.") from None
     return t if t.tzinfo else t.astimezone()
+
+
+def mission_from_spec(spec, target: str, **kwargs) -> Mission:
+    """A Mission for ``target`` from the dialogue's MissionSpec (action, time, position).
+
+        mission_from_spec(session.resolutions[0].mission, session.target, map="out/objects.json")
+    """
+    if spec is None:
+        return Mission(target=target, **kwargs)
+    when = spec.time or spec.time_text
+    action = spec.action if spec.action in ACTIONS else "go_to"
+    extra = dict(kwargs.pop("extra", {}) or {})
+    if spec.action not in ACTIONS:
+        extra["requested_action"] = spec.action
+    if spec.destination:
+        extra["destination"] = spec.destination
+    return Mission(target=target, action=action, time=parse_when(when), time_text=spec.time_text,
+                   position=spec.position, extra=extra, **kwargs)

@@ -1,0 +1,72 @@
+"""``ambinav mission ...`` end to end on a small room: add, list, cancel, run, goal, bad input."""
+
+import json
+
+import pytest
+
+from ambinav.cli import main
+from ambinav.mapping.objectmap import ObjectMap
+from ambinav.navigation.sim import SceneWorld, scene_grid
+
+SCENE = {"name": "box", "room": {"polygon": [[0, 0], [6, 0], [6, 4], [0, 4]]},
+         "objects": [{"id": "cabinet-1", "category": "cabinet", "position": [3.0, 2.0], "yaw": 0.0,
+                      "size": [0.6, 1.0, 1.0]},
+                     {"id": "chair-1", "category": "chair", "position": [5.0, 3.0], "yaw": 3.14159}],
+         "snapshot_points": [{"id": "p1", "pose": [1.0, 2.0, 0.0]}]}
+
+
+@pytest.fixture
+def room(tmp_path):
+    (tmp_path / "scene.json").write_text(json.dumps(SCENE))
+    scene_grid(SceneWorld.from_scene(SCENE)).save(tmp_path / "map.yaml")
+    ObjectMap.from_dict({"objects": [
+        {"id": "cabinet1", "category": "cabinet", "center": [3.0, 2.0, 0.5], "size": [0.6, 1.0, 1.0], "yaw": 0.0},
+        {"id": "chair1", "category": "chair", "center": [5.0, 3.0, 0.45], "size": [0.55, 0.55, 0.9],
+         "yaw": 3.14159, "front": 3.14159}],
+        "snapshot_points": [{"id": "p1", "pose": [1.0, 2.0, 0.0]}]}).save(tmp_path / "objects.json")
+    return tmp_path
+
+
+def run(capsys, *args):
+    try:
+        main(list(args))
+        code = 0
+    except SystemExit as e:
+        code = e.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_add_list_cancel_run(room, capsys):
+    common = ["--map", str(room / "objects.json"), "--grid", str(room / "map.yaml"), "--db", str(room / "m.db")]
+    code, out, _ = run(capsys, "mission", "add", "chair1", *common, "--json")
+    assert code == 0
+    m1 = json.loads(out)
+    assert m1["status"] == "scheduled" and m1["goal"][0] < 5.0 - 0.27  # in front of the chair (west)
+    code, out, _ = run(capsys, "mission", "add", "cabinet1", *common, "--at", "in 2 hours")
+    assert code == 0 and out.startswith("m2 scheduled cabinet1 at ")
+    code, out, err = run(capsys, "mission", "add", "chair99", *common)
+    assert code == 2 and err == "error: there is no object 'chair99' in the map.\n"
+    code, out, err = run(capsys, "mission", "add", "chair1", *common, "--at", "2001-01-01T10:00")
+    assert code == 2 and "is in the past" in err and err.count("\n") == 1
+    code, out, _ = run(capsys, "mission", "cancel", "m2", "--db", str(room / "m.db"))
+    assert out.strip() == "m2: cancelled"
+    code, out, _ = run(capsys, "mission", "run", "--db", str(room / "m.db"), "--scene", str(room / "scene.json"),
+                       "--until-idle", "--poll", "0.05")
+    assert code == 0 and "m1 succeeded chair1: arrived" in out and out.strip().endswith("1 mission(s) run")
+    code, out, _ = run(capsys, "mission", "list", "--db", str(room / "m.db"), "--all", "--json")
+    rows = {d["id"]: d for d in map(json.loads, out.splitlines())}
+    assert {k: v["status"] for k, v in rows.items()} == {"m1": "succeeded", "m2": "cancelled", "m3": "failed"}
+    code, out, _ = run(capsys, "mission", "show", "m1", "--db", str(room / "m.db"))
+    assert [e["status"] for e in json.loads(out)["events"]] == ["pending", "scheduled", "active", "succeeded"]
+
+
+def test_goal_command_and_malformed_map(room, capsys):
+    code, out, _ = run(capsys, "mission", "goal", "cabinet1", "--map", str(room / "objects.json"),
+                       "--grid", str(room / "map.yaml"), "--from", "1,2")
+    d = json.loads(out)
+    assert code == 0 and d["side"] == "nearest" and d["goal"][0] < 3.0 - 0.3 and d["length"] > 0.5
+    (room / "bad.yaml").write_text("image: map.pgm\nresolution: 0.05\norigin: [0, 0]\n")
+    code, _, err = run(capsys, "mission", "goal", "cabinet1", "--map", str(room / "objects.json"),
+                       "--grid", str(room / "bad.yaml"))
+    assert code == 2 and "origin [x, y, yaw]" in err
