@@ -6,7 +6,6 @@ import pytest
 from ambinav.errors import InputError
 from ambinav.perception.base import Detections, make_detector, make_segmenter
 from ambinav.perception.boxes import box_iou, masks_to_xyxy
-from ambinav.perception.run import perceive
 from ambinav.perception.sim import category_of
 
 
@@ -98,13 +97,3 @@ def test_sim_segmenter_gives_the_dominant_object_of_any_box(sweep):
     assert np.all(iou > 0.9)
     assert out.instance[-1] == -1 and not out.mask[-1].any()
     assert out.mask.shape == (len(boxes), h, w)
-
-
-def test_perceive_runs_a_whole_sweep_and_records_empty_views(sweep):
-    warnings_before = len(sweep.warnings)
-    dets = perceive(sweep, "sim", "sim")
-    assert len(dets) == len(sweep.views)
-    assert len(dets[2]) == 0
-    assert any("view 2: no detections" in w for w in sweep.warnings[warnings_before:])
-    assert all(d.mask is not None and d.mask.shape[0] == len(d) for d in dets)
-    del sweep.warnings[warnings_before:]

@@ -2,16 +2,24 @@
 
     seg = make_segmenter("depth")                 # or "depth:grabcut=0" for the depth region only
     dets = seg.segment(view, make_detector("ssd").detect(view))
-    dets.mask                                     # (n, H, W) bool
+    dets.mask                                     # (n, H, W) bool; dets.meta["warnings"]
 
-Per box: the floor is removed by height in the map frame (the view's T_map_cam is known);
-the object's depth is the dominant mode of the depth histogram, weighted towards the box
-centre and the near side (the wall behind an object is far, and shows around its border);
-the region is the depth-connected set of pixels around that mode (cut at depth
-discontinuities); GrabCut on the RGB crop, seeded with it (sure foreground = the eroded
-region, sure background = outside the box, the floor and everything well behind the object),
-recovers thin parts the depth misses and drops colour-distinct leaks. The result keeps the
-connected part that holds the depth region.
+Per box, all over whole pixel arrays:
+
+1. Missing readings are filled from their nearest neighbour, and the floor is removed by
+   height in the map frame (the view's T_map_cam is known); for small things that stand on
+   others (cups, laptops: CATEGORIES), the support surface under them is removed the same way.
+2. The box and the area around it are cut into depth-connected parts at steps of inverse
+   depth (planes stay whole even at grazing angles; only the far side of a step is cut, so
+   thin legs survive).
+3. Candidates: the parts around each mode of the depth histogram (weighted to the box
+   centre), and the parts that lie wholly inside the box. The winner fills the box best and
+   has the least of itself outside it (an occluder in front, the wall behind and the next
+   object all spread beyond the box), and is no wider than the category can be.
+4. GrabCut on the RGB crop, seeded with it (sure foreground = the eroded region, sure
+   background = around the box, the floor and what lies well behind), adds what depth missed
+   (holes, edges) where depth does not contradict it. When depth finds nothing of its own (a
+   whiteboard flush with its wall), GrabCut runs from the box alone.
 """
 
 from __future__ import annotations
