@@ -1,4 +1,5 @@
 import json
+import os
 
 import pytest
 
@@ -60,3 +61,26 @@ def test_sweep_json_naming_missing_files_is_a_warning(tmp_path, render_dir, caps
     code, _, err = run(["map", str(sweep), "--out", str(out)], capsys)
     assert code in (0, None) and "rgb_3.png is missing" in err
     assert any("rgb_3.png" in w for w in json.loads((out / "objects.json").read_text())["warnings"])
+
+
+def test_map_records_its_sweeps_relative_to_objects_json(render_dir, tmp_path, capsys, monkeypatch):
+    import shutil
+
+    from ambinav.mapping.objectmap import ObjectMap
+    from ambinav.mapping.sweep import load_sweep
+
+    out = tmp_path / "map"
+    run(["map", str(render_dir), "--out", str(out)], capsys)
+    raw = json.loads((out / "objects.json").read_text())
+    assert raw["sweeps"] == [os.path.relpath(render_dir / "p1", out)]
+    # Moved together with its sweeps and read from elsewhere, the map still finds its views.
+    moved = tmp_path / "moved"
+    shutil.copytree(render_dir, moved / "render")
+    shutil.copytree(out, moved / "map")
+    monkeypatch.chdir(tmp_path)
+    raw["sweeps"] = [os.path.join("..", "render", "p1")]
+    (moved / "map" / "objects.json").write_text(json.dumps(raw))
+    omap = ObjectMap.load(moved / "map" / "objects.json")
+    (path,) = omap.extra["sweeps"]  # as the vlm resolver reads them
+    sweep = load_sweep(path)
+    assert sweep.id == "p1" and len(sweep.views) == 8

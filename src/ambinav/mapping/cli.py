@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -44,8 +45,10 @@ def run_map(sweep_dirs: list[Path], detector: str, segmenter: str, projection: s
     sweeps = [load_sweep(p) for p in find_sweep_dirs(sweep_dirs)]
     seg = None if segmenter.lower() == "none" else segmenter
     omap = build_object_map(sweeps, detector=detector, segmenter=seg, projection=projection)
-    omap.extra.update({"detector": detector, "segmenter": segmenter, "projection": projection})
     out.mkdir(parents=True, exist_ok=True)
+    # The views stay findable for resolvers that show them (vlm, hybrid) when the folder moves.
+    omap.extra.update({"detector": detector, "segmenter": segmenter, "projection": projection,
+                       "sweeps": [os.path.relpath(s.path.resolve(), out.resolve()) for s in sweeps]})
     omap.save(out / "objects.json")
     for sweep in sweeps:
         for view, img in zip(sweep.views, marked_views(omap, sweep), strict=True):

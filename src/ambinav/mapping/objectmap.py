@@ -2,7 +2,8 @@
 
 Only ``id``, ``category`` and ``center`` are required per object; ``size``, ``yaw``, ``front``,
 ``color``, ``attributes``, ``score``, ``views`` and ``footprint`` are optional. Unknown fields
-are kept in ``extra`` and written back.
+are kept in ``extra`` and written back. A top-level ``"sweeps"`` lists the sweep directories
+the map was made from, relative to objects.json; ``load`` makes them usable from anywhere.
 
     omap = ObjectMap.load("out/objects.json")
     omap.by_id["chair7"].center      # array (3,), metres in the map frame
@@ -205,7 +206,22 @@ class ObjectMap:
             raise InputError(f"{path}: not valid JSON ({e.msg} at line {e.lineno}).") from None
         except UnicodeDecodeError:
             raise InputError(f"{path}: not UTF-8 text.") from None
-        return cls.from_dict(data, str(path))
+        omap = cls.from_dict(data, str(path))
+        if "sweeps" in omap.extra:
+            omap.extra["sweeps"] = _resolve_sweeps(omap.extra["sweeps"], path.parent)
+        return omap
+
+
+def _resolve_sweeps(sweeps, base: Path):
+    """The map's ``"sweeps"`` (sweep directories, written relative to objects.json by ``ambinav
+    map``) as paths usable from any working directory; entries not found there are kept as given."""
+    if not isinstance(sweeps, list):
+        return sweeps
+    out = []
+    for s in sweeps:
+        p = Path(s) if isinstance(s, str) else None
+        out.append(str(base / p) if p is not None and not p.is_absolute() and (base / p).is_dir() else s)
+    return out
 
 
 def _vector(value, lengths: tuple[int, ...], where: str) -> np.ndarray:
