@@ -165,8 +165,8 @@ class ItemBuilder:
 
     # --- phrasing ---------------------------------------------------------------------
 
-    def _np(self, c: Constraint | None, cat: str) -> str:
-        return phrases.noun_phrase(self.rng, c, cat, self.anchors.get(c.anchor) if c else None)
+    def _np(self, c: Constraint | None, cat: str, many: bool = False) -> str:
+        return phrases.noun_phrase(self.rng, c, cat, self.anchors.get(c.anchor) if c else None, many=many)
 
     def _pred(self, c: Constraint, cat: str) -> str:
         return phrases.predicate(self.rng, c, cat, self.anchors.get(c.anchor))
@@ -231,7 +231,7 @@ class ItemBuilder:
                 first, current = self.rng.choice(wide)
         if len(current) < 2:
             return None
-        turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat)), list(current),
+        turns = [Turn(phrases.first_turn(self.rng, self._np(first, cat, many=True)), list(current),
                       relation=[] if first is None else [first.to_dict()])]
         used = {first} if first else set()
         while len(current) > 1:
@@ -246,7 +246,8 @@ class ItemBuilder:
             c, kept = self.rng.choice(pool)
             used.add(c)
             current = kept
-            turns.append(Turn(phrases.later_turn_b(self.rng, c, cat, self.anchors.get(c.anchor)),
+            turns.append(Turn(phrases.later_turn_b(self.rng, c, cat, self.anchors.get(c.anchor),
+                                                   many=len(current) > 1),
                               list(current), relation=[c.to_dict()]))
             if len(turns) > k + 1:
                 return None

@@ -21,9 +21,9 @@ ORDINALS = ["first", "second", "third", "fourth", "fifth", "sixth"]
 NOUN_PHRASES: dict[str, list[str]] = {
     "category": ["the {cat}", "a {cat}"],
     "color": ["the {color} {cat}"],
-    "tall": ["the high {cat}", "the tall {cat}", "a high {cat}"],
-    "big": ["the big {cat}", "the large {cat}"],
-    "small": ["the small {cat}", "the little {cat}"],
+    "tall": ["a high {cat}", "a tall {cat}"],
+    "big": ["a big {cat}", "a large {cat}"],
+    "small": ["a small {cat}", "a little {cat}"],
     "shape": ["the {shape} {cat}"],
     "near_any": ["the {cat} next to a {group}", "the {cat} by a {group}", "the {cat} beside a {group}"],
     "closest_any": ["the {cat} closest to a {group}", "the {cat} nearest to a {group}"],
@@ -103,10 +103,12 @@ SHAPES = {"round": "round", "rect": "rectangular"}
 
 
 def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str | None = None,
-                adjective: Constraint | None = None) -> str:
+                adjective: Constraint | None = None, many: bool = False) -> str:
     """"the chair closest to the whiteboard"; ``c`` None names the bare category.
 
     ``adjective`` (a colour or size constraint) goes before the noun: "the red chair closest to ...".
+    ``many``: the phrase covers several objects, so a filter is said with "a" ("a red chair"),
+    else with "the".
     """
     word = category_word(cat)
     if adjective is not None:
@@ -117,7 +119,13 @@ def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str 
         else:
             adj = rng.choice(ADJECTIVES[adjective.kind])
         word = f"{adj} {word}"
-    return _fill(rng.choice(NOUN_PHRASES[_key(c)]), c, word, anchor)
+    text = _fill(rng.choice(NOUN_PHRASES[_key(c)]), c, word, anchor)
+    if c is not None and not c.superlative:
+        if many and text.startswith("the "):
+            text = "a " + text[4:]
+        elif not many and text.startswith("a "):
+            text = "the " + text[2:]
+    return text
 
 
 def predicate(rng: random.Random, c: Constraint, cat: str, anchor: str | None = None) -> str:
@@ -134,9 +142,9 @@ def later_turn_a(rng: random.Random, pred: str, cat: str, last: bool = False) ->
     return _cap(rng.choice(bank).format(pred=pred, cat=category_word(cat)))
 
 
-def later_turn_b(rng: random.Random, c: Constraint, cat: str, anchor: str | None) -> str:
+def later_turn_b(rng: random.Random, c: Constraint, cat: str, anchor: str | None, many: bool = False) -> str:
     if rng.random() < 0.5:
-        return _cap(rng.choice(LATER_TURNS_B_NP).format(np=noun_phrase(rng, c, cat, anchor)))
+        return _cap(rng.choice(LATER_TURNS_B_NP).format(np=noun_phrase(rng, c, cat, anchor, many=many)))
     return _cap(rng.choice(LATER_TURNS_B_PRED).format(pred=predicate(rng, c, cat, anchor),
                                                       cat=category_word(cat)))
 
