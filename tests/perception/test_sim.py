@@ -97,3 +97,10 @@ def test_sim_segmenter_gives_the_dominant_object_of_any_box(sweep):
     assert np.all(iou > 0.9)
     assert out.instance[-1] == -1 and not out.mask[-1].any()
     assert out.mask.shape == (len(boxes), h, w)
+
+
+def test_selecting_detections_keeps_their_scene_ids_aligned(sweep):
+    dets = make_detector("sim").detect(sweep.views[0])
+    chairs = dets[dets.category == "chair"]
+    assert chairs.meta["scene_ids"] == [i for i in dets.meta["scene_ids"] if i.startswith("chair")]
+    assert dets[np.array([2, 0])].meta["scene_ids"] == [dets.meta["scene_ids"][2], dets.meta["scene_ids"][0]]

@@ -56,11 +56,16 @@ class Detections:
         return cls(np.zeros((0, 4)), np.zeros(0), np.array([], dtype=object), mask)
 
     def __getitem__(self, index) -> Detections:
-        """Select by a boolean array or index array, like supervision's Detections."""
+        """Select by a boolean array or index array, like supervision's Detections. Lists in
+        ``meta`` with one entry per detection (``scene_ids``, ``labels``) are selected too."""
         index = np.asarray(index)
+        n = len(self)
+        picked = np.arange(n)[index].reshape(-1)
+        meta = {k: [v[i] for i in picked] if isinstance(v, list) and len(v) == n and k != "warnings" else v
+                for k, v in self.meta.items()}
         return Detections(self.xyxy[index], self.score[index], self.category[index],
                           None if self.mask is None else self.mask[index],
-                          None if self.instance is None else self.instance[index], dict(self.meta))
+                          None if self.instance is None else self.instance[index], meta)
 
 
 class Detector(Protocol):

@@ -109,10 +109,7 @@ class SimDetector:
             return dets
         rng = _view_rng(self.seed, view)
         h, w = _instances(view).shape
-        ids = list(dets.meta.get("scene_ids", []))
-        keep = rng.random(len(dets)) >= self.miss
-        dets = dets[keep]
-        ids = [i for i, k in zip(ids, keep, strict=True) if k]
+        dets = dets[rng.random(len(dets)) >= self.miss]  # meta["scene_ids"] follows
         if self.jitter and len(dets):
             size = np.tile(dets.xyxy[:, 2:] - dets.xyxy[:, :2], 2)  # (n, 4): w, h, w, h
             xyxy = clip_xyxy(dets.xyxy + rng.normal(0, self.jitter, (len(dets), 4)) * size, w, h)
@@ -122,8 +119,7 @@ class SimDetector:
         n_fp = rng.poisson(self.fp) if self.fp else 0
         if n_fp:
             dets = _concat(dets, self._false_positives(rng, n_fp, h, w, dets))
-            ids += [None] * n_fp
-        dets.meta = {"detector": "sim", "scene_ids": ids}
+            dets.meta["scene_ids"] = dets.meta["scene_ids"] + [None] * n_fp
         return dets
 
     def _false_positives(self, rng, n: int, h: int, w: int, dets: Detections) -> Detections:
