@@ -99,3 +99,71 @@ def test_no_subscriber_and_no_amcl_pose_fail_with_a_reason(robot):
     assert r.status == "failed"
     assert r.reason == ("no /nobody_publishes_this within 1 s after publishing /goal_pose; "
                         "arrival cannot be confirmed.")
+
+
+def test_sweep_capture_through_rclpy(tmp_path):
+    """A fake base turns at the /cmd_vel rate and streams odometry and a synchronised camera pair."""
+    import numpy as np
+    from geometry_msgs.msg import Twist
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import CameraInfo, Image
+
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.navigation.capture import capture_sweep
+    from ambinav.navigation.ros.native import RclpySweepRobot
+
+    base = RclpyNode("fake_base", domain_id=DOMAIN)
+    state = {"yaw": 0.0, "w": 0.0}
+    n = base.node
+    n.create_subscription(Twist, "/cmd_vel", lambda m: state.update(w=m.angular.z), 10)
+    pubs = {"odom": n.create_publisher(Odometry, "/odom", 10), "pose": n.create_publisher(PoseWithCovarianceStamped, "/amcl_pose", 10),
+            "rgb": n.create_publisher(Image, "/camera/color/image_raw", 5), "depth": n.create_publisher(Image, "/camera/depth/image_raw", 5),
+            "info": n.create_publisher(CameraInfo, "/camera/color/camera_info", 5)}
+    stop = threading.Event()
+
+    def run():
+        k = 0
+        while not stop.wait(0.02):
+            state["yaw"] += state["w"] * 0.02
+            now = n.get_clock().now().to_msg()
+            q = (math.sin(state["yaw"] / 2), math.cos(state["yaw"] / 2))
+            odom = Odometry()
+            odom.header.stamp, odom.header.frame_id = now, "odom"
+            odom.pose.pose.orientation.z, odom.pose.pose.orientation.w = q
+            pubs["odom"].publish(odom)
+            pose = PoseWithCovarianceStamped()
+            pose.header.stamp, pose.header.frame_id = now, "map"
+            pose.pose.pose.position.x = 2.0
+            pose.pose.pose.orientation.z, pose.pose.pose.orientation.w = q
+            pubs["pose"].publish(pose)
+            k += 1
+            if k % 5:
+                continue
+            rgb = np.zeros((6, 8, 3), np.uint8)
+            rgb[..., 0] = int(round(math.degrees(state["yaw"]))) % 256
+            for key, enc, arr in (("rgb", "rgb8", rgb), ("depth", "16UC1", np.full((6, 8), 1500, "<u2"))):
+                img = Image()
+                img.header.stamp, img.height, img.width, img.encoding = now, 6, 8, enc
+                img.step, img.data = arr.shape[1] * arr.itemsize * (3 if arr.ndim == 3 else 1), arr.tobytes()
+                pubs[key].publish(img)
+            info = CameraInfo()
+            info.header.stamp, info.height, info.width = now, 6, 8
+            info.k = [5.0, 0.0, 4.0, 0.0, 5.0, 3.0, 0.0, 0.0, 1.0]
+            pubs["info"].publish(info)
+
+    t = threading.Thread(target=run, daemon=True)
+    t.start()
+    robot = RclpySweepRobot(domain_id=DOMAIN)
+    try:
+        capture_sweep(robot, tmp_path / "p1", omega=3, settle=0.05, max_turn=2.5, grab_timeout=10.0)
+    finally:
+        robot.close()
+        stop.set()
+        t.join(2)
+        base.close()
+    sweep = load_sweep(tmp_path / "p1")
+    yaws = np.unwrap([v.pose.yaw for v in sweep.views])
+    assert np.diff(yaws) == pytest.approx([2 * math.pi / 3] * 2, abs=0.06)
+    assert sweep.views[0].pose.x == 2.0 and sweep.views[1].depth[0, 0] == pytest.approx(1.5)
+    for v in sweep.views:
+        assert abs(int(v.rgb[0, 0, 0]) - (math.degrees(v.pose.yaw) % 360) % 256) < 6

@@ -109,6 +109,77 @@ def capture_sweep(robot: SweepRobot, out_dir: str | Path, *, sweep_id: str = "p1
     return sweep
 
 
+class FrameBuffer:
+    """The last camera, odometry and pose messages (rosbridge-style dicts) of a robot, and the
+    synchronised grab over them; fed by the rosbridge or rclpy subscriptions."""
+
+    def __init__(self, topics: dict[str, str], max_skew: float = 0.05):
+        self.topics, self.max_skew = topics, max_skew
+        self._lock = threading.Condition()
+        self._rgb: deque = deque(maxlen=10)
+        self._depth: deque = deque(maxlen=10)
+        self.info = self.odom = self.pose = None
+
+    def on(self, kind: str):
+        """A subscription callback for ``rgb``, ``depth``, ``info``, ``odom`` or ``pose`` messages."""
+        def cb(msg):
+            with self._lock:
+                if kind in ("rgb", "depth"):
+                    (self._rgb if kind == "rgb" else self._depth).append((time.monotonic(), msg))
+                else:
+                    setattr(self, kind, msg)
+                self._lock.notify_all()
+        return cb
+
+    def current_pose(self) -> Pose2D | None:
+        from ambinav.navigation.ros.convert import pose_from_ros
+
+        msg = self.pose or self.odom
+        return None if msg is None else pose_from_ros(msg)
+
+    def heading(self) -> float | None:
+        from ambinav.navigation.ros.convert import pose_from_ros
+
+        return None if self.odom is None else pose_from_ros(self.odom).yaw
+
+    def grab(self, timeout: float) -> Frame:
+        from ambinav.navigation.ros.convert import (
+            image_from_ros,
+            intrinsics_from_ros,
+            stamp_from_ros,
+        )
+
+        t0 = time.monotonic()
+        with self._lock:
+            while True:
+                pair = _closest_pair([m for m in self._rgb if m[0] >= t0], [m for m in self._depth if m[0] >= t0],
+                                     self.max_skew)
+                if pair is not None and self.info is not None:
+                    break
+                left = t0 + timeout - time.monotonic()
+                if left <= 0:
+                    missing = [k for k, q in (("rgb", self._rgb), ("depth", self._depth)) if not q]
+                    what = (f"nothing on {', '.join(self.topics[k] for k in missing)}" if missing
+                            else f"nothing on {self.topics['info']}" if self.info is None
+                            else f"no RGB and depth stamped within {self.max_skew * 1000:.0f} ms of each other")
+                    raise InputError(f"no synchronised RGB + depth within {timeout:.0f} s: {what}.")
+                self._lock.wait(left)
+            rgb_msg, depth_msg = pair
+            info = self.info
+        pose = self.current_pose()
+        if pose is None:
+            raise InputError(f"no robot pose on {self.topics['pose']} when the images were taken.")
+        rgb, depth = image_from_ros(rgb_msg), image_from_ros(depth_msg)
+        if rgb.ndim != 3 or depth.ndim != 2:
+            raise InputError("the RGB topic must carry colour images and the depth topic depth images.")
+        return Frame(rgb, depth, pose, intrinsics_from_ros(info), stamp_from_ros(rgb_msg["header"]["stamp"]))
+
+
+def image_type(topic: str) -> str:
+    """sensor_msgs/CompressedImage for a ``.../compressed`` or ``compressedDepth`` topic, else Image."""
+    return "sensor_msgs/CompressedImage" if "compressed" in topic.rsplit("/", 1)[-1].lower() else "sensor_msgs/Image"
+
+
 class RosbridgeSweepRobot:
     """A SweepRobot over rosbridge: camera, odometry and pose topics in, ``cmd_vel`` out."""
 
@@ -124,49 +195,27 @@ class RosbridgeSweepRobot:
         if not self.bridge.wait_connected():
             raise InputError(f"cannot reach rosbridge at {self.bridge.url} to capture a sweep.")
         ros = self.bridge.ros
-        self.max_skew = max_skew
-        self.topics = {"rgb": rgb_topic, "depth": depth_topic}
-        self._lock = threading.Condition()
-        self._rgb: deque = deque(maxlen=10)
-        self._depth: deque = deque(maxlen=10)
-        self._info = self._odom = self._pose = None
-
-        def image_type(t: str) -> str:
-            return "sensor_msgs/CompressedImage" if "compressed" in t.rsplit("/", 1)[-1] else "sensor_msgs/Image"
-
+        self.buffer = FrameBuffer({"rgb": rgb_topic, "depth": depth_topic, "info": info_topic,
+                                   "pose": pose_topic}, max_skew)
         self._subs = [
-            (roslibpy.Topic(ros, rgb_topic, image_type(rgb_topic), queue_length=1), self._on("rgb")),
-            (roslibpy.Topic(ros, depth_topic, image_type(depth_topic), queue_length=1), self._on("depth")),
-            (roslibpy.Topic(ros, info_topic, "sensor_msgs/CameraInfo"), self._on("info")),
-            (roslibpy.Topic(ros, odom_topic, "nav_msgs/Odometry"), self._on("odom")),
-            (roslibpy.Topic(ros, pose_topic, "geometry_msgs/PoseWithCovarianceStamped"), self._on("pose")),
+            roslibpy.Topic(ros, rgb_topic, image_type(rgb_topic), queue_length=1),
+            roslibpy.Topic(ros, depth_topic, image_type(depth_topic), queue_length=1),
+            roslibpy.Topic(ros, info_topic, "sensor_msgs/CameraInfo"),
+            roslibpy.Topic(ros, odom_topic, "nav_msgs/Odometry"),
+            roslibpy.Topic(ros, pose_topic, "geometry_msgs/PoseWithCovarianceStamped"),
         ]
-        for topic, cb in self._subs:
-            topic.subscribe(cb)
+        for topic, kind in zip(self._subs, ("rgb", "depth", "info", "odom", "pose"), strict=True):
+            topic.subscribe(self.buffer.on(kind))
         self._cmd = roslibpy.Topic(ros, cmd_vel, "geometry_msgs/Twist")
 
-    def _on(self, kind: str):
-        def cb(msg):
-            with self._lock:
-                if kind == "rgb":
-                    self._rgb.append((time.monotonic(), msg))
-                elif kind == "depth":
-                    self._depth.append((time.monotonic(), msg))
-                else:
-                    setattr(self, "_" + kind, msg)
-                self._lock.notify_all()
-        return cb
-
     def current_pose(self) -> Pose2D | None:
-        from ambinav.navigation.ros.convert import pose_from_ros
-
-        msg = self._pose or self._odom
-        return None if msg is None else pose_from_ros(msg)
+        return self.buffer.current_pose()
 
     def heading(self) -> float | None:
-        from ambinav.navigation.ros.convert import pose_from_ros
+        return self.buffer.heading()
 
-        return None if self._odom is None else pose_from_ros(self._odom).yaw
+    def grab(self, timeout: float) -> Frame:
+        return self.buffer.grab(timeout)
 
     def turn(self, w: float) -> None:
         import roslibpy
@@ -175,41 +224,9 @@ class RosbridgeSweepRobot:
 
         self._cmd.publish(roslibpy.Message(twist_to_ros(0.0, w)))
 
-    def grab(self, timeout: float) -> Frame:
-        from ambinav.navigation.ros.convert import (
-            image_from_ros,
-            intrinsics_from_ros,
-            stamp_from_ros,
-        )
-
-        t0 = time.monotonic()
-        with self._lock:
-            while True:
-                pair = _closest_pair([m for m in self._rgb if m[0] >= t0], [m for m in self._depth if m[0] >= t0],
-                                     self.max_skew)
-                if pair is not None and self._info is not None:
-                    break
-                left = t0 + timeout - time.monotonic()
-                if left <= 0:
-                    missing = [k for k, q in (("rgb", self._rgb), ("depth", self._depth)) if not q]
-                    what = (f"nothing on {', '.join(self.topics[k] for k in missing)}" if missing
-                            else "no camera info" if self._info is None
-                            else f"no RGB and depth stamped within {self.max_skew * 1000:.0f} ms of each other")
-                    raise InputError(f"no synchronised RGB + depth within {timeout:.0f} s: {what}.")
-                self._lock.wait(left)
-            rgb_msg, depth_msg = pair
-            info = self._info
-        pose = self.current_pose()
-        if pose is None:
-            raise InputError("no robot pose when the images were taken.")
-        rgb, depth = image_from_ros(rgb_msg), image_from_ros(depth_msg)
-        if rgb.ndim != 3 or depth.ndim != 2:
-            raise InputError("the RGB topic must carry colour images and the depth topic depth images.")
-        return Frame(rgb, depth, pose, intrinsics_from_ros(info), stamp_from_ros(rgb_msg["header"]["stamp"]))
-
     def close(self) -> None:
         self.turn(0.0)
-        for topic, _ in self._subs:
+        for topic in self._subs:
             topic.unsubscribe()
 
 

@@ -218,6 +218,50 @@ class RclpyNavigator:
                                  duration=round(now - t0, 3))
 
 
+class RclpySweepRobot:
+    """A SweepRobot through rclpy (see ``ambinav.navigation.capture``): camera, odometry and
+    pose topics in, ``/cmd_vel`` out."""
+
+    def __init__(self, node: RclpyNode | None = None, *, rgb_topic: str = "/camera/color/image_raw",
+                 depth_topic: str = "/camera/depth/image_raw", info_topic: str = "/camera/color/camera_info",
+                 odom_topic: str = "/odom", pose_topic: str = "/amcl_pose", cmd_vel: str = "/cmd_vel",
+                 max_skew: float = 0.05, domain_id: int | None = None):
+        from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import CameraInfo, CompressedImage, Image
+
+        from ambinav.navigation.capture import FrameBuffer, image_type
+
+        self.ros = node or RclpyNode("ambinav_sweep", domain_id=domain_id)
+        self.buffer = FrameBuffer({"rgb": rgb_topic, "depth": depth_topic, "info": info_topic,
+                                   "pose": pose_topic}, max_skew)
+        n = self.ros.node
+        for topic, kind in ((rgb_topic, "rgb"), (depth_topic, "depth")):
+            cls = CompressedImage if image_type(topic).endswith("CompressedImage") else Image
+            n.create_subscription(cls, topic, lambda m, k=kind: self.buffer.on(k)(msg_to_dict(m)), 5)
+        for topic, cls, kind in ((info_topic, CameraInfo, "info"), (odom_topic, Odometry, "odom"),
+                                 (pose_topic, PoseWithCovarianceStamped, "pose")):
+            n.create_subscription(cls, topic, lambda m, k=kind: self.buffer.on(k)(msg_to_dict(m)), 10)
+        self._Twist = Twist
+        self._cmd = n.create_publisher(Twist, cmd_vel, 10)
+
+    def current_pose(self) -> Pose2D | None:
+        return self.buffer.current_pose()
+
+    def heading(self) -> float | None:
+        return self.buffer.heading()
+
+    def grab(self, timeout: float):
+        return self.buffer.grab(timeout)
+
+    def turn(self, w: float) -> None:
+        self._cmd.publish(dict_to_msg(twist_to_ros(0.0, w), self._Twist()))
+
+    def close(self) -> None:
+        self.turn(0.0)
+        self.ros.close()
+
+
 @register_navigator("ros2-native")
 def _make_native(**kwargs) -> RclpyNavigator:
     try:
