@@ -51,45 +51,39 @@ class NewMission(BaseModel):
 
 
 class BodyLimit:
-    """ASGI middleware: 413 for bodies over ``limit`` bytes, announced or streamed."""
+    """ASGI middleware: 413 for bodies over ``limit`` bytes, announced or streamed (chunked).
+
+    Bodies are small here, so the whole body is read first (never more than ``limit`` + one
+    chunk) and handed on in one piece."""
 
     def __init__(self, app, limit: int = MAX_BODY):
         self.app, self.limit = app, limit
 
     async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
+        if scope["type"] != "http" or scope["method"] not in MUTATING:
             return await self.app(scope, receive, send)
         for k, v in scope.get("headers", []):
             if k == b"content-length" and (not v.isdigit() or int(v) > self.limit):
                 return await _send_json(send, 413, f"the request body is larger than {self.limit} bytes.")
-        seen = 0
-
-        async def limited():
-            nonlocal seen
+        body, more = b"", True
+        while more:
             msg = await receive()
-            if msg["type"] == "http.request":
-                seen += len(msg.get("body", b""))
-                if seen > self.limit:
-                    raise _TooLarge
-            return msg
+            if msg["type"] != "http.request":
+                return  # the client went away
+            body += msg.get("body", b"")
+            more = msg.get("more_body", False)
+            if len(body) > self.limit:
+                return await _send_json(send, 413, f"the request body is larger than {self.limit} bytes.")
+        done = False
 
-        started = False
+        async def replay():
+            nonlocal done
+            if not done:
+                done = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()
 
-        async def tracking_send(msg):
-            nonlocal started
-            if msg["type"] == "http.response.start":
-                started = True
-            await send(msg)
-
-        try:
-            await self.app(scope, limited, tracking_send)
-        except _TooLarge:
-            if not started:
-                await _send_json(send, 413, f"the request body is larger than {self.limit} bytes.")
-
-
-class _TooLarge(Exception):
-    pass
+        await self.app(scope, replay, send)
 
 
 async def _send_json(send, status: int, error: str) -> None:

@@ -13,7 +13,6 @@ those objects come from the simulator's instance masks (``sim``), and the notes 
 
 from __future__ import annotations
 
-import math
 import zlib
 from collections import Counter
 from collections.abc import Callable
@@ -118,6 +117,10 @@ def take_sweep(scene, pose: Pose2D, sweep_id: str, out_dir: str | Path, *, omega
     from ambinav.sim.noise import add_depth_noise
     from ambinav.sim.render import DEFAULT_HFOV, DEFAULT_MOUNT, Simulator
 
+    if isinstance(scene, str | Path):
+        from ambinav.sim.scene import load_scene
+
+        scene = load_scene(scene)
     K = CameraIntrinsics.from_fov(width, height, DEFAULT_HFOV)
     rng = np.random.default_rng([zlib.crc32(sweep_id.encode()), 11])
     views = []
@@ -147,8 +150,3 @@ def truth_map(scene, omap: ObjectMap, radius: float = 0.5) -> tuple[ObjectMap, d
         center, size, yaw = object_box(scene, o.id)
         objs.append(MapObject(names.get(o.id, o.id), o.category, center, size, yaw, color=o.color))
     return ObjectMap(objs, omap.snapshot_points), {o.id: names.get(o.id, o.id) for o in scene.objects}
-
-
-def heading_to(pose: Pose2D, xy) -> float:
-    """Yaw (rad) from a pose towards a point."""
-    return math.atan2(xy[1] - pose.y, xy[0] - pose.x)
