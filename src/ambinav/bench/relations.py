@@ -288,7 +288,9 @@ def _split(values: np.ndarray, kind: str) -> np.ndarray | None:
         return None
     k = int(np.argmax(np.where(ok, gaps, -np.inf)))
     threshold = (order[k] + order[k + 1]) / 2.0
-    return values < threshold if kind == "small" else values > threshold
+    keep = values < threshold if kind == "small" else values > threshold
+    # "a big table" singles out the few that stand out, not most of them
+    return keep if keep.sum() <= len(values) / 2 else None
 
 
 def _wrap(a):
