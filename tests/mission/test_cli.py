@@ -70,3 +70,29 @@ def test_goal_command_and_malformed_map(room, capsys):
     code, _, err = run(capsys, "mission", "goal", "cabinet1", "--map", str(room / "objects.json"),
                        "--grid", str(room / "bad.yaml"))
     assert code == 2 and "origin [x, y, yaw]" in err
+
+
+def _fake_bridge():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).parents[1] / "navigation" / "fake_rosbridge.py"
+    spec = importlib.util.spec_from_file_location("fake_rosbridge", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.FakeRosbridge
+
+
+def test_robot_map_and_sweep_over_rosbridge(tmp_path, capsys):
+    from ambinav.mapping.occupancy import OccupancyGrid
+    from ambinav.mapping.sweep import load_sweep
+
+    with _fake_bridge()() as b:
+        code, out, err = run(capsys, "robot", "map", "--out", str(tmp_path / "map.yaml"), "--port", str(b.port))
+        assert code == 0, err
+        assert OccupancyGrid.load(tmp_path / "map.yaml").shape == (2, 3)
+        code, out, err = run(capsys, "robot", "sweep", "--out", str(tmp_path / "p1"), "--omega", "2",
+                             "--port", str(b.port), "--depth", "/camera/depth/image_raw", "--max-turn", "3")
+        assert code == 0, err
+    sweep = load_sweep(tmp_path / "p1")
+    assert len(sweep.views) == 2 and sweep.views[0].mount.height == 1.1

@@ -126,6 +126,13 @@ class FakeRosbridge:
                 await self._send(ws, {"op": "publish", "topic": topic,
                                       "msg": {"header": {}, "status_list": self._status_list}})
                 await asyncio.sleep(0.1)
+        elif topic == "/map":  # map_server latches its map
+            await self._send(ws, {"op": "publish", "topic": "/map", "msg": {
+                "header": {"stamp": {"sec": 0, "nanosec": 0}, "frame_id": "map"},
+                "info": {"map_load_time": {"sec": 0, "nanosec": 0}, "resolution": 0.05, "width": 3, "height": 2,
+                         "origin": {"position": {"x": -1.0, "y": -0.5, "z": 0.0},
+                                    "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}},
+                "data": [0, 0, 100, -1, 0, 0]}})
         elif topic in ROBOT_TOPICS:
             self._robot_subs.setdefault(id(ws), set()).add(topic)
             if id(ws) not in self._robot_loops:

@@ -6,6 +6,7 @@ import time
 
 import pytest
 
+from ambinav.errors import InputError
 from ambinav.geometry.camera import Pose2D
 from ambinav.navigation.base import make_navigator
 from ambinav.navigation.ros.convert import NAV2_ACTION_TYPE
@@ -174,3 +175,14 @@ def test_ros1_connection_drop_reconnects_and_resends(fake_bridge):
     assert len(goals) == 2 and goals[0]["msg"]["goal_id"]["id"] != goals[1]["msg"]["goal_id"]["id"]
     assert goals[0]["msg"]["goal"] == goals[1]["msg"]["goal"] or (
         goals[0]["msg"]["goal"]["target_pose"]["pose"] == goals[1]["msg"]["goal"]["target_pose"]["pose"])
+
+
+def test_fetch_the_robots_map(fake_bridge):
+    with fake_bridge() as b:
+        nav = _nav("ros2", b)
+        grid = nav.fetch_map()
+        with pytest.raises(InputError, match="nothing on /no_map"):
+            nav.fetch_map("/no_map", timeout=0.3)
+        nav.close()
+    assert grid.shape == (2, 3) and grid.origin == pytest.approx((-1.0, -0.5, 0.0))
+    assert grid.data[0, 2] == 100 and grid.data[1, 0] == -1

@@ -184,6 +184,67 @@ def _print(m, as_json: bool) -> None:
     print(f"{m.id} {m.status.value} {m.target} at {when}{goal}")
 
 
+robot_app = typer.Typer(no_args_is_help=True, help="A real robot over ROS: record a sweep, fetch its map.")
+
+VIA = typer.Option("rosbridge", "--via", help="rosbridge (ROS 1 or 2, websocket) or rclpy (ROS 2, the ros2 extra).")
+HOST = typer.Option("127.0.0.1", "--host", help="rosbridge host.")
+PORT = typer.Option(9090, "--port", help="rosbridge port.")
+
+
+@robot_app.command("sweep")
+def robot_sweep_cmd(
+    out: Path = typer.Option(..., "--out", help="Sweep directory to write (sweep.json, rgb_i.png, depth_i.npy)."),
+    sweep_id: str = typer.Option("p1", "--id", help="Snapshot point id."),
+    omega: int = typer.Option(8, "--omega", help="Views, 360/omega degrees apart."),
+    via: str = VIA, host: str = HOST, port: int = PORT,
+    rgb_topic: str = typer.Option("/camera/color/image_raw", "--rgb", help="Colour image topic (Image or .../compressed)."),
+    depth_topic: str = typer.Option("/camera/aligned_depth_to_color/image_raw", "--depth",
+                                    help="Depth topic aligned to colour (16UC1 mm or 32FC1 m)."),
+    info_topic: str = typer.Option("/camera/color/camera_info", "--info", help="CameraInfo of the colour camera."),
+    odom_topic: str = typer.Option("/odom", "--odom"), pose_topic: str = typer.Option("/amcl_pose", "--pose"),
+    cmd_vel: str = typer.Option("/cmd_vel", "--cmd-vel"),
+    cam_height: float = typer.Option(1.1, "--cam-height", help="Camera height above the floor, m."),
+    pitch: float = typer.Option(0.0, "--pitch", help="Camera pitch downward, rad."),
+    max_turn: float = typer.Option(0.6, "--max-turn", help="Turn rate limit, rad/s."),
+) -> None:
+    """Turn in place in omega steps and record RGB + depth + pose at each (a Level-1 sweep)."""
+    from ambinav.errors import InputError
+    from ambinav.geometry.camera import CameraMount
+    from ambinav.navigation.capture import RosbridgeSweepRobot, capture_sweep
+
+    topics = {"rgb_topic": rgb_topic, "depth_topic": depth_topic, "info_topic": info_topic,
+              "odom_topic": odom_topic, "pose_topic": pose_topic, "cmd_vel": cmd_vel}
+    if via == "rosbridge":
+        robot = RosbridgeSweepRobot(host, port, **topics)
+    elif via == "rclpy":
+        from ambinav.navigation.ros.native import RclpySweepRobot
+
+        robot = RclpySweepRobot(**topics)
+    else:
+        raise InputError(f"--via must be rosbridge or rclpy, got {via!r}.")
+    try:
+        sweep = capture_sweep(robot, out, sweep_id=sweep_id, omega=omega, max_turn=max_turn,
+                              mount=CameraMount(height=cam_height, pitch=pitch))
+    finally:
+        robot.close()
+    print(sweep.path)
+
+
+@robot_app.command("map")
+def robot_map_cmd(out: Path = typer.Option(..., "--out", help="map.yaml to write (with its .pgm)."),
+                  topic: str = typer.Option("/map", "--topic"), host: str = HOST, port: int = PORT,
+                  ros: int = typer.Option(2, "--ros", help="1 (move_base) or 2 (Nav2): only the navigator differs.")) -> None:
+    """Save the robot's /map (nav_msgs/OccupancyGrid over rosbridge) as map_server files."""
+    from ambinav.navigation.base import make_navigator
+
+    nav = make_navigator("ros2" if ros == 2 else "ros1", host=host, port=port)
+    try:
+        print(nav.fetch_map(topic).save(out))
+    finally:
+        nav.close()
+
+
 def register(app: typer.Typer) -> None:
     """Add this package's commands to the main app."""
     app.add_typer(mission_app, name="mission")
+    app.add_typer(robot_app, name="robot")

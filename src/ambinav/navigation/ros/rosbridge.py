@@ -111,6 +111,21 @@ class Bridge:
         with self._lock:
             return self.errors.get(str(rid)) if rid else None
 
+    def first_message(self, topic: str, msg_type: str, timeout: float = 5.0) -> dict:
+        """Subscribe, wait for one message (a latched ``/map`` arrives at once), unsubscribe."""
+        import roslibpy
+
+        got: list[dict] = []
+        heard = threading.Event()
+        sub = roslibpy.Topic(self.ros, topic, msg_type)
+        sub.subscribe(lambda msg: (got.append(dict(msg)), heard.set()))
+        try:
+            if not heard.wait(timeout):
+                raise InputError(f"nothing on {topic} ({msg_type}) within {timeout:.0f} s at {self.url}.")
+        finally:
+            sub.unsubscribe()
+        return got[0]
+
     def wait_connected(self, timeout: float | None = None) -> bool:
         return self.connected.wait(self.connect_timeout if timeout is None else timeout)
 
@@ -169,6 +184,14 @@ class _RosbridgeNavigator:
 
     def current_pose(self) -> Pose2D | None:
         return self._pose
+
+    def fetch_map(self, topic: str = "/map", timeout: float = 5.0):
+        """The robot's occupancy map (nav_msgs/OccupancyGrid) as an OccupancyGrid."""
+        from ambinav.navigation.ros.convert import grid_from_ros
+
+        if not self.bridge.wait_connected():
+            raise InputError(f"cannot reach rosbridge at {self.bridge.url}.")
+        return grid_from_ros(self.bridge.first_message(topic, "nav_msgs/OccupancyGrid", timeout))
 
     def close(self) -> None:
         self.bridge.close()
