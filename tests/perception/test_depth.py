@@ -122,3 +122,11 @@ def test_options(sweep):
     assert not seg.grabcut and seg.max_side == 64
     with pytest.raises(InputError, match="max_side"):
         make_segmenter("depth:max_side=big")
+
+
+def test_a_false_box_on_bare_wall_gets_no_mask(sweep):
+    view = sweep.views[2]  # 90 degrees left: wall and floor only
+    box = np.array([[100, 60, 180, 140]])
+    out = make_segmenter("depth").segment(view, Detections(box, [0.4], ["chair"]))
+    assert not out.mask.any()
+    assert any("stands apart in depth" in w for w in out.meta["warnings"])

@@ -67,20 +67,21 @@ def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
     return pixel_points(view, depth)[2]
 
 
-def category_prior(category: str) -> tuple[float | None, bool]:
-    """(largest footprint diagonal in m, whether it stands on other things) of a category, from
-    ambinav.sim.scene.CATEGORIES; (None, False) for a category it does not know."""
+def category_prior(category: str) -> tuple[float | None, bool, bool]:
+    """(largest footprint diagonal in m, whether it stands on other things, whether it may sit
+    flush with a wall) of a category, from ambinav.sim.scene.CATEGORIES; a category it does not
+    know: (None, False, True)."""
     try:
         from ambinav.sim.scene import CATEGORIES
     except ImportError:
-        return None, False
+        return None, False, True
     info = CATEGORIES.get(str(category))
     if info is None:
-        return None, False
+        return None, False, True
     sizes = [info.size, *info.style_sizes.values()]
     diag = max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes)
     # Small things nothing stands on (cups, laptops, books) usually stand on a table or shelf.
-    return diag, info.surface is None and not info.wall and info.size[2] <= 0.6
+    return diag, info.surface is None and not info.wall and info.size[2] <= 0.6, info.wall
 
 
 def horizontal_surfaces(xyz: np.ndarray) -> np.ndarray:
@@ -156,29 +157,33 @@ class DepthSegmenter:
             if sl is None:
                 warnings.append(f"view {view.index}: box {i} lies outside the image; empty mask.")
                 continue
-            diag, small = category_prior(detections.category[i])
+            diag, small, flush = category_prior(detections.category[i])
             ground = floor
             if small:
                 # A cup touches the table it stands on; cut it off like the floor.
                 up = horizontal_surfaces(xyz) if up is None else up
                 support = support_surface(z, up, floor, sl)
                 ground = floor if support is None else floor | support
-            m = self._segment_box(d, ground, rgb, sl, inv_step, xyz, diag, measured)
+            m = self._segment_box(d, ground, rgb, sl, inv_step, xyz, diag, flush, measured)
             if m is None:
                 warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) has no valid "
                                 "depth above the floor; empty mask.")
                 continue
+            if not m.any():
+                warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) holds nothing "
+                                "that stands apart in depth (mostly what lies around it); empty mask.")
             masks[i][sl] = m
         out = detections[np.arange(n)]
         out.mask = masks
         out.meta["warnings"] = warnings
         return out
 
-    def _segment_box(self, d, floor, rgb, sl, inv_step: float, xyz, diag: float | None,
+    def _segment_box(self, d, floor, rgb, sl, inv_step: float, xyz, diag: float | None, flush: bool,
                      measured) -> np.ndarray | None:
         """Mask of the object in one box (the crop ``sl`` of the full-image depth d, floor mask and
         map points xyz (3, H, W)), or None when the crop has no usable depth. diag: the largest
-        footprint diagonal (m) the box's category has, if known."""
+        footprint diagonal (m) the box's category has, if known; flush: it may be flush with a
+        wall, so colour alone may have to find it."""
         dc, fc = d[sl], floor[sl]
         valid = np.isfinite(dc) & ~fc
         if valid.sum() < max(4, 0.01 * dc.size):
@@ -203,11 +208,15 @@ class DepthSegmenter:
                 score -= max(0.0, _extent(xyz[:2, sl[0], sl[1]], region) / (1.3 * diag + 0.2) - 1.0)
             if score > best_score:
                 best, best_score, best_out = region, score, parts.outside(keep)
-        if self.grabcut and min(dc.shape) >= 8 and (best is None or best_out > 0.5):
-            # Depth finds nothing of its own in the box (a whiteboard flush with its wall):
-            # colour alone, GrabCut seeded with the box against what surrounds it.
-            return self._refine(rgb, sl, np.zeros_like(valid), fc, measured[sl], np.ones_like(valid),
-                                from_box=True)
+        if best is None or best_out > 0.5:
+            # Depth finds little of its own in the box: colour alone, GrabCut seeded with the
+            # box against what surrounds it (a whiteboard flush with its wall). When nearly all
+            # of what fills the box lies outside it, as for a false detection or a chair hidden
+            # by the one in front, only an object that may sit flush with a wall gets a mask.
+            if (flush or best_out <= 0.7) and self.grabcut and min(dc.shape) >= 8:
+                return self._refine(rgb, sl, np.zeros_like(valid), fc, measured[sl], np.ones_like(valid),
+                                    from_box=True)
+            return np.zeros_like(valid)
         if best is None:
             return None
         if self.grabcut and min(dc.shape) >= 8:
