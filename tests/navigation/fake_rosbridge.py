@@ -92,6 +92,8 @@ class FakeRosbridge:
                 op = msg.get("op")
                 if op == "subscribe":
                     tasks.append(asyncio.ensure_future(self._on_subscribe(ws, msg)))
+                elif op == "send_action_goal" and msg["action"] == "/spin":
+                    tasks.append(asyncio.ensure_future(self._spin(ws, msg)))
                 elif op == "send_action_goal":
                     tasks.append(asyncio.ensure_future(self._nav2_goal(ws, msg)))
                 elif op == "cancel_action_goal":
@@ -220,6 +222,18 @@ class FakeRosbridge:
             values, status = {"error_code": 0, "error_msg": ""}, 4
         await self._send(ws, {"op": "action_result", "id": gid, "action": action, "values": values,
                               "status": status, "result": True})
+
+    async def _spin(self, ws, msg: dict) -> None:
+        """Nav2's Spin behaviour: turns by target_yaw at 2 rad/s, then succeeds."""
+        self.goals.append(msg)
+        target = float(msg["args"]["target_yaw"])
+        steps = max(1, int(abs(target) / 2.0 / 0.02))
+        for _ in range(steps):
+            self.yaw += target / steps * self.turn_gain
+            await asyncio.sleep(0.02)
+        await self._send(ws, {"op": "action_result", "id": msg["id"], "action": "/spin",
+                              "values": {"error_code": 0, "total_elapsed_time": {"sec": 0, "nanosec": 0}},
+                              "status": 4 if self.turn_gain > 0 else 6, "result": True})
 
     async def _move_base_goal(self, ws, goal_msg: dict) -> None:
         self.goals.append(goal_msg)

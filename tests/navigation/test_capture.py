@@ -42,3 +42,16 @@ def test_capture_without_camera_or_turning_fails_clearly(fake_bridge, tmp_path):
         with pytest.raises(InputError, match="did not turn by 180 deg within 1 s"):
             capture_sweep(robot, tmp_path / "p2", omega=2, turn_timeout=1.0)
         robot.close()
+
+
+def test_capture_with_nav2_spin(fake_bridge, tmp_path):
+    with fake_bridge() as b:
+        robot = RosbridgeSweepRobot(port=b.port, turn="spin")
+        capture_sweep(robot, tmp_path / "p1", omega=4, settle=0.05)
+        robot.close()
+    spins = [m for m in b.ops("send_action_goal") if m["action"] == "/spin"]
+    assert len(spins) == 3 and spins[0]["action_type"] == "nav2_msgs/action/Spin"
+    assert spins[0]["args"]["target_yaw"] == pytest.approx(math.pi / 2)
+    assert not [m for m in b.ops("publish") if m["topic"] == "/cmd_vel" and m["msg"]["angular"]["z"] != 0]
+    yaws = np.unwrap([v.pose.yaw for v in load_sweep(tmp_path / "p1").views])
+    assert np.diff(yaws) == pytest.approx([math.pi / 2] * 3, abs=0.06)

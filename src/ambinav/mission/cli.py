@@ -206,6 +206,7 @@ def robot_sweep_cmd(
     cam_height: float = typer.Option(1.1, "--cam-height", help="Camera height above the floor, m."),
     pitch: float = typer.Option(0.0, "--pitch", help="Camera pitch downward, rad."),
     max_turn: float = typer.Option(0.6, "--max-turn", help="Turn rate limit, rad/s."),
+    turn: str = typer.Option("cmd_vel", "--turn", help="cmd_vel (closed on odometry) or spin (Nav2's /spin; rosbridge)."),
 ) -> None:
     """Turn in place in omega steps and record RGB + depth + pose at each (a Level-1 sweep)."""
     from ambinav.errors import InputError
@@ -215,7 +216,7 @@ def robot_sweep_cmd(
     topics = {"rgb_topic": rgb_topic, "depth_topic": depth_topic, "info_topic": info_topic,
               "odom_topic": odom_topic, "pose_topic": pose_topic, "cmd_vel": cmd_vel}
     if via == "rosbridge":
-        robot = RosbridgeSweepRobot(host, port, **topics)
+        robot = RosbridgeSweepRobot(host, port, turn=turn, **topics)
     elif via == "rclpy":
         from ambinav.navigation.ros.native import RclpySweepRobot
 

@@ -8,7 +8,7 @@ the pose at each step, write the sweep directory (DESIGN.md) that Level-1 reads.
     ambinav map out/sweeps/p1 --detector yolo:yolov8n.pt --segmenter depth --out out/map
 
 The turn uses ``cmd_vel`` closed on the odometry heading (works with any base, no Nav2
-needed). Each view records the map pose the robot had when its images were taken, so the
+needed), or Nav2's ``/spin`` behaviour (``RosbridgeSweepRobot(turn="spin")``). Each view records the map pose the robot had when its images were taken, so the
 drift of a real in-place turn does not smear the map. After that the sweep goes the same
 code path as the simulator's (``load_sweep`` -> ``build_object_map``).
 """
@@ -97,7 +97,10 @@ def capture_sweep(robot: SweepRobot, out_dir: str | Path, *, sweep_id: str = "p1
     views = []
     for i in range(omega):
         if i > 0:
-            rotate_by(robot, 2.0 * math.pi / omega, timeout=turn_timeout, max_turn=max_turn)
+            if getattr(robot, "rotate", None) is not None:  # the robot turns itself (Nav2's spin)
+                robot.rotate(2.0 * math.pi / omega, turn_timeout)
+            else:
+                rotate_by(robot, 2.0 * math.pi / omega, timeout=turn_timeout, max_turn=max_turn)
             time.sleep(settle)  # let the image settle: no motion blur, depth and pose in step
         f = robot.grab(grab_timeout)
         if f.rgb.shape[:2] != f.depth.shape:
@@ -186,11 +189,15 @@ class RosbridgeSweepRobot:
     def __init__(self, host: str = "127.0.0.1", port: int = 9090, *, rgb_topic: str = "/camera/color/image_raw",
                  depth_topic: str = "/camera/depth/image_raw", info_topic: str = "/camera/color/camera_info",
                  odom_topic: str = "/odom", pose_topic: str = "/amcl_pose", cmd_vel: str = "/cmd_vel",
-                 max_skew: float = 0.05, bridge=None, connect_timeout: float = 5.0):
+                 max_skew: float = 0.05, bridge=None, connect_timeout: float = 5.0, turn: str = "cmd_vel"):
         import roslibpy
 
         from ambinav.navigation.ros.rosbridge import Bridge
 
+        if turn not in ("cmd_vel", "spin"):
+            raise InputError(f"turn must be cmd_vel or spin, got {turn!r}.")
+        if turn == "spin":
+            self.rotate = self._spin
         self.bridge = bridge or Bridge(host, port, connect_timeout=connect_timeout)
         if not self.bridge.wait_connected():
             raise InputError(f"cannot reach rosbridge at {self.bridge.url} to capture a sweep.")
@@ -223,6 +230,27 @@ class RosbridgeSweepRobot:
         from ambinav.navigation.ros.convert import twist_to_ros
 
         self._cmd.publish(roslibpy.Message(twist_to_ros(0.0, w)))
+
+    def _spin(self, angle: float, timeout: float) -> None:
+        """Nav2's Spin behaviour (nav2_msgs/action/Spin) by ``angle`` rad; InputError unless it succeeds."""
+        import roslibpy
+
+        client = roslibpy.ActionClient(self.bridge.ros, "/spin", "nav2_msgs/action/Spin")
+        done, out = threading.Event(), {}
+
+        def finish(kind):
+            return lambda r: (out.update(kind=kind, result=r), done.set())
+
+        sec = int(math.ceil(timeout))
+        gid = client.send_goal(roslibpy.Goal({"target_yaw": float(angle), "time_allowance": {"sec": sec, "nanosec": 0}}),
+                               finish("result"), lambda fb: None, finish("error"))
+        if not done.wait(timeout + 2.0):
+            client.cancel_goal(gid)
+            raise InputError(f"Nav2's /spin did not finish a {math.degrees(angle):.0f} deg turn within {timeout:.0f} s.")
+        status = getattr(out["result"].get("status"), "value", out["result"].get("status"))
+        if out["kind"] != "result" or status != 4:
+            why = self.bridge.error_for(gid) or (out["result"].get("values") or {})
+            raise InputError(f"Nav2's /spin failed (status {status}): {why}.")
 
     def close(self) -> None:
         self.turn(0.0)
