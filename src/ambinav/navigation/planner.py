@@ -2,7 +2,7 @@
 
     path = plan(cmap, start=Pose2D(1.0, 1.0), goal=Pose2D(6.0, 4.5))   # (n, 2) map-frame xy
 
-Two A* backends give the same cost: ``pyastar2d`` (C++, the default: ~100x faster than Python
+Two A* backends give the same cost: ``pyastar2d`` (C++, the default: 30-50x faster than Python
 here, see benchmarks/plan_speed.py) and ``python`` (heapq over the same 8-connected cost model,
 kept as the reference the tests compare against). The cost of a move is the weight of the
 cell entered (diagonal and straight moves cost the same, as in pyastar2d), so raw paths
