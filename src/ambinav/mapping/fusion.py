@@ -10,13 +10,17 @@ Position estimate of one detection (``estimator="robust"``, the default):
 2. Outliers along the view ray: only the gap-free run of horizontal ranges that holds the
    median is kept (a mask leaking onto the wall behind or a neighbour jumps in range).
 3. Trimmed extents: 2-98 % quantiles across the ray give the lateral centre (the silhouette is
-   seen whole, unless a side is cut by the image border or an occluder: then the free side and
-   the prior's width place it); along the ray the near edge is the 3 % quantile.
-4. Visible-surface bias: a camera sees the front of a chair, not its centre. The centre along
-   the ray is the near edge plus half the object's depth along the ray, taken from the category
-   size prior rotated by the fitted yaw, or half the visible depth when that is larger. When
-   an occluder hides the object's lower part (a chair behind a table), its near edge is unknown
-   and the centre of the seen depth is used.
+   seen whole, unless a side is cut by the image border or an occluding contour: then the free
+   side and the size's width place it); along the ray the near edge is the 3 % quantile.
+4. Footprint: the yaw of the points' minimum-area rectangle and the trimmed extents of the
+   points along it. Where the points do not show the whole extent (a cabinet seen face-on
+   shows no depth, a chair seen from behind only its back), a size prior fills it in, scaled
+   down to a narrower silhouette seen whole. The prior is the room's own where enough objects
+   of the category were seen whole from above (a classroom's small desks), else the category's.
+5. Visible-surface bias: a camera sees the front of a chair, not its centre. The centre along
+   the ray is the near edge plus half the footprint's depth along the ray. When an occluder
+   hides the object's lower part (a chair behind a table), its near edge is unknown and the
+   centre of the seen depth is used.
 
 ``estimator="mean"`` is the paper's: the mean of all projected points (no band, no trimming).
 """
@@ -37,6 +41,9 @@ MIN_POINTS = 12  # fewer valid points than this: the detection is not placed
 EDGE_PX = 2.0  # a box this close to the left/right border is truncated
 MAX_RANGE = 10.0  # m; farther depth readings are not trusted (as sweep.clean_depth)
 DEPTH_GAP = 0.3  # m; a jump this large in range separates an object from what its mask leaks onto
+TOP_MARGIN = 0.12  # m; a top this far below the camera is seen whole, and with it the footprint
+MIN_WHOLE = 3  # objects of a category seen whole that make a room's own size prior
+MIN_SHRINK = 0.3  # the prior is scaled down at most this far to fit a narrow silhouette
 
 
 def size_prior(category: str) -> np.ndarray | None:
@@ -91,41 +98,55 @@ class Cuts:
         return self.left or self.right
 
 
-def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, band: int = 3,
-              margin: float = 0.15, share: float = 0.3) -> Cuts:
+def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, mask: np.ndarray | None = None,
+              band: int = 3, margin: float = 0.15, share: float = 0.3) -> Cuts:
     """Cuts of ``box`` [x1, y1, x2, y2] in a z-depth image (H, W); 0, NaN, negative = no reading.
 
-    A side is cut when the box touches the image border there, or when ``share`` of the valid
-    readings in a ``band``-pixel strip just outside it are nearer than ``z_near - margin`` and
-    above the floor (``height_of(u, v, z) -> (n,)`` map heights of pixels; the floor beside an
-    object is nearer than its back but hides nothing).
+    A side is cut when the box touches the image border there, or when on ``share`` of the
+    lines (rows for the left and right sides, columns for the top and bottom) where the object
+    reaches that edge, a reading in the ``band`` pixels just outside is nearer than the object's
+    own edge there by ``margin`` and above the floor: an occluding contour. The object's edge is
+    its mask (H, W) bool within ``band`` pixels of the side; without a mask, every line, at
+    ``z_near``. ``height_of(u, v, z) -> (n,)`` gives map heights of pixels (the floor just below
+    an object is nearer than it but hides nothing).
     """
     h, w = depth.shape
     x1, y1, x2, y2 = (int(round(float(v))) for v in box)
     x1, y1, x2, y2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
+    b = band
+    sides = {  # (inside, outside, axis along which a line's pixels lie)
+        "left": ((slice(y1, y2), slice(x1, x1 + b)), (slice(y1, y2), slice(max(x1 - b, 0), x1)), 1),
+        "right": ((slice(y1, y2), slice(max(x2 - b, x1), x2)), (slice(y1, y2), slice(x2, x2 + b)), 1),
+        "top": ((slice(y1, y1 + b), slice(x1, x2)), (slice(max(y1 - b, 0), y1), slice(x1, x2)), 0),
+        "bottom": ((slice(max(y2 - b, y1), y2), slice(x1, x2)), (slice(y2, y2 + b), slice(x1, x2)), 0),
+    }
 
-    def occluded(r0, r1, c0, c1) -> bool:
-        strip = depth[r0:r1, c0:c1]
-        near = (strip > 0) & (strip < z_near - margin)  # False for NaN (no reading) too
-        n_near = np.count_nonzero(near)
-        if n_near == 0:  # the usual case, decided cheaply
+    def occluded(side: str) -> bool:
+        inner, outer, axis = sides[side]
+        zo = depth[outer]
+        if zo.size == 0:
             return False
-        n_valid = np.count_nonzero((strip > 0) & (strip < MAX_RANGE))
-        if n_near < share * n_valid:
+        if mask is None:
+            edge = np.full(zo.shape[1 - axis], z_near, np.float32)
+        else:
+            zi = depth[inner]
+            edge = np.where(mask[inner] & (zi > 0) & (zi < MAX_RANGE), zi, np.inf).min(axis=axis)
+        near = (zo > 0) & (zo < np.expand_dims(edge, axis) - margin)  # False for NaN (no reading) too
+        if not near.any():  # the usual case, decided cheaply
             return False
-        rr, cc = np.nonzero(near)
         if height_of is not None:
-            rr, cc = rr[height_of(cc + c0, rr + r0, strip[rr, cc]) > FLOOR_CUT + 0.03], cc
-        return len(rr) >= share * n_valid
+            rr, cc = np.nonzero(near)
+            above = height_of(cc + outer[1].start, rr + outer[0].start, zo[rr, cc]) > FLOOR_CUT + 0.03
+            near[rr[~above], cc[~above]] = False
+        lines = np.isfinite(edge)
+        return np.count_nonzero(near.any(axis=axis) & lines) >= max(share * np.count_nonzero(lines), 1)
 
     edge = int(EDGE_PX)
     left_b, right_b = x1 <= edge, x2 >= w - edge
     top_b, bottom_b = y1 <= edge, y2 >= h - edge
-    bottom_occ = not bottom_b and occluded(y2, y2 + band, x1, x2)
-    return Cuts(left=left_b or occluded(y1, y2, max(x1 - band, 0), x1),
-                right=right_b or occluded(y1, y2, x2, x2 + band),
-                top=top_b or occluded(max(y1 - band, 0), y1, x1, x2),
-                bottom=bottom_b or bottom_occ, bottom_occluded=bottom_occ)
+    bottom_occ = not bottom_b and occluded("bottom")
+    return Cuts(left=left_b or occluded("left"), right=right_b or occluded("right"),
+                top=top_b or occluded("top"), bottom=bottom_b or bottom_occ, bottom_occluded=bottom_occ)
 
 
 def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> list[np.ndarray]:
@@ -138,14 +159,18 @@ def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> l
 
 
 def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.ndarray,
-                   cuts: dict[str, np.ndarray], estimator: str = "robust") -> dict[str, np.ndarray]:
+                   cuts: dict[str, np.ndarray], estimator: str = "robust",
+                   group: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Boxes of n detections at once from their map-frame points.
 
     P (N, 3) points grouped by detection (detection i owns ``P[start[i]:start[i + 1]]``), cam
     (n, 3) camera centre of each detection's view, prior (n, 3) category size prior (NaN rows
     where unknown), cuts: (n,) bool arrays ``left, right, top, bottom, bottom_occluded`` (see
-    ``Cuts``). Returns (n, ...) arrays: center (3), size (3), yaw, n_points, visible (4, 2)
-    footprint of the seen points, and ok (enough points to place it).
+    ``Cuts``), group (n,) optional labels (the category) of rows that share a size: where
+    ``MIN_WHOLE`` of a group are seen whole, their median footprint replaces the prior for the
+    group's partly hidden rows (a classroom's desks are alike, and unlike the default table).
+    Returns (n, ...) arrays: center (3), size (3), yaw, n_points, visible (4, 2) footprint of the
+    seen points, whole (seen whole), and ok (enough points to place it).
     """
     n = len(start) - 1
     counts = np.diff(start)
@@ -204,12 +229,34 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     prior0 = np.where(has_prior[:, None], prior, 0.0)
     fits = [_fit_yaw(rect, prior[i] if has_prior[i] else None) for i, rect in enumerate(rects)]
     yaw = np.array([f[0] for f in fits], float)
-    dims = np.array([f[1] for f in fits], float).reshape(n, 2)
-    shape = np.where(has_prior[:, None], prior0[:, :2], dims)
+    # The footprint the points show, along the fitted own axes (trimmed against noise and leaks).
+    cy, sy = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    ox_lo, ox_hi = _row_quantiles(dx * cy + dy * sy, keep, nk, (0.02, 0.98))
+    oy_lo, oy_hi = _row_quantiles(dy * cy - dx * sy, keep, nk, (0.02, 0.98))
+    seen = np.c_[ox_hi - ox_lo, oy_hi - oy_lo]
     rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
     c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
-    depth_along = shape[:, 0] * c + shape[:, 1] * s_
-    width_across = shape[:, 0] * s_ + shape[:, 1] * c
+    # Looking down on its top from in front, the camera sees the whole footprint of a table or
+    # a chair (not from behind: then only its back). Where a category is seen whole often
+    # enough, those footprints (their upper quartile: some of them are a chair's back alone)
+    # are the room's size prior; else the category's.
+    sideways = cuts["left"] | cuts["right"]
+    whole = (cam[:, 2] - top >= TOP_MARGIN) & ~sideways & ~cuts["top"] & ~cuts["bottom_occluded"] & ok
+    if group is not None:
+        prior0 = prior0.copy()
+        for g in np.unique(group[whole & has_prior]):
+            alike = whole & (group == g)
+            if np.count_nonzero(alike) >= MIN_WHOLE:
+                prior0[group == g, :2] = np.quantile(seen[alike], 0.75, axis=0)
+    # The prior fills in what the points do not show (the depth of a cabinet seen face-on),
+    # scaled down when the silhouette, seen whole across the ray, is narrower than the prior's.
+    wide = prior0[:, 0] * s_ + prior0[:, 1] * c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shrink = np.where(sideways, 1.0, np.clip((s_hi - s_lo) / wide, MIN_SHRINK, 1.0))
+    fill = prior0[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]
+    dims = np.maximum(seen, fill)
+    depth_along = dims[:, 0] * c + dims[:, 1] * s_
+    width_across = dims[:, 0] * s_ + dims[:, 1] * c
     extent = np.maximum(depth_along, a_hi - a_lo)
     # An occluder hiding the lower part (a chair behind a table) hides the near edge too.
     along = np.where(cuts["bottom_occluded"], (a_lo + a_hi) / 2, a_lo + extent / 2)
@@ -218,12 +265,13 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     across = np.where(one_side & cuts["left"], s_lo + width_across / 2, across)
     across = np.where(one_side & cuts["right"], s_hi - width_across / 2, across)
     xy = cam[:, :2] + along[:, None] * ray + across[:, None] * perp
-    dims = np.maximum(dims, prior0[:, :2])
     ph = prior0[:, 2]
     bottom = np.where(has_prior & cuts["bottom"], np.maximum(0.0, np.minimum(bottom, top - ph)), bottom)
     top = np.where(has_prior & cuts["top"], np.maximum(top, bottom + ph), top)
     bottom = np.where(bottom < 0.12, 0.0, bottom)  # on the floor; its lowest cm fell in the floor band
     h = np.maximum(top - bottom, 0.02)
+    dims = np.maximum(dims, 0.02)
+    out["whole"] = whole
     out.update(center=np.c_[xy, bottom + h / 2], size=np.c_[dims, h], yaw=yaw)
     return out
 

@@ -101,7 +101,8 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     cams = Cameras.from_views([v for _, v in flat])
     px, table, depths = _gather_pixels(sweeps, flat, flat_dets, stride, max_points, warnings)
     points = backproject(px["u"], px["v"], px["z"], px["view"], cams, projection)
-    obs, inst = _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings)
+    masks = [d.mask for d in flat_dets]
+    obs, inst = _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, warnings)
     objects = _fuse(obs, inst, flat, sweeps)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
@@ -174,20 +175,23 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     return px, table, depths
 
 
-def _observe(points, px, table, depths, cams, flat, sweeps, estimator, warnings):
+def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, warnings):
     """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
     n = len(table)
     start = np.searchsorted(px["det"], np.arange(n + 1))
     cut_rows = []
-    for g, (fi, _, box, _, _) in enumerate(table):
+    for g, (fi, j, box, _, _) in enumerate(table):
         z = px["z"][start[g]:start[g + 1]]
         k = len(z) // 10
-        cut_rows.append(find_cuts(depths[fi], box, float(np.partition(z, k)[k]), _height_fn(cams, fi)))
+        mask = None if masks[fi] is None else masks[fi][j]
+        cut_rows.append(find_cuts(depths[fi], box, float(np.partition(z, k)[k]), _height_fn(cams, fi), mask))
     cuts = {f: np.array([getattr(c, f) for c in cut_rows], bool)
             for f in ("left", "right", "top", "bottom", "bottom_occluded")}
     fis = np.array([t[0] for t in table], int)
     priors = np.array([_prior_or_nan(t[3]) for t in table], float).reshape(-1, 3)
-    est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator)
+    cats = np.array([t[3] for t in table], object).reshape(-1)
+    est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator,
+                         np.unique(cats, return_inverse=True)[1])
     inst = _dominant_instance(px, n)
     keep = []
     for g, (fi, j, _, cat, _) in enumerate(table):
