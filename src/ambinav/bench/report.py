@@ -54,6 +54,10 @@ def markdown(report: dict) -> str:
         ptxt = "-" if p is None else (_f(p[0]) if p[1] == p[2] else f"{_f(p[0])} ({_f(p[1])}-{_f(p[2])})")
         lines.append(f"| {name} | {s['type']} | {s['n']} | {_f(first)} | {_f(second)} | {_f(s['T'])} | "
                      f"{ptxt} | {_f(s.get('turns'), 2)} |")
+    pts = [(n, pid, p) for n, s in report["spaces"].items() for pid, p in (s.get("points") or {}).items()]
+    if pts:
+        lines += ["", "By snapshot point: " + "; ".join(f"{n} {pid} T {_f(p['T'])} (n {p['n']})"
+                                                       for n, pid, p in pts) + "."]
     na = {n: s for n, s in report["spaces"].items() if s.get("not_computable")}
     if na:
         lines += ["", "Items whose turns carry counts but no ids (published VisDia type B) have no "

@@ -213,7 +213,7 @@ def play_interactive(item: Item, space: Space, resolver: str, max_turns: int) ->
             "turns": len(preds) if success else None}
 
 
-def _resolver(spec: str, space: Space):
+def _resolver(spec: str, space: Space | None):
     from ambinav.dialogue.base import make_resolver
 
     return make_resolver(spec)
@@ -259,6 +259,7 @@ def run_benchmark(dataset: str | Path, out: str | Path, cfg: RunConfig | None = 
 
     cfg = cfg or RunConfig()
     ds = load_dataset(dataset)
+    _resolver(cfg.resolver, None)  # a resolver that cannot start (no model given) stops here, once
     out = Path(out)
     (out / "items").mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
@@ -308,7 +309,7 @@ def _cached(path: Path, cfg: RunConfig) -> dict | None:
 def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[str, list[Space]]) -> dict:
     """report.json: per-space metrics, per-item predictions and truths, Level-1 statistics."""
     by_id = {it.id: it for it in ds.items}
-    items_out, per_space = [], {}
+    items_out, per_space, per_point = [], {}, {}
     for rec in records:
         item = by_id[rec["id"]]
         m = score(item, rec["predictions"], **cfg.lambdas)
@@ -321,6 +322,7 @@ def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[
             row["interactive"] = rec["interactive"]
         items_out.append(row)
         per_space.setdefault(item.space, (item.type, []))[1].append(m)
+        per_point.setdefault(item.space, {}).setdefault(item.snapshot_point or "-", []).append(m)
     spaces = {}
     for name, (kind, ms) in per_space.items():
         computable = [m for m in ms if m.get("T") is not None]
@@ -331,6 +333,10 @@ def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[
             errs = [m["count_error"] for m in ms if m.get("count_error") is not None]
             agg["count_error"] = float(np.mean(errs)) if errs else None
         agg["turns"] = float(np.mean([m["k"] for m in ms])) if ms else None
+        if len(per_point[name]) > 1:  # the paper reports its larger spaces case by case
+            agg["points"] = {pid: metrics.round_metrics(metrics.aggregate(
+                [m for m in pm if m.get("T") is not None], kind, **cfg.lambdas))
+                for pid, pm in sorted(per_point[name].items())}
         spaces[name] = metrics.round_metrics(agg)
     report = {"dataset": ds.name, "config": asdict(cfg), "spaces": spaces, "items": items_out,
               "relations": relation_breakdown(ds, records), "level1": {},
