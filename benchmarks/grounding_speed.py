@@ -1,11 +1,16 @@
 """Time per dialogue turn of the map resolver with 500 objects in the map (target: <= 5 ms).
 
     .venv/bin/python benchmarks/grounding_speed.py [--objects 500] [--repeat 20] [--json]
+    .venv/bin/python benchmarks/grounding_speed.py --repeat 10 --against 4a7c1e0   # before / after
 
 The map is a large cafeteria laid out here: rows of square tables with four chairs each,
 stools, windows, doors, bins and plants, with colours and sizes. Each dialogue is replayed
 from its first turn; the figure is the time of ``DialogueSession.turn`` (parse, resolve,
-reply, question), first turns (mission parsing) reported apart.
+reply, question), first turns (mission parsing, often a question over hundreds of
+candidates) reported apart, and the slowest turn kind by its median. The map's one-time
+preparation (arrays, pairwise gaps, vocabulary, the date parser's first load) is paid by a
+warm-up turn and reported as ``ms_cold_first_turn``. ``--against REV`` runs the same
+benchmark on the source of an older commit (``git archive``) in a subprocess and prints both.
 """
 
 from __future__ import annotations
@@ -13,13 +18,19 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+ROOT = Path(__file__).resolve().parents[1]
+if "--src" in sys.argv:  # the source tree to time (an older commit's, for --against)
+    sys.path.insert(0, sys.argv[sys.argv.index("--src") + 1])
+else:
+    sys.path.insert(0, str(ROOT / "src"))
 
 from ambinav.dialogue.session import DialogueSession  # noqa: E402
 from ambinav.mapping.objectmap import ObjectMap  # noqa: E402
@@ -32,6 +43,10 @@ DIALOGUES = [
     ["the chair between the plant and the door", "the high one"],
     ["Go to the black chair facing the window", "the last one"],
     ["At 3 pm, bring me the cup on the table", "the one on the left"],
+    ["In ten minutes, take the red chair by the window to the kitchen", "the one closest to you"],
+    ["Go to the one by the door", "the chair", "not the one on the left"],
+    ["the stool next to the table closest to you", "the other one"],
+    ["Tomorrow morning, check the chair in the corner", "the third one from the left"],
 ]
 
 
@@ -60,34 +75,66 @@ def big_map(n: int, seed: int = 0) -> ObjectMap:
     return ObjectMap.from_dict({"objects": objs, "snapshot_points": [{"id": "p1", "pose": [15.0, 0.2, 1.57]}]})
 
 
+def measure(n_objects: int, repeat: int) -> dict:
+    omap = big_map(n_objects)
+    t0 = time.perf_counter()
+    DialogueSession(omap).turn("at 3 pm go to the chair")  # imports, map preparation, the date parser
+    cold = 1000 * (time.perf_counter() - t0)
+    first, later = [], []
+    kinds: dict[tuple[int, int], list[float]] = {}
+    for _ in range(repeat):
+        for k, d in enumerate(DIALOGUES):
+            s = DialogueSession(omap)
+            for j, text in enumerate(d):
+                t0 = time.perf_counter()
+                s.turn(text)
+                ms = 1000 * (time.perf_counter() - t0)
+                (first if j == 0 else later).append(ms)
+                kinds.setdefault((k, j), []).append(ms)
+    every = first + later
+    slow = max(kinds, key=lambda kj: statistics.median(kinds[kj]))
+    return {"objects": len(omap.objects), "turns": len(every),
+            "ms_per_turn_median": round(statistics.median(every), 3),
+            "ms_per_turn_mean": round(statistics.fmean(every), 3),
+            "ms_per_turn_p95": round(float(np.percentile(every, 95)), 3),
+            "ms_first_turn_median": round(statistics.median(first), 3),
+            "ms_first_turn_p95": round(float(np.percentile(first, 95)), 3),
+            "ms_later_turn_median": round(statistics.median(later), 3),
+            "ms_slowest_kind_median": round(statistics.median(kinds[slow]), 3),
+            "slowest_kind": DIALOGUES[slow[0]][slow[1]],
+            "ms_cold_first_turn": round(cold, 1)}
+
+
+def measure_at(rev: str, args: list[str]) -> dict:
+    """The same benchmark on the source of commit ``rev``, in a fresh interpreter."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tar = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], capture_output=True, check=True)
+        subprocess.run(["tar", "-x", "-C", tmp], input=tar.stdout, check=True)
+        got = subprocess.run([sys.executable, __file__, "--src", f"{tmp}/src", "--json", *args],
+                             capture_output=True, text=True, check=True)
+    return json.loads(got.stdout)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--objects", type=int, default=500)
     ap.add_argument("--repeat", type=int, default=20)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--against", metavar="REV", help="also time the source of this commit (before / after)")
+    ap.add_argument("--src", help=argparse.SUPPRESS)
     a = ap.parse_args()
-    omap = big_map(a.objects)
-    DialogueSession(omap).turn("warm up the chair")  # imports, dateparser
-    first, later = [], []
-    for _ in range(a.repeat):
-        for d in DIALOGUES:
-            s = DialogueSession(omap)
-            for j, text in enumerate(d):
-                t0 = time.perf_counter()
-                s.turn(text)
-                (first if j == 0 else later).append(1000 * (time.perf_counter() - t0))
-    every = first + later
-    out = {"objects": len(omap.objects), "turns": len(every),
-           "ms_per_turn_median": round(statistics.median(every), 3),
-           "ms_per_turn_mean": round(statistics.fmean(every), 3),
-           "ms_per_turn_p95": round(float(np.percentile(every, 95)), 3),
-           "ms_first_turn_median": round(statistics.median(first), 3),
-           "ms_later_turn_median": round(statistics.median(later), 3)}
+    after = measure(a.objects, a.repeat)
+    before = measure_at(a.against, ["--objects", str(a.objects), "--repeat", str(a.repeat)]) if a.against else None
     if a.json:
-        print(json.dumps(out))
-    else:
-        for key, v in out.items():
+        print(json.dumps(after if before is None else {"before": before, "after": after, "against": a.against}))
+        return
+    if before is None:
+        for key, v in after.items():
             print(f"{key:24s} {v}")
+        return
+    print(f"{'':24s} {'before (' + a.against + ')':>22s} {'after':>22s}")
+    for key, v in after.items():
+        print(f"{key:24s} {str(before.get(key, '-')):>22s} {str(v):>22s}")
 
 
 if __name__ == "__main__":

@@ -89,3 +89,13 @@ def test_vectorised_over_500_objects():
     assert len(s.turn("Go to the chair").candidates) == 167
     res = s.turn("the one closest to the table nearest to you")
     assert len(res.candidates) >= 1
+
+
+def test_cached_gaps_match_the_direct_computation(room):
+    ix = MapIndex.build(room, room.viewpoint())
+    P, A = np.arange(ix.n), np.arange(0, ix.n, 2)
+    direct = ix.gap(P, A)
+    assert np.array_equal(ix.warm().gap(P, A), direct) and ix._gap_all is not None
+    chairs = ix.where(["chair"])
+    assert list(chairs) == [i for i, c in enumerate(ix.cat) if c == "chair"]
+    assert ix.where(["chair", "piano"]).tolist() == chairs.tolist() and len(ix.where(["piano"])) == 0

@@ -5,7 +5,7 @@ import datetime as dt
 import pytest
 
 from ambinav.language.lexicon import plural, singular
-from ambinav.language.mission import parse_mission
+from ambinav.language.mission import parse_mission, time_spans
 
 NOW = dt.datetime(2026, 12, 12, 10, 0)
 
@@ -47,3 +47,18 @@ def test_singular(word, sg):
 
 def test_plural():
     assert plural("trash can") == "trash cans" and plural("bench") == "benches"
+
+
+@pytest.mark.parametrize("text, spans", [
+    ("At 3 pm, take the cup on the table to the kitchen", ["At 3 pm"]),
+    ("bring me two cups tomorrow at 9", ["tomorrow at 9"]),
+    ("go to the second chair from the left", ["second"]),  # a cue word, but no time: parsed to nothing
+    ("go to the door at the end of the corridor", []),
+])
+def test_time_spans_are_what_the_date_parser_reads(text, spans):
+    assert time_spans(text) == spans
+
+
+def test_second_is_not_a_time():
+    assert parse_mission("go to the second chair from the left", now=NOW).time is None
+    assert parse_mission("on Monday at 10 am check the tv", now=NOW).time == "2026-12-14T10:00"

@@ -54,7 +54,7 @@ class Evaluator:
             return np.zeros(0, int)
         out = np.arange(ix.n) if pool is None else np.asarray(pool, int)
         if np_.categories:
-            out = out[np.isin(ix.cat[out], np_.categories)]
+            out = out[ix.mask(np_.categories)[out]]
         return out
 
     def select(self, np_: NP, pool: np.ndarray | None) -> np.ndarray:
@@ -128,17 +128,9 @@ class Evaluator:
             return None
         out = np.zeros(len(S), int)
         for cat in np.unique(ix.cat[S].astype(str)):
-            members = ix.where([cat])
-            vals = self.gradable(members, dim)
-            v = np.sort(vals)
-            if len(v) < 2:
+            thr = self.threshold(cat, dim)
+            if thr is None:
                 continue
-            gaps = np.diff(v)
-            k = int(np.argmax(gaps))
-            span = v[-1] - v[0]
-            if gaps[k] < max(0.15 * max(abs(v[-1]), 1e-6), 0.04 if dim != "size" else 0.0) or span <= 0:
-                continue
-            thr = (v[k] + v[k + 1]) / 2
             sel = ix.cat[S] == cat
             out[sel] = np.where(self.gradable(S[sel], dim) > thr, 1, -1)
         if not out.any() and len(set(ix.cat[S].tolist())) > 1:
@@ -150,6 +142,22 @@ class Evaluator:
             if gaps[k] >= 0.15 * max(abs(srt[-1]), 1e-6):
                 out = np.where(v > (srt[k] + srt[k + 1]) / 2, 1, -1)
         return out
+
+    def threshold(self, cat: str, dim: str) -> float | None:
+        """The value splitting a category's objects into its upper and lower class, None when unclear."""
+        ix = self.ix
+        key = ("threshold", cat, dim)
+        if key not in ix.memo:
+            v = np.sort(self.gradable(ix.where([cat]), dim))
+            thr = None
+            if len(v) >= 2:
+                gaps = np.diff(v)
+                k = int(np.argmax(gaps))
+                if gaps[k] >= max(0.15 * max(abs(v[-1]), 1e-6), 0.04 if dim != "size" else 0.0) \
+                        and v[-1] - v[0] > 0:
+                    thr = float((v[k] + v[k + 1]) / 2)
+            ix.memo[key] = thr
+        return ix.memo[key]
 
     def c_adj(self, c, S, plural=False):
         dim, direction = c.value

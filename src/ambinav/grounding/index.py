@@ -15,6 +15,7 @@ from ambinav.geometry.camera import Pose2D
 from ambinav.language import lexicon as lx
 from ambinav.mapping.objectmap import MapObject, ObjectMap
 
+GAP_CACHE_MAX = 2000  # objects: above this the (n, n) gap matrix (32 MB) is computed per query instead
 
 @dataclass
 class MapIndex:
@@ -77,14 +78,52 @@ class MapIndex:
         self.length = self.size[:, :2].max(axis=1)
         self.width = self.size[:, :2].min(axis=1)
         self.flat = bool(np.all(self.center[:, 2] == 0) and not self.has_size.any())
+        cats = self.cat.astype(str) if self.n else np.zeros(0, str)
+        names, inverse = np.unique(cats, return_inverse=True)
+        # category -> ascending object indices; every category lookup of a turn is a dict hit
+        order = np.argsort(inverse, kind="stable")
+        bounds = np.searchsorted(inverse[order], np.arange(len(names) + 1))
+        self.by_cat = {str(c): order[bounds[k]:bounds[k + 1]] for k, c in enumerate(names)}
+        self.memo: dict = {}  # per-map derived values (category statistics, size classes)
+        self._gap_all: np.ndarray | None = None
 
     def where(self, categories) -> np.ndarray:
-        """Indices of the objects whose category is one of ``categories``."""
-        return np.flatnonzero(np.isin(self.cat, list(categories)))
+        """Indices of the objects whose category is one of ``categories`` (ascending)."""
+        if isinstance(categories, str):
+            categories = [categories]
+        parts = [self.by_cat[c] for c in dict.fromkeys(categories) if c in self.by_cat]
+        if not parts:
+            return np.zeros(0, int)
+        return parts[0] if len(parts) == 1 else np.sort(np.concatenate(parts))
+
+    def mask(self, categories) -> np.ndarray:
+        """``(n,)`` bool: the object's category is one of ``categories``."""
+        key = ("mask", tuple(categories))
+        if key not in self.memo:
+            m = np.zeros(self.n, bool)
+            m[self.where(categories)] = True
+            self.memo[key] = m
+        return self.memo[key]
 
     def counts(self) -> dict[str, int]:
-        cats, n = np.unique(self.cat.astype(str), return_counts=True) if self.n else ([], [])
-        return dict(zip(cats, (int(k) for k in n), strict=True))
+        return {c: len(v) for c, v in self.by_cat.items()}
+
+    def category_volume(self, cat: str) -> float:
+        """Mean box volume of a category (m^3; footprint area when heights are unknown)."""
+        key = ("volume", cat)
+        if key not in self.memo:
+            members = self.by_cat.get(cat)
+            self.memo[key] = float(self.volume[members].mean()) if members is not None and len(members) else 0.0
+        return self.memo[key]
+
+    def warm(self, max_objects: int = GAP_CACHE_MAX) -> MapIndex:
+        """Compute the pairwise footprint gaps once (``(n, n)``, when n <= max_objects) for fast turns."""
+        if self._gap_all is None and 0 < self.n <= max_objects:
+            every = np.arange(self.n)
+            # in row blocks: the (k, n, 2) temporaries stay small
+            self._gap_all = np.concatenate([self._gap(every[i:i + 256], every)
+                                            for i in range(0, self.n, 256)])
+        return self
 
     # -- geometry --------------------------------------------------------------------------
     def to_local(self, P: np.ndarray, anchors: np.ndarray, use_front: bool = False) -> np.ndarray:
@@ -99,6 +138,11 @@ class MapIndex:
         """Approximate free distance between footprints, ``(len(P), len(A))`` metres; inf for i == a."""
         if len(P) == 0 or len(A) == 0:
             return np.zeros((len(P), len(A)))
+        if self._gap_all is not None:
+            return self._gap_all[np.asarray(P)[:, None], np.asarray(A)[None, :]]
+        return self._gap(P, A)
+
+    def _gap(self, P: np.ndarray, A: np.ndarray) -> np.ndarray:
         d_pa = _rect_dist(self.to_local(self.xy[P], A), self.half[A][None]) - self.radius[P][:, None]
         d_ap = (_rect_dist(self.to_local(self.xy[A], P), self.half[P][None]) - self.radius[A][:, None]).T
         g = np.maximum(np.minimum(d_pa, d_ap), 0.0)

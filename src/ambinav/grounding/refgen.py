@@ -36,7 +36,7 @@ def landmarks(ev: Evaluator, S: np.ndarray) -> list[str]:
     cand = set(ix.cat[S].tolist())
     counts = ix.counts()
     others = [c for c in counts if c not in cand]
-    size = {c: float(ix.volume[ix.where([c])].mean()) for c in others}
+    size = {c: ix.category_volume(c) for c in others}
     others.sort(key=lambda c: (counts[c] > 2, counts[c], -size[c], c))
     return others[:MAX_LANDMARKS]
 

@@ -48,7 +48,8 @@ class MapResolver:
         if key not in _PREPARED:
             if len(_PREPARED) >= 16:
                 _PREPARED.pop(next(iter(_PREPARED)))
-            _PREPARED[key] = (MapIndex.build(omap, viewpoint), Vocabulary.from_map(omap, self.desk_is_table))
+            _PREPARED[key] = (MapIndex.build(omap, viewpoint).warm(),
+                              Vocabulary.from_map(omap, self.desk_is_table))
         return _PREPARED[key]
 
     def resolve(self, text: str, ctx: DialogueContext) -> Resolution:

@@ -97,19 +97,55 @@ def split_mission(text: str, voc: Vocabulary | None = None,
     return spec, rest
 
 
+_TIME_WORDS = set(
+    "at in on by this next tomorrow today tonight noon midnight midday morning afternoon evening night "
+    "lunchtime am pm a.m a.m. p.m p.m. oclock o'clock minute minutes min mins hour hours hr hrs second "
+    "seconds day days week weeks monday tuesday wednesday thursday friday saturday sunday half an a "
+    "quarter past to and later from now couple few".split())
+_TIME_EDGE = {"at", "in", "on", "by", "and", "to", "a", "an", "this", "next", "from", "past"}
+
+
+def time_spans(text: str) -> list[str]:
+    """Runs of time words that hold a strong cue, as said ("at 3 pm", "in ten minutes")."""
+    spans, run = [], []
+    for m in re.finditer(r"\S+", text + " ."):
+        word = m.group().lower().rstrip(".,;:!?")
+        timeish = word in _TIME_WORDS or re.fullmatch(r"\d{1,2}([:.]\d{2})?(am|pm)?", word) is not None \
+            or lx.number_word(word) is not None and lx.number_word(word)[1] == "cardinal"
+        if timeish:
+            run.append(m)
+        if not timeish or m.group()[-1] in ".,;:!?":
+            while run and run[-1].group().lower().rstrip(".,;:!?") in _TIME_EDGE:
+                run.pop()
+            while len(run) > 1 and run[0].group().lower() in _TIME_EDGE - {"at", "in", "on", "by", "this", "next"}:
+                run.pop(0)
+            span = text[run[0].start():run[-1].end()].rstrip(".,;:!?") if run else ""
+            if span and _TIME_CUE.search(span):
+                spans.append(span)
+            run = []
+    return spans
+
+
 def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | None, str]:
     """The first time expression and when it is, or (None, '') for "now"."""
     if not isinstance(text, str) or not _TIME_CUE.search(text):
         return None, ""
-    from dateparser.search import search_dates
+    import dateparser
 
     now = now or dt.datetime.now().replace(second=0, microsecond=0)
-    cleaned = re.sub(r"\bhalf an hour\b", "30 minutes", text, flags=re.I)
-    cleaned = re.sub(r"\ba quarter of an hour\b", "15 minutes", cleaned, flags=re.I)
-    found = search_dates(cleaned, languages=["en"],
-                         settings={"RELATIVE_BASE": now, "PREFER_DATES_FROM": "future",
-                                   "RETURN_AS_TIMEZONE_AWARE": False})
-    for span, when in found or []:
+    settings = {"RELATIVE_BASE": now, "PREFER_DATES_FROM": "future", "RETURN_AS_TIMEZONE_AWARE": False}
+    found = []
+    spans = time_spans(text)
+    # dateparser reads only the time words: parsing a span is a few times cheaper than searching a sentence
+    for span in spans:
+        when = dateparser.parse(_spelled_out(span), languages=["en"], settings=settings)
+        if when is not None:
+            found.append((span, when))
+    if not spans:  # a cue in words the span finder does not know: let dateparser search the sentence
+        from dateparser.search import search_dates
+
+        found = search_dates(_spelled_out(text), languages=["en"], settings=settings) or []
+    for span, when in found:
         words = span.lower().split()
         # dateparser reads "to", "on", "second", "may" as dates; keep only spans with a real cue
         if re.search(r"[a-z]\d|\d[a-z]{1,2}\b(?<!am)(?<!pm)", span.lower()) and not re.search(r"\d\s*(am|pm)\b", span.lower()):
@@ -128,6 +164,12 @@ def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | 
             when = when.replace(hour=h if h >= 7 else h + 12, minute=0)
         return when, span
     return None, ""
+
+
+def _spelled_out(text: str) -> str:
+    """Phrases dateparser does not read, in words it does ("half an hour" -> "30 minutes")."""
+    t = re.sub(r"\bhalf an hour\b", "30 minutes", text, flags=re.I)
+    return re.sub(r"\ba quarter of an hour\b", "15 minutes", t, flags=re.I)
 
 
 def _position(text: str, noun: str | None) -> str | None:

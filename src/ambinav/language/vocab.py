@@ -95,9 +95,15 @@ class Vocabulary:
         return _merge_ids(out, self)
 
     def _longest(self, words: list[str], i: int) -> tuple[Token, int]:
+        # phrases recur across turns and across the robot's own checked descriptions: look each up once
+        memo = self.__dict__.setdefault("_phrases", {})
+        if len(memo) > 50_000:
+            memo.clear()
         for n in range(min(MAX_NGRAM, len(words) - i), 0, -1):
             phrase = " ".join(words[i:i + n])
-            tok = self._lookup(phrase, n)
+            if phrase not in memo:
+                memo[phrase] = self._lookup(phrase, n)
+            tok = memo[phrase]
             if tok is not None:
                 return tok, n
         return Token("unknown", words[i]), 1
