@@ -1,0 +1,113 @@
+"""PocketSphinx backends: ``sphinx`` (domain model of the map) and ``sphinx-general`` (the baseline).
+
+    stt = SphinxSTT(omap)                  # builds the domain model on first use (~1 s)
+    stt.transcribe(load_audio("go.wav"))   # Transcript(text='go to the red chair', ...)
+    stt.set_map(new_map)                   # the model is rebuilt only if ids/categories/colours changed
+
+Each utterance is decoded twice from the model's initial cepstral mean: the first pass only
+adapts the live mean normalisation to this speaker and microphone, the second one is kept. On
+short commands this lowers the word error rate noticeably (a first pass starts from a mean
+fitted to other recordings), and it makes the result independent of earlier utterances.
+Audio goes in 4096-byte chunks with 0.3 s of silence around it: one ``full_utt`` buffer came
+back truncated ("go" for "go to the chair").
+"""
+
+from __future__ import annotations
+
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+from ambinav.mapping.objectmap import ObjectMap
+from ambinav.speech.audio import Audio, check_speech, pad
+from ambinav.speech.lm import domain_model, model_key
+from ambinav.speech.stt import Transcript, _nothing, clean_text, register_stt
+
+CHUNK = 4096
+_DECODERS: dict[tuple, tuple] = {}  # (lm, dict) -> (decoder, initial cmn, lock); shared per process
+_GLOBAL_LOCK = threading.Lock()
+
+
+def model_dir() -> Path:
+    from pocketsphinx import get_model_path
+
+    return Path(get_model_path())
+
+
+def default_cache() -> Path:
+    return Path(tempfile.gettempdir()) / "ambinav-speech"
+
+
+def _decoder(lm: str | None, dic: str | None):
+    """One PocketSphinx decoder per model, shared by all callers (loading takes up to seconds)."""
+    import pocketsphinx
+
+    key = (lm, dic)
+    with _GLOBAL_LOCK:
+        if key not in _DECODERS:
+            pocketsphinx.set_loglevel("FATAL")
+            kw = {"loglevel": "FATAL"}
+            if lm is not None:
+                kw.update(hmm=str(model_dir() / "en-us" / "en-us"), lm=lm, dict=dic)
+            dec = pocketsphinx.Decoder(**kw)
+            _DECODERS[key] = (dec, dec.get_cmn(False), threading.Lock())
+        return _DECODERS[key]
+
+
+def decode_pcm(dec, cmn0: str, pcm: bytes, passes: int = 2) -> str:
+    """The hypothesis for 16 kHz 16-bit mono PCM; every pass starts from ``cmn0``."""
+    dec.set_cmn(cmn0)
+    for _ in range(passes):
+        dec.start_utt()
+        for i in range(0, len(pcm), CHUNK):
+            dec.process_raw(pcm[i:i + CHUNK], False, False)
+        dec.end_utt()
+    hyp = dec.hyp()
+    return hyp.hypstr if hyp is not None else ""
+
+
+@register_stt("sphinx")
+class SphinxSTT:
+    """PocketSphinx with a trigram model and dictionary of what can be said about this map."""
+
+    name = "sphinx"
+
+    def __init__(self, arg: str | None = None, omap: ObjectMap | None = None, general: bool = False,
+                 cache_dir: str | Path | None = None, passes: int = 2):
+        self.omap = omap
+        self.general = general
+        self.cache_dir = Path(cache_dir) if cache_dir else default_cache()
+        self.passes = passes
+        if general:
+            self.name = "sphinx-general"
+
+    def set_map(self, omap: ObjectMap | None) -> None:
+        self.omap = omap
+
+    @property
+    def model(self) -> str:
+        """``general`` or the key of the domain model in use (changes with the map's words)."""
+        return "general" if self.general else model_key(self.omap)
+
+    def decoder(self):
+        if self.general:
+            return _decoder(None, None)
+        lm, dic = domain_model(self.omap, self.cache_dir)
+        return _decoder(str(lm), str(dic))
+
+    def transcribe(self, audio: Audio) -> Transcript:
+        stats = check_speech(audio)
+        dec, cmn0, lock = self.decoder()
+        t0 = time.perf_counter()
+        with lock:
+            raw = decode_pcm(dec, cmn0, pad(audio).pcm16(), self.passes)
+        text = clean_text(raw, self.omap)
+        if not text:
+            raise _nothing(self.name)
+        return Transcript(text, raw, self.name, time.perf_counter() - t0, stats)
+
+
+@register_stt("sphinx-general")
+def _general(arg: str | None = None, omap: ObjectMap | None = None) -> SphinxSTT:
+    return SphinxSTT(omap=omap, general=True)
