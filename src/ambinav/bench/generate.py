@@ -19,6 +19,7 @@ from __future__ import annotations
 import hashlib
 import json
 import random
+from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -176,13 +177,16 @@ class ItemBuilder:
     def targets(self, min_members: int = 2) -> list[str]:
         return [i for cat, ids in self.members.items() if len(ids) >= min_members for i in ids]
 
-    def choose_target(self, min_members: int = 2) -> str | None:
-        """A target object, its category weighted by its count squared: mostly chairs, as in the paper."""
+    def choose_target(self, min_members: int = 2, used: Counter | None = None) -> str | None:
+        """A target object, its category weighted by its count squared (mostly chairs, as in the
+        paper), objects already used as targets (``used``) less likely."""
         cats = [c for c, ids in self.members.items() if len(ids) >= min_members]
         if not cats:
             return None
         cat = self.rng.choices(cats, weights=[len(self.members[c]) ** 2 for c in cats])[0]
-        return self.rng.choice(self.members[cat])
+        ids = self.members[cat]
+        used = used or Counter()
+        return self.rng.choices(ids, weights=[1.0 / (1 + 3 * used[i]) for i in ids])[0]
 
     def type_a(self, target: str, k: int) -> list[Turn] | None:
         """D1 names ``target`` uniquely; k - 1 more turns add facts that are also true of it."""
@@ -272,6 +276,7 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
     prefix = prefix or SHORT.get(sc.name, sc.name)
     items: list[Item] = []
     seen: set[tuple] = set()
+    used: Counter = Counter()
     attempts = 0
     while len(items) < n:
         attempts += 1
@@ -279,7 +284,7 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
             raise InputError(f"scene {sc.name!r} (seed {seed}) gave only {len(items)} distinct type-{kind} "
                              f"items of {n}: too few similar objects or landmarks.")
         b = builders[len(items) % len(builders)]
-        target = b.choose_target()
+        target = b.choose_target(used=used)
         if target is None:
             continue
         # a category that is hard to talk about (149 chairs) gets a few tries before another is drawn
@@ -301,10 +306,12 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
             target, turns = fallback
         if turns is None:
             continue
-        key = (b.point.id, target, tuple(json.dumps(t.relation, sort_keys=True) for t in turns))
+        # the same facts about the same target from another point would be the same dialogue
+        key = (target, tuple(json.dumps(t.relation, sort_keys=True) for t in turns))
         if key in seen:
             continue
         seen.add(key)
+        used[target] += 1
         items.append(Item(f"{prefix}-{kind.lower()}-{len(items) + 1:02d}", sc.name, kind, target, turns,
                           scene=scene_path, snapshot_point=b.point.id, render=render_path,
                           extra={"seed": seed, "viewpoint": list(b.point.pose)}))
