@@ -86,7 +86,8 @@ def test_finds_the_table_and_chairs_in_a_render(ssd, big_view):
 def test_blank_image_gives_nothing_and_filters_work(ssd, big_view):
     blank = type(big_view)(0, np.full_like(big_view.rgb, 128), big_view.depth, big_view.intrinsics,
                            big_view.pose, big_view.mount)
-    assert len(ssd.detect(blank)) == 0
+    nothing = ssd.detect(blank)
+    assert len(nothing) == 0 and nothing.mask.shape == (0, *big_view.depth.shape)
     only = SSDDetector(categories={"chair"})
     assert set(only.detect(big_view).category) == {"chair"}
     assert set(ssd.detect(big_view).category) <= DEFAULT_CATEGORIES

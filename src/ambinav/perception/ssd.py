@@ -192,12 +192,14 @@ class SSDDetector:
         best = scores[np.arange(len(cls)), cls]
         sel = np.flatnonzero(best >= self.min_score)
         if len(sel) == 0:
-            return Detections.empty()
+            return Detections.empty(h, w)
         boxes = decode_boxes(raw[sel], self.anchors[sel]) * np.array([w, h, w, h], np.float32)
         boxes = clip_xyxy(boxes, w, h)
         ok = (boxes[:, 2] - boxes[:, 0] >= 2) & (boxes[:, 3] - boxes[:, 1] >= 2)
         sel, boxes = sel[ok], boxes[ok]
         keep = nms(boxes, best[sel], self.class_group[cls[sel]], self.iou)
+        if len(keep) == 0:
+            return Detections.empty(h, w)
         c = cls[sel][keep]
         return Detections(boxes[keep], best[sel][keep], self.class_category[c],
                           meta={"detector": self.name, "labels": [self.labels[i] for i in c]})
