@@ -2,6 +2,11 @@
 
     ambinav ground --map out/objects.json --queries queries.jsonl --out results.jsonl
     ambinav chat --map out/objects.json --viewpoint 4,3.2,0 --save transcript.json
+    ambinav chat --map out/objects.json --resolver hybrid:ollama:qwen2.5vl:7b --strategy focused \
+        --detail auto --sweeps out/render
+
+``--strategy``, ``--detail`` and ``--sweeps`` go to the vlm and hybrid resolvers (their defaults:
+AMBINAV_VLM_STRATEGY, AMBINAV_VLM_DETAIL, the map's ``sweeps`` or AMBINAV_VLM_SWEEPS).
 """
 
 from __future__ import annotations
@@ -33,14 +38,49 @@ def _pose(text: str | None, where: str):
     return Pose2D.parse(vals, where)
 
 
+STRATEGIES = ("multi", "grid", "strip", "sequential", "focused")
+DETAILS = ("low", "high", "auto")
+_RESOLVER_HELP = "map, vlm:MODEL or hybrid:MODEL (e.g. vlm:openai:gpt-4o, hybrid:ollama:qwen2.5vl:7b)."
+_STRATEGY_HELP = "vlm/hybrid image strategy: " + ", ".join(STRATEGIES) + "."
+_DETAIL_HELP = "vlm/hybrid image detail: low, high or auto."
+_SWEEPS_HELP = "vlm/hybrid: sweep directories (or folders of them) to show the model."
+
+
+def resolver_factory(spec: str, strategy: str | None = None, detail: str | None = None,
+                     sweeps: list[Path] | None = None):
+    """A function making the resolver ``spec`` with the VLM options; bad values fail here, once."""
+    from ambinav.dialogue.base import make_resolver
+
+    name = spec.partition(":")[0]
+    if strategy is not None and strategy not in STRATEGIES:
+        raise InputError(f"--strategy: unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}.")
+    if detail is not None and detail not in DETAILS:
+        raise InputError(f"--detail: unknown detail {detail!r}; choose low, high or auto.")
+    given = {k: v for k, v in (("strategy", strategy), ("detail", detail), ("sweeps", sweeps)) if v}
+    if given and name not in ("vlm", "hybrid"):
+        flags = ", ".join(f"--{k}" for k in given)
+        raise InputError(f"{flags} only apply to the vlm and hybrid resolvers, not {spec!r}.")
+    if "sweeps" in given:
+        given["sweeps"] = [str(p) for p in given["sweeps"]]
+
+    first = [make_resolver(spec, **given)]  # a bad resolver name or model string fails before any work
+
+    def make():
+        return first.pop() if first else make_resolver(spec, **given)
+
+    return make
+
+
 def ground(
     map_path: Path = typer.Option(None, "--map", help="objects.json (lines may name their own 'map')."),
     queries: Path = typer.Option(..., "--queries", help="Dialogue batch, one JSON object a line."),
     out: Path = typer.Option(..., "--out", help="Results, one JSON object a line."),
-    resolver: str = typer.Option("map", "--resolver", help="map, vlm or hybrid (vlm:MODEL)."),
+    resolver: str = typer.Option("map", "--resolver", help=_RESOLVER_HELP),
+    strategy: str = typer.Option(None, "--strategy", help=_STRATEGY_HELP),
+    detail: str = typer.Option(None, "--detail", help=_DETAIL_HELP),
+    sweeps: list[Path] = typer.Option(None, "--sweeps", help=_SWEEPS_HELP),
 ) -> None:
     """Resolve every dialogue of a batch (DESIGN.md format); turns are cumulative."""
-    from ambinav.dialogue.base import make_resolver
     from ambinav.dialogue.session import DialogueSession
     from ambinav.geometry.camera import Pose2D
     from ambinav.mapping.objectmap import ObjectMap
@@ -50,7 +90,8 @@ def ground(
     items = read_batch(queries)
     maps: dict[Path, ObjectMap] = {}
     default = ObjectMap.load(map_path) if map_path is not None else None
-    res = make_resolver(resolver)
+    make = resolver_factory(resolver, strategy, detail, sweeps)
+    per_map: dict[int, object] = {}  # one resolver per map: a VLM resolver keeps its map's views
     out.parent.mkdir(parents=True, exist_ok=True)
     n_target = 0
     with out.open("w", encoding="utf-8") as f:
@@ -66,7 +107,9 @@ def ground(
             else:
                 raise InputError(f"{where}: no 'map' on the line and no --map given.")
             vp = Pose2D.parse(item["viewpoint"], f"{where}.viewpoint") if item.get("viewpoint") is not None else None
-            session = DialogueSession(omap, res, viewpoint=vp)
+            if id(omap) not in per_map:
+                per_map[id(omap)] = make()
+            session = DialogueSession(omap, per_map[id(omap)], viewpoint=vp)
             turns = [session.turn(t).to_dict() for t in item["turns"]]
             n_target += session.target is not None
             f.write(json.dumps({"id": item["id"], "turns": turns, "target": session.target}) + "\n")
@@ -100,7 +143,10 @@ def chat(
     map_path: Path = typer.Option(..., "--map", help="objects.json"),
     viewpoint: str = typer.Option(None, "--viewpoint", help="x,y,yaw of the viewer (default: first snapshot point)."),
     save: Path = typer.Option(None, "--save", help="Write the transcript as JSON here at the end."),
-    resolver: str = typer.Option("map", "--resolver", help="map, vlm or hybrid."),
+    resolver: str = typer.Option("map", "--resolver", help=_RESOLVER_HELP),
+    strategy: str = typer.Option(None, "--strategy", help=_STRATEGY_HELP),
+    detail: str = typer.Option(None, "--detail", help=_DETAIL_HELP),
+    sweeps: list[Path] = typer.Option(None, "--sweeps", help=_SWEEPS_HELP),
     max_turns: int = typer.Option(None, "--max-turns", help="Give up after this many turns."),
 ) -> None:
     """Talk to the robot in the terminal: candidates, its question, and the mission once resolved.
@@ -108,6 +154,7 @@ def chat(
     Type a choice's number to pick it, 'new' to start over, 'quit' (or Ctrl-D) to stop.
     """
     from rich.console import Console
+    from rich.markup import escape
 
     from ambinav.dialogue.session import DialogueSession
     from ambinav.mapping.objectmap import ObjectMap
@@ -115,7 +162,9 @@ def chat(
     console = Console(highlight=False)
     omap = ObjectMap.load(map_path)
     vp = _pose(viewpoint, "--viewpoint")
-    session = DialogueSession(omap, resolver, viewpoint=vp, max_turns=max_turns)
+    make = resolver_factory(resolver, strategy, detail, sweeps)
+    res = make()  # one resolver for the whole chat: a VLM resolver keeps its encoded views
+    session = DialogueSession(omap, res, viewpoint=vp, max_turns=max_turns)
     transcripts = []
     console.print(f"[bold]{len(omap.objects)} objects[/bold] in {map_path}. Say what you want, e.g. "
                   "'Please go to the chair.' ('quit' to stop)")
@@ -130,21 +179,23 @@ def chat(
             break
         if cmd in ("new", "reset", "start over"):
             transcripts.append(session.transcript())
-            session = DialogueSession(omap, resolver, viewpoint=vp, max_turns=max_turns)
+            session = DialogueSession(omap, res, viewpoint=vp, max_turns=max_turns)
             choices = []
             console.print("[dim]New request.[/dim]")
             continue
         if cmd.isdigit() and choices and 1 <= int(cmd) <= len(choices):
             text = choices[int(cmd) - 1]["label"]
             console.print(f"[dim]you chose: {text}[/dim]")
-        res = session.turn(text)
-        choices = res.choices
-        show = res.reply.replace(res.question, "").strip() if res.question else res.reply
-        console.print(f"robot> {show}")
-        console.print(f"[cyan]candidates ({len(res.candidates)}):[/cyan] {', '.join(res.candidates[:20])}"
-                      + (" ..." if len(res.candidates) > 20 else ""))
-        if res.question:
-            console.print(f"[yellow]robot asks:[/yellow] {res.question}")
+        r = session.turn(text)
+        choices = r.choices
+        show = r.reply.replace(r.question, "").strip() if r.question else r.reply
+        console.print(f"robot> {show}", markup=False)
+        if r.failed and r.error:
+            console.print(f"[red]failed:[/red] {escape(r.error)}")
+        console.print(f"[cyan]candidates ({len(r.candidates)}):[/cyan] {', '.join(r.candidates[:20])}"
+                      + (" ..." if len(r.candidates) > 20 else ""))
+        if r.question:
+            console.print(f"[yellow]robot asks:[/yellow] {r.question}")
             for i, c in enumerate(choices, 1):
                 console.print(f"  [{i}] {c['label']}")
         if session.target is not None and session.mission is not None:
