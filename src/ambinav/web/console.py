@@ -510,9 +510,10 @@ class Console:
         return out
 
     def marked_view(self, sweep_id: str, index: int, highlight: list[str], width: int | None = None,
-                    font_scale: float | None = None) -> np.ndarray:
-        """The view (H, W, 3) RGB, scaled to ``width`` first (so tags keep their size), with the
-        map's boxes; with ``highlight``, only those objects, emphasised."""
+                    shown: int | None = None) -> np.ndarray:
+        """The view (H, W, 3) RGB, scaled down to ``width``, with the map's boxes; with
+        ``highlight``, only those objects, emphasised. ``shown``: the width it is displayed at,
+        so the id tags come out about 11 px high on the screen."""
         import cv2
 
         from ambinav.marks.draw import annotate
@@ -537,7 +538,10 @@ class Console:
         if width is not None and width < rgb.shape[1]:
             k = width / rgb.shape[1]
             rgb = cv2.resize(rgb, (width, round(rgb.shape[0] * k)), interpolation=cv2.INTER_AREA)
-        return annotate(rgb, np.asarray(boxes, float).reshape(-1, 4) * k, ids, hl, font_scale=font_scale)
+        font = None
+        if shown:  # HERSHEY_SIMPLEX is ~22 px high at scale 1
+            font = float(np.clip(11.0 * rgb.shape[1] / shown / 22.0, 0.3, 3.0))
+        return annotate(rgb, np.asarray(boxes, float).reshape(-1, 4) * k, ids, hl, font_scale=font)
 
     # -- state ---------------------------------------------------------------------------------
 

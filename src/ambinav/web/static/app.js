@@ -87,7 +87,15 @@ function addMsg(who, text, extra = {}) {
   if (hint) hint.remove();
   const m = el("div", "msg " + who + (extra.failed ? " failed" : ""));
   m.appendChild(el("span", "who", who === "user" ? "you" : "robot"));
-  m.appendChild(document.createTextNode(text));
+  if (text.length > 260) {  // a long list of candidates: the gist, the rest on a click
+    const cut = text.lastIndexOf(". ", 200);
+    const det = el("details");
+    det.appendChild(el("summary", null, text.slice(0, cut > 60 ? cut + 1 : 200) + " …"));
+    det.appendChild(document.createTextNode(text.slice(cut > 60 ? cut + 2 : 200)));
+    m.appendChild(det);
+  } else {
+    m.appendChild(document.createTextNode(text));
+  }
   if (extra.question) m.appendChild(el("span", "q", extra.question));
   if (extra.mission) m.appendChild(el("span", "mission", extra.mission));
   log.appendChild(m);
@@ -218,7 +226,8 @@ function renderViews() {
     if (n) withCand++;
     v.card.classList.toggle("has-cand", n > 0);
     v.badge.textContent = n === 1 ? "1 candidate" : `${n} candidates`;
-    const url = `/api/views/${encodeURIComponent(v.sweep)}/${v.view}.jpg?width=480&font=0.8` + (hl ? `&highlight=${encodeURIComponent(hl)}` : "");
+    const shown = Math.max(120, Math.round(v.card.clientWidth || 240));
+    const url = `/api/views/${encodeURIComponent(v.sweep)}/${v.view}.jpg?width=480&shown=${shown}` + (hl ? `&highlight=${encodeURIComponent(hl)}` : "");
     v.card.dataset.highlight = hl;
     if (v.url !== url) {
       v.url = url;
