@@ -22,7 +22,8 @@ from ambinav.sim.scene import COLORS, SceneSpec, as_scene, base_height, footprin
 
 # Margins (metres, degrees) that make a relation clear enough to say.
 NEAR_IN, NEAR_OUT = 0.6, 1.5  # gap to the anchor: "next to" <= NEAR_IN, clearly not >= NEAR_OUT
-SUPERLATIVE_MARGIN = 0.35  # the winner is closer (or farther) than the runner-up by this much
+SUPERLATIVE_MARGIN = 0.35  # the winner is closer (or farther) than the runner-up by this much,
+SUPERLATIVE_SHARE = 0.12  # ... and by this share of the larger distance (far off, 0.4 m is hard to see)
 SIDE_MIN_DEG, SIDE_MAX_DEG = 8.0, 150.0  # "left of X": bearing this far from X, not behind
 SIDE_MIN_LATERAL = 0.3  # ... and this far sideways from the line of sight to X
 ORDER_MIN_DEG = 9.0  # neighbours in a left-to-right order differ by this much bearing
@@ -211,7 +212,8 @@ class SceneGeometry:
                      else (self.centre_distances(ids, c.anchor), self.gaps(ids, c.anchor)))
             for d in dists:
                 order = np.argsort(sign * d)
-                if abs(d[order[1]] - d[order[0]]) < SUPERLATIVE_MARGIN:
+                a, b = d[order[0]], d[order[1]]
+                if abs(b - a) < max(SUPERLATIVE_MARGIN, SUPERLATIVE_SHARE * max(a, b)):
                     return None
                 winners.add(ids[order[0]])
             return winners.pop() if len(winners) == 1 else None
