@@ -514,34 +514,14 @@ class Console:
         """The view (H, W, 3) RGB, scaled down to ``width``, with the map's boxes; with
         ``highlight``, only those objects, emphasised. ``shown``: the width it is displayed at,
         so the id tags come out about 11 px high on the screen."""
-        import cv2
-
-        from ambinav.marks.draw import annotate
+        from ambinav.web.pipeline import mark_view
 
         rec = self._need_map()
         sweep = self.sweep(sweep_id)
         if not (0 <= index < len(sweep.views)):
             raise NotFoundError(f"sweep {sweep_id} has no view {index}.")
-        boxes, ids = [], []
-        for o in rec.omap.objects:
-            for r in o.views:
-                if r.sweep == sweep_id and r.view == index:
-                    boxes.append(r.bbox)
-                    ids.append(o.id)
-                    break
-        hl = set(highlight)
-        if hl:  # the candidates stand out: others are drawn but faint
-            keep = [k for k, i in enumerate(ids) if i in hl]
-            boxes, ids = [boxes[k] for k in keep], [ids[k] for k in keep]
-        rgb = sweep.views[index].rgb
-        k = 1.0
-        if width is not None and width < rgb.shape[1]:
-            k = width / rgb.shape[1]
-            rgb = cv2.resize(rgb, (width, round(rgb.shape[0] * k)), interpolation=cv2.INTER_AREA)
-        font = None
-        if shown:  # HERSHEY_SIMPLEX is ~22 px high at scale 1
-            font = float(np.clip(11.0 * rgb.shape[1] / shown / 22.0, 0.3, 3.0))
-        return annotate(rgb, np.asarray(boxes, float).reshape(-1, 4) * k, ids, hl, font_scale=font)
+        # with candidates, only they are drawn: the operator sees at once where they are
+        return mark_view(rec.omap, sweep, index, highlight, only_highlight=True, width=width, shown=shown)
 
     # -- state ---------------------------------------------------------------------------------
 

@@ -181,14 +181,15 @@ def _length(xy: np.ndarray) -> float:
 def _write_images(out: Path, omap, sweeps, grid, session, planned, driven, goal, robot) -> dict:
     """views/<sweep>_<i>.jpg (the target highlighted), map.png; returns their relative paths."""
     from ambinav.mapping.draw_map import draw_object_map
-    from ambinav.mapping.level1 import marked_views
     from ambinav.web.draw import draw_route
+    from ambinav.web.pipeline import mark_view
 
     (out / "views").mkdir(exist_ok=True)
     first = session.transcript()["turns"][0]["candidates"]
     views = []
     for sweep in sweeps:
-        for view, img in zip(sweep.views, marked_views(omap, sweep, highlight={session.target}), strict=True):
+        for view in sweep.views:
+            img = mark_view(omap, sweep, view.index, {session.target}, shown=400)
             name = f"views/{sweep.id}_{view.index}.jpg"
             cv2.imwrite(str(out / name), cv2.cvtColor(img, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, 85])
             shown = {o.id for o in omap.objects for r in o.views if r.sweep == sweep.id and r.view == view.index}
@@ -211,7 +212,7 @@ def report_html(s: dict) -> str:
         chat.append(f'<div class="msg robot"><b>Robot</b> {e(t["robot"])}'
                     f'<div class="cands">turn {i}: {len(t["candidates"])} candidate(s): {e(cands)}</div></div>')
     views = "".join(
-        f'<figure class="{"hit" if v["target"] else ""}"><img src="{e(v["file"])}" alt="view {v["view"]}">'
+        f'<figure class="{"hit" if v["target"] else ""}"><a href="{e(v["file"])}"><img src="{e(v["file"])}" alt="view {v["view"]}"></a>'
         f'<figcaption>{e(v["sweep"])} view {v["view"]}{" — target" if v["target"] else ""}</figcaption></figure>'
         for v in s["images"]["views"])
     notes = "".join(f"<li>{e(n)}</li>" for n in s["perception"])
@@ -228,7 +229,7 @@ section{{background:#fff;border-radius:8px;padding:14px 18px;box-shadow:0 1px 3p
 h2{{font-size:16px;margin:0 0 10px}} .wide{{grid-column:1/-1}}
 .msg{{padding:8px 12px;border-radius:8px;margin:6px 0;max-width:90%}} .user{{background:#dbeafe;margin-left:auto}}
 .robot{{background:#eef0f3}} .cands{{color:#556;font-size:13px;margin-top:4px}}
-.views{{display:grid;grid-template-columns:repeat(auto-fill,minmax(240px,1fr));gap:10px}}
+.views{{display:grid;grid-template-columns:repeat(auto-fill,minmax(300px,1fr));gap:10px}}
 figure{{margin:0}} figure img{{width:100%;border-radius:4px;border:3px solid transparent}}
 figure.hit img{{border-color:#e6850e}} figcaption{{font-size:13px;color:#556}}
 img.map{{max-width:100%;border-radius:4px}} table{{border-collapse:collapse}} td{{padding:2px 14px 2px 0}}

@@ -150,3 +150,35 @@ def truth_map(scene, omap: ObjectMap, radius: float = 0.5) -> tuple[ObjectMap, d
         center, size, yaw = object_box(scene, o.id)
         objs.append(MapObject(names.get(o.id, o.id), o.category, center, size, yaw, color=o.color))
     return ObjectMap(objs, omap.snapshot_points), {o.id: names.get(o.id, o.id) for o in scene.objects}
+
+
+def mark_view(omap: ObjectMap, sweep: Sweep, index: int, highlight=(), *, only_highlight: bool = False,
+              width: int | None = None, shown: int | None = None) -> np.ndarray:
+    """View ``index`` of ``sweep`` (H, W, 3) RGB with the map's boxes and id tags, scaled down to
+    ``width``; ``highlight`` ids emphasised (and, with ``only_highlight``, the only ones drawn).
+    ``shown``: the width the picture is displayed at, so tags come out ~11 px high on screen."""
+    import cv2
+
+    from ambinav.marks.draw import annotate
+
+    boxes, ids = [], []
+    for o in omap.objects:
+        for r in o.views:
+            if r.sweep == sweep.id and r.view == index:
+                boxes.append(r.bbox)
+                ids.append(o.id)
+                break
+    hl = set(highlight)
+    if hl and only_highlight:
+        keep = [k for k, i in enumerate(ids) if i in hl]
+        boxes, ids = [boxes[k] for k in keep], [ids[k] for k in keep]
+    rgb = sweep.views[index].rgb
+    k = 1.0
+    if width is not None and width < rgb.shape[1]:
+        k = width / rgb.shape[1]
+        rgb = cv2.resize(rgb, (width, round(rgb.shape[0] * k)), interpolation=cv2.INTER_AREA)
+    font = None
+    if shown:  # HERSHEY_SIMPLEX is ~22 px high at scale 1
+        font = float(np.clip(11.0 * rgb.shape[1] / shown / 22.0, 0.3, 3.0))
+    return annotate(rgb, np.asarray(boxes, float).reshape(-1, 4) * k, ids, hl, font_scale=font)
+
