@@ -10,6 +10,8 @@ no viewer) is skipped and reported, never raised: the rest of the turn still cou
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ambinav.grounding import relations as rel
@@ -31,6 +33,7 @@ class Evaluator:
         self.notes: list[str] = []
         self.used: list[Constraint] = []
         self.before_selection: np.ndarray | None = None
+        self.fixed = False  # True: trailing superlatives stay where the parser attached them
 
     def note(self, msg: str) -> None:
         if msg not in self.notes:
@@ -66,11 +69,46 @@ class Evaluator:
 
     def apply(self, constraints: list[Constraint], S: np.ndarray, np_: NP | None = None) -> np.ndarray:
         """Filters in the order said, then selections in the order said."""
+        if np_ is not None and len(S) > 1 and not self.fixed:
+            constraints = self.attach(constraints, S, np_)
         for c in [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]:
             if c.selects and self.before_selection is None and np_ is not None:
                 self.before_selection = S  # what "the other one" may mean afterwards
             S = self.apply_one(c, S, np_)
         return S
+
+    def attach(self, constraints: list[Constraint], S: np.ndarray, np_: NP) -> list[Constraint]:
+        """Where a trailing superlative belongs: to the anchor it follows, or to the target.
+
+        "The stool next to the counter closest to you": read both ways and keep the reading that
+        leaves a non-empty, smaller set (a tie goes to the target, the English default for a
+        trailing superlative); a plural target keeps it on the anchor ("the chairs at the table
+        closest to the door"), as does an empty target reading.
+        """
+        for k, c in enumerate(constraints):
+            if c.kind != "rel" or not c.anchors or c.selects:
+                continue
+            a = c.anchors[0]
+            t = a.constraints[-1] if a.constraints else None
+            if t is None or not t.trailing or np_.plural:
+                continue
+            moved_anchor = replace(a, constraints=a.constraints[:-1])
+            moved_rel = replace(c, anchors=[moved_anchor, *c.anchors[1:]])
+            moved = [*constraints[:k], moved_rel, *constraints[k + 1:], replace(t, trailing=False)]
+            low = self._reading(constraints, S, np_)
+            high = self._reading(moved, S, np_)
+            if len(high) and (len(low) == 0 or len(high) <= len(low)):
+                if len(low) and not np.array_equal(np.sort(low), np.sort(high)):
+                    self.note(f"I took {_said(t)} to describe the {np_.noun or 'one you want'}, "
+                              f"not {a.describe()}")
+                return self.attach(moved, S, np_)
+        return constraints
+
+    def _reading(self, constraints: list[Constraint], S: np.ndarray, np_: NP) -> np.ndarray:
+        """The objects one attachment reading leaves, by a quiet evaluator that attaches nothing."""
+        ev = Evaluator(self.ix, self.listing)
+        ev.fixed = True
+        return ev.apply(constraints, S, np_)
 
     def apply_one(self, c: Constraint, S: np.ndarray, np_: NP | None = None) -> np.ndarray:
         if len(S) == 0:

@@ -31,6 +31,9 @@ class Constraint:
     count: int | None = None
     order: object = None  # for ord: "listing", a side ("left", "front"...), or a (dim, dir) pair
     text: str = ""
+    # a superlative said after an anchor's noun ("the stool next to the counter closest to you"):
+    # attached to the anchor, but it may describe the target; the evaluator decides
+    trailing: bool = False
 
     @property
     def selects(self) -> bool:
@@ -266,7 +269,9 @@ class _Parser:
             return
         c = Constraint("super", (dim, direction), count=count, text=t.text)
         if dim == "distance" and self.cur().has_head:
-            self.add(c, self.owner())
+            owner = self.owner()
+            c.trailing = owner is not self.head and not self._relative_clause(i)
+            self.add(c, owner)
             self._maybe_anchor(c, i)
             return
         self.add(c)
@@ -295,8 +300,11 @@ class _Parser:
             head.constraints.append(c)
             self.open_anchor(c)
             return
-        # facing needs the target's own orientation: it describes the target, not the last anchor
-        owner = self.head if t.value in ("facing", "facing_away") and self.head.has_head else self.owner()
+        # facing needs the target's own orientation: it describes the target, not the last anchor;
+        # nothing stands in a relation to the viewer ("the stool closest to you next to the counter")
+        owner = self.owner()
+        if self.head.has_head and (t.value in ("facing", "facing_away") or owner.viewer):
+            owner = self.head
         if self.pending:
             self.flush(owner if owner.has_head else head)
         last = owner.constraints[-1] if owner.constraints else None
@@ -312,8 +320,18 @@ class _Parser:
         c = Constraint("rel", t.value, text=t.text)
         if self.neg:
             c.negated, self.neg = True, None
+        c.trailing = t.value in _SELECTING_RELS and owner is not head and not self._relative_clause(i)
         owner.constraints.append(c)
         self.open_anchor(c)
+
+    def _relative_clause(self, i: int) -> bool:
+        """'... the table that is closest to the door': the clause marks the anchor explicitly."""
+        for t in reversed(self.toks[max(0, i - 3):i]):
+            if t.text in ("that", "which", "who", "thats", "whichs"):
+                return True
+            if t.text not in ("is", "are", "s", "sits", "stands", "one", "ones"):
+                return False
+        return False
 
     # -- heads -----------------------------------------------------------------------------
     def set_head(self, np: NP, t: Token) -> None:

@@ -23,6 +23,10 @@ dialogues:
 - ["Go to the table => @table", "the brown one closest to the counter => T14 T34"]
 - ["Go to the chair at T13 => C13n C13s C13e C13w", "the one facing the door => C13e"]
 - ["Go to the chair => @chair", "a red one => C21n C21s C21e C21w C22n C22s C22e C22w C23n C23s C23e C23w C24n C24s C24e C24w", "the one at T24 => C24n C24s C24e C24w", "the one closest to the counter => C24e"]
-- ["Go to the stool next to the counter closest to you => @bar_stool"]
-- ["Go to the chair next to the white table closest to you => C13n C13s C13e C13w", "the one closest to you => C13s"]
+# trailing superlatives: on the target when that leaves a smaller set; on the anchor for a plural
+# target or after "that is"
+- ["Go to the stool next to the counter closest to you => B1", "the other one => B2 B3 B4 B5 B6"]
+- ["Go to the stool closest to you next to the counter => B1"]
+- ["Go to the chair next to the white table closest to you => C13s", "the one closest to you => C13s"]
+- ["Go to the chair by the table that is closest to the door => C21n C21s C21e C21w", "the one facing away from the door => C21w"]
 - ["Go to the chairs at the table closest to the door => C21n C21s C21e C21w", "the ones facing away from the door => C21w"]

@@ -8,7 +8,8 @@ dialogues:
 - ["Go to the chair in front of the podium => tchair"]
 - ["Go to the third chair from the door => k25"]
 - ["Go to the chair closest to you => k43"]
-- ["Go to the chair behind the desk closest to you => k23 k33", "the closest one => k33"]
+# a trailing superlative describes the target when that reading leaves fewer (see Evaluator.attach)
+- ["Go to the chair behind the desk closest to you => k33", "the closest one => k33"]
 - ["Go to the desks with an orange chair => d15 d25 d35 d45"]
 - ["Go to the trash can => bin1"]
 - ["Go to the bin => bin1"]
