@@ -135,8 +135,8 @@ D = [
         ("the black one", lambda r, s: r.color(s, "black")),
     ]),
     (OFFICE, "A", [
-        ("Fetch the laptop on the table with the black monitor.",
-         lambda r, s: r.on(r.cat("laptop"), next(iter(r.supports(r.cat("table"), "monitor3"))))),
+        # not "on the table with the black monitor": tables 3 and 4 stand pushed together
+        ("Fetch the laptop next to the black monitor.", lambda r, s: r.nearest(r.cat("laptop"), "monitor3")),
     ]),
     (OFFICE, "A", [
         ("Bring me the red cup.", lambda r, s: r.color(r.cat("cup"), "red")),
@@ -390,8 +390,7 @@ D = [
     ]),
     (OFFICE, "B", [
         ("Could you go to the keyboard?", lambda r, s: r.cat("keyboard")),
-        ("the one on the table with the black monitor",
-         lambda r, s: r.on(s, next(iter(r.supports(r.cat("table"), "monitor3"))))),
+        ("the one closer to you", lambda r, s: r.nearest_viewer(s)),
     ]),
     (CLASS, "B", [
         ("go to the chair", lambda r, s: r.cat("chair")),
@@ -449,7 +448,7 @@ D = [
         ("the one by the sofa", lambda r, s: r.nearest(s, "sofa1")),
     ]),
     (KITCHEN, "A", [
-        ("go to the stool to the left of the yellow one",
+        ("go to the stool just to the left of the yellow one",
          lambda r, s: r.nearest(r.left_of(r.cat("bar stool"), "stool3"), "stool3")),
     ]),
     (LAB, "B", [
@@ -534,6 +533,20 @@ D = [
 ]
 
 
+def relations(fn) -> list[str]:
+    """The geometric relations a turn's set function uses (cat, color, nearest, ...), for the
+    per-relation breakdown; a literal set (an id) is "id", a correction by the earlier set "prev"."""
+    names = set(fn.__code__.co_names)
+    out = sorted(n for n in names if n not in ("cat", "top") and callable(getattr(Room, n, None)))
+    if "prev" in names:
+        out.append("other")
+    if "top" in names:
+        out.append("height")
+    if not names:
+        out.append("id")
+    return out or ["category"]
+
+
 def expected(dialogues=D) -> list[dict]:
     """The corpus lines: DESIGN.md dialogue batch input plus each turn's expected candidates."""
     rooms: dict[str, Room] = {}
@@ -553,7 +566,8 @@ def expected(dialogues=D) -> list[dict]:
             raise ValueError(f"{space}: dialogue ending {turns[-1][0]!r} has no single target: {sets[-1]}")
         counters[space] = counters.get(space, 0) + 1
         out.append({"id": f"{space}-{counters[space]:02d}", "map": f"maps/{space}.json", "type": kind,
-                    "turns": [{"text": t, "candidates": c} for (t, _), c in zip(turns, sets, strict=True)],
+                    "turns": [{"text": t, "candidates": c, "relations": relations(fn)}
+                              for (t, fn), c in zip(turns, sets, strict=True)],
                     "target": sets[-1][0]})
     return out
 
