@@ -265,3 +265,24 @@ def test_config_errors_are_sentences():
                           ({"backend": "ros2"}, "--map"), ({"perception": "yolo"}, "--perception")):
         with pytest.raises(InputError, match=words):
             ConsoleConfig(**kwargs)
+
+
+def test_a_correction_moves_the_mission(served):
+    """A later mission ('in 10 minutes') waits in the queue; 'I mean X' cancels it and queues X."""
+    c = served.client
+    did = c.post("/api/dialogues", headers=served.auth).json()["id"]
+    out = c.post(f"/api/dialogues/{did}/turns", json={"text": "Please go to the chair in 10 minutes."},
+                 headers=served.auth).json()
+    cands = out["resolution"]["candidates"]
+    assert len(cands) > 1
+    first, other = cands[0], cands[1]
+    out = c.post(f"/api/dialogues/{did}/turns", json={"text": f"I mean {first}."}, headers=served.auth).json()
+    assert out["target"] == first and out["mission"]
+    m1 = c.get(f"/api/missions/{out['mission']}").json()
+    assert m1["status"] == "scheduled" and m1["time"] is not None
+    out2 = c.post(f"/api/dialogues/{did}/turns", json={"text": f"I mean {other}."}, headers=served.auth).json()
+    assert out2["target"] == other and out2["mission"] != m1["id"]
+    assert c.get(f"/api/missions/{m1['id']}").json()["status"] == "cancelled"
+    m2 = c.get(f"/api/missions/{out2['mission']}").json()
+    assert m2["target"] == other and m2["status"] == "scheduled"
+    c.delete(f"/api/missions/{m2['id']}", headers=served.auth)
