@@ -9,18 +9,17 @@ Position estimate of one detection (``estimator="robust"``, the default):
    ``CEILING_CUT`` are dropped.
 2. Outliers along the view ray: only the gap-free run of horizontal ranges that holds the
    median is kept (a mask leaking onto the wall behind or a neighbour jumps in range).
-3. Trimmed extents: 2-98 % quantiles across the ray give the lateral centre (the silhouette is
-   seen whole, unless a side is cut by the image border or an occluding contour: then the free
-   side and the size's width place it); along the ray the near edge is the 3 % quantile.
-4. Footprint: the yaw of the points' minimum-area rectangle and the trimmed extents of the
-   points along it. Where the points do not show the whole extent (a cabinet seen face-on
-   shows no depth, a chair seen from behind only its back), a size prior fills it in, scaled
-   down to a narrower silhouette seen whole. The prior is the room's own where enough objects
-   of the category were seen whole from above (a classroom's small desks), else the category's.
-5. Visible-surface bias: a camera sees the front of a chair, not its centre. The centre along
-   the ray is the near edge plus half the footprint's depth along the ray. When an occluder
-   hides the object's lower part (a chair behind a table), its near edge is unknown and the
-   centre of the seen depth is used.
+3. Footprint: the yaw of the points' minimum-area rectangle and the points' trimmed (2-98 %)
+   extents along its two axes. Where the points do not show the whole extent (a cabinet seen
+   face-on shows no depth, a chair seen from behind only its back), a size prior fills it in,
+   scaled down to a narrower silhouette seen whole across the ray. The prior is the room's own
+   where enough objects of the category were seen whole from above (a classroom's small
+   desks), else the category's.
+4. Visible-surface bias: a camera sees the front of a chair, not its centre. The seen extents
+   grow to the footprint into the unseen depth behind the visible surface, or, along an axis
+   across the ray, out of the image side cut by the border or an occluding contour (see
+   ``find_cuts``); evenly when the near edge is hidden (a chair behind a table) or both sides
+   are cut.
 
 ``estimator="mean"`` is the paper's: the mean of all projected points (no band, no trimming).
 """
@@ -42,6 +41,8 @@ EDGE_PX = 2.0  # a box this close to the left/right border is truncated
 MAX_RANGE = 10.0  # m; farther depth readings are not trusted (as sweep.clean_depth)
 DEPTH_GAP = 0.3  # m; a jump this large in range separates an object from what its mask leaks onto
 TOP_MARGIN = 0.12  # m; a top this far below the camera is seen whole, and with it the footprint
+BASE_TOL = 0.03  # m; what two views of one object disagree by at close range
+NOISE_TOL = 0.004  # m per m^2 of range: depth noise and the mask's edge grow with distance
 MIN_WHOLE = 3  # objects of a category seen whole that make a room's own size prior
 MIN_SHRINK = 0.3  # the prior is scaled down at most this far to fit a narrow silhouette
 
@@ -62,7 +63,8 @@ class Observations:
     category (n,) str; score (n,); bbox (n, 4) pixels; center (n, 3), size (n, 3) along the
     object's own axes, yaw (n,) rad, all in the map frame; weight (n,) trust in the estimate;
     truncated (n,) bool, box cut by the image's left or right border; n_points (n,) inliers;
-    visible (n, 4, 2) footprint of the seen points alone (a truncated view's reliable part).
+    visible (n, 4, 2) footprint of the seen points alone (a truncated view's reliable part);
+    tol (n,) metres the estimate may be off (``position_tolerance``).
     """
 
     view: np.ndarray
@@ -77,6 +79,7 @@ class Observations:
     truncated: np.ndarray
     n_points: np.ndarray
     visible: np.ndarray
+    tol: np.ndarray
 
     def __len__(self) -> int:
         return len(self.view)
@@ -203,14 +206,29 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     ok = nk >= MIN_POINTS
     safe = np.maximum(nk, 1)
     out = {"n_points": nk, "ok": ok, "yaw": np.zeros(n), "center": np.zeros((n, 3)),
-           "size": np.zeros((n, 3)), "visible": np.zeros((n, 4, 2))}
-    rects = []
-    xy_rows = grid[:2].transpose(1, 2, 0)  # (n, M, 2)
-    blank = np.zeros((3, 2), np.float32)
-    for i in range(n):  # the rectangle fit is the one step per detection
-        rect = cv2.minAreaRect(xy_rows[i][keep[i]] if ok[i] else blank)
-        rects.append(rect)
-        out["visible"][i] = cv2.boxPoints(rect)
+           "size": np.zeros((n, 3)), "visible": np.zeros((n, 4, 2)), "whole": np.zeros(n, bool)}
+    # The footprint the points show: the yaw that best fits a rectangle to them, and their
+    # trimmed extents along its two axes (camera at the origin; noise and leaks trimmed).
+    yaw = _fit_yaw(dx, dy, keep)
+    cy, sy = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    ox_lo, ox_hi = _row_quantiles(dx * cy + dy * sy, keep, nk, (0.02, 0.98))
+    oy_lo, oy_hi = _row_quantiles(dy * cy - dx * sy, keep, nk, (0.02, 0.98))
+    # The own x axis is the prior's: the rectangle's side whose length ratio agrees with it.
+    has_prior = np.isfinite(prior[:, 0])
+    prior0 = np.where(has_prior[:, None], prior, 0.0)
+    turn = has_prior & (np.abs(prior0[:, 0] - prior0[:, 1]) > 0.05) & (
+        (ox_hi - ox_lo >= oy_hi - oy_lo) != (prior0[:, 0] >= prior0[:, 1]))
+    yaw = np.where(turn, yaw + np.pi / 2, yaw)  # a quarter turn: x' = y, y' = -x
+    ox_lo, ox_hi, oy_lo, oy_hi = (np.where(turn, oy_lo, ox_lo), np.where(turn, oy_hi, ox_hi),
+                                  np.where(turn, -ox_hi, oy_lo), np.where(turn, -ox_lo, oy_hi))
+    half = yaw >= np.pi / 2  # a box is the same under a half turn; keep yaw in [-pi/2, pi/2)
+    yaw = np.where(half, yaw - np.pi, yaw)
+    ox_lo, ox_hi, oy_lo, oy_hi = (np.where(half, -ox_hi, ox_lo), np.where(half, -ox_lo, ox_hi),
+                                  np.where(half, -oy_hi, oy_lo), np.where(half, -oy_lo, oy_hi))
+    axes = np.stack([np.c_[np.cos(yaw), np.sin(yaw)], np.c_[-np.sin(yaw), np.cos(yaw)]], axis=1)  # (n, 2, 2)
+    corners = np.stack([np.c_[ox_hi, oy_hi], np.c_[ox_lo, oy_hi], np.c_[ox_lo, oy_lo], np.c_[ox_hi, oy_lo]], 1)
+    out["visible"] = cam[:, None, :2] + np.einsum("nck,nkj->ncj", corners, axes)
+    out["yaw"] = yaw
     if estimator == "mean":
         for k, A in enumerate((X, Y, Z)):
             out["center"][:, k] = np.where(keep, A, 0).sum(axis=1) / safe
@@ -220,19 +238,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     ray = np.stack([np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)], 1) / safe[:, None]
     ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
     perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
-    a = dx * ray[:, :1] + dy * ray[:, 1:]
-    sd = dx * perp[:, :1] + dy * perp[:, 1:]
-    s_lo, s_hi = _row_quantiles(sd, keep, nk, (0.02, 0.98))
-    a_lo, a_hi = _row_quantiles(a, keep, nk, (0.03, 0.97))
+    s_lo, s_hi = _row_quantiles(dx * perp[:, :1] + dy * perp[:, 1:], keep, nk, (0.02, 0.98))
     bottom, top = _row_quantiles(Z, keep, nk, (0.01, 0.99))
-    has_prior = np.isfinite(prior[:, 0])
-    prior0 = np.where(has_prior[:, None], prior, 0.0)
-    fits = [_fit_yaw(rect, prior[i] if has_prior[i] else None) for i, rect in enumerate(rects)]
-    yaw = np.array([f[0] for f in fits], float)
-    # The footprint the points show, along the fitted own axes (trimmed against noise and leaks).
-    cy, sy = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    ox_lo, ox_hi = _row_quantiles(dx * cy + dy * sy, keep, nk, (0.02, 0.98))
-    oy_lo, oy_hi = _row_quantiles(dy * cy - dx * sy, keep, nk, (0.02, 0.98))
     seen = np.c_[ox_hi - ox_lo, oy_hi - oy_lo]
     rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
     c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
@@ -255,16 +262,22 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
         shrink = np.where(sideways, 1.0, np.clip((s_hi - s_lo) / wide, MIN_SHRINK, 1.0))
     fill = prior0[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]
     dims = np.maximum(seen, fill)
-    depth_along = dims[:, 0] * c + dims[:, 1] * s_
-    width_across = dims[:, 0] * s_ + dims[:, 1] * c
-    extent = np.maximum(depth_along, a_hi - a_lo)
-    # An occluder hiding the lower part (a chair behind a table) hides the near edge too.
-    along = np.where(cuts["bottom_occluded"], (a_lo + a_hi) / 2, a_lo + extent / 2)
-    across = (s_lo + s_hi) / 2
-    one_side = (width_across > s_hi - s_lo) & (cuts["left"] != cuts["right"])
-    across = np.where(one_side & cuts["left"], s_lo + width_across / 2, across)
-    across = np.where(one_side & cuts["right"], s_hi - width_across / 2, across)
-    xy = cam[:, :2] + along[:, None] * ray + across[:, None] * perp
+    # Grow the seen extents to the footprint: into the unseen depth behind the visible surface,
+    # or out of the image side that cuts the object; evenly where the near edge is hidden (a
+    # chair behind a table) or both sides are cut.
+    far = np.einsum("nkj,nj->nk", axes, ray)
+    side = np.einsum("nkj,nj->nk", axes, perp)
+    lateral = np.abs(side) > np.abs(far)
+    one_side = (cuts["left"] != cuts["right"])[:, None]
+    toward = np.where(far >= 0, 1.0, -1.0)
+    toward = np.where(cuts["bottom_occluded"][:, None] & ~lateral, 0.0, toward)
+    toward = np.where(lateral, 0.0, toward)
+    out_of = np.where(side >= 0, 1.0, -1.0) * np.where(cuts["left"], 1.0, -1.0)[:, None]
+    toward = np.where(lateral & one_side, out_of, toward)
+    lo, hi = np.c_[ox_lo, oy_lo], np.c_[ox_hi, oy_hi]
+    grow = np.maximum(dims - (hi - lo), 0.0)
+    mid = (lo + hi) / 2 + toward * grow / 2  # (n, 2) centre in the own axes, camera at 0
+    xy = cam[:, :2] + np.einsum("nk,nkj->nj", mid, axes)
     ph = prior0[:, 2]
     bottom = np.where(has_prior & cuts["bottom"], np.maximum(0.0, np.minimum(bottom, top - ph)), bottom)
     top = np.where(has_prior & cuts["top"], np.maximum(top, bottom + ph), top)
@@ -276,18 +289,31 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     return out
 
 
-def _fit_yaw(rect, prior: np.ndarray | None) -> tuple[float, np.ndarray]:
-    """Yaw and (2,) extents of a minimum-area rectangle (``cv2.minAreaRect`` of the points); the
-    rectangle's side matched to the prior's own x axis is the one whose length ratio agrees
-    with the prior."""
-    (_, _), (w, h), ang = rect
-    yaw = math.radians(ang)
-    dims = np.array([w, h], float)
-    if prior is not None and (w >= h) != (prior[0] >= prior[1]) and abs(prior[0] - prior[1]) > 0.05:
-        yaw += math.pi / 2
-        dims = dims[::-1].copy()
-    # A box is the same under a half turn; keep yaw in [-pi/2, pi/2).
-    return float(wrap_angle(2 * yaw) / 2), dims
+def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, steps: int = 30, d0: float = 0.02,
+             max_points: int = 200) -> np.ndarray:
+    """(n,) yaw in [0, pi/2) of the rectangle that best fits each row's kept points (n, M).
+
+    The closeness criterion of L-shape fitting (Zhang et al., IV 2017): over ``steps`` angles,
+    the one whose rectangle has the points nearest its edges, each point scoring
+    1 / max(distance to the nearest edge, ``d0``). A minimum-area rectangle turns diagonal when
+    a box shows a long face and a short one; this does not. At most ``max_points`` per row.
+    """
+    n, M = dx.shape
+    sub = slice(None, None, max(1, M // max_points))
+    x, y, k = dx[:, sub], dy[:, sub], keep[:, sub]
+    best, yaw = np.full(n, -np.inf), np.zeros(n)
+    for t in np.arange(steps) * (np.pi / 2 / steps):
+        c, s = math.cos(t), math.sin(t)
+        d = None
+        for a in (x * c + y * s, y * c - x * s):
+            a_max = np.where(k, a, -np.inf).max(axis=1, keepdims=True)
+            a_min = np.where(k, a, np.inf).min(axis=1, keepdims=True)
+            e = np.minimum(a_max - a, a - a_min)
+            d = e if d is None else np.minimum(d, e)
+        score = np.where(k, 1.0 / np.maximum(d, d0), 0.0).sum(axis=1)
+        better = score > best
+        best[better], yaw[better] = score[better], t
+    return yaw
 
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
@@ -320,26 +346,31 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     ``min_overlap`` of the smaller area, whose best footprint holds the centre of the
     observation's seen points (a view cut by the image border completes its box poorly), or
     whose centre lies within half the smaller footprint side, unless the cluster already holds
-    a detection of the same image: one image never shows one object twice.
+    a detection of the same image: one image never shows one object twice. Each test allows
+    for the two observations' position errors ``obs.tol``: footprints grow by it, distances
+    shrink by it (a thin whiteboard seen twice; the paper's projection, which places one object
+    differently in every view).
     """
     n = len(obs)
     order = np.lexsort((obs.det, obs.view, -obs.weight))
     labels = np.full(n, -1, int)
     heads: list[int] = []  # the first (most trusted) member of each cluster
     members: list[set] = []
-    fps = [footprint(obs.center[i], obs.size[i], obs.yaw[i]) for i in range(n)]
+    grown = obs.size[:, :2] + 2 * obs.tol[:, None]
+    fps = [footprint(obs.center[i], grown[i], obs.yaw[i]) for i in range(n)]
     # Pairs that could be one object at all: same category, footprints' circles touch.
     dist = np.linalg.norm(obs.center[:, None, :2] - obs.center[None, :, :2], axis=2)
+    gap = dist - obs.tol[:, None] - obs.tol[None, :]
     radius = np.hypot(obs.size[:, 0], obs.size[:, 1])
     side = obs.size[:, :2].min(axis=1)
     cat = np.asarray(obs.category)
-    maybe = (cat[:, None] == cat[None, :]) & (dist < radius[:, None] + radius[None, :])
+    maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
     for i in order.tolist():
         best, best_d = -1, math.inf
         for k, h in enumerate(heads):
             if not maybe[h, i] or int(obs.view[i]) in members[k]:
                 continue
-            near = dist[h, i] < 0.5 * min(side[h], side[i])
+            near = gap[h, i] < 0.5 * min(side[h], side[i])
             fits = near or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], obs.visible[i])
             if fits and dist[h, i] < best_d:
                 best, best_d = k, dist[h, i]
@@ -351,6 +382,12 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
             members[best].add(int(obs.view[i]))
             labels[i] = best
     return labels
+
+
+def position_tolerance(r: np.ndarray, model_error: np.ndarray) -> np.ndarray:
+    """(n,) metres two estimates of one object may differ by: depth noise at range ``r`` (n,)
+    plus ``model_error`` (n,), how far the projection model is from the camera's geometry there."""
+    return BASE_TOL + NOISE_TOL * np.square(r) + model_error
 
 
 def _holds(fp: np.ndarray, visible: np.ndarray, margin: float = 0.05) -> bool:

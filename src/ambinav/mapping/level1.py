@@ -34,6 +34,7 @@ from ambinav.mapping.fusion import (
     find_cuts,
     footprint,
     fuse_cluster,
+    position_tolerance,
     size_prior,
 )
 from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
@@ -102,7 +103,8 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     px, table, depths = _gather_pixels(sweeps, flat, flat_dets, stride, max_points, warnings)
     points = backproject(px["u"], px["v"], px["z"], px["view"], cams, projection)
     masks = [d.mask for d in flat_dets]
-    obs, inst = _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, warnings)
+    obs, inst = _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection,
+                         warnings)
     objects = _fuse(obs, inst, flat, sweeps)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
@@ -175,7 +177,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     return px, table, depths
 
 
-def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, warnings):
+def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection, warnings):
     """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
     n = len(table)
     start = np.searchsorted(px["det"], np.arange(n + 1))
@@ -210,8 +212,25 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, wa
         bbox=np.array([t[2] for t in table], float).reshape(-1, 4)[k],
         center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
         weight=est["n_points"][k] * np.maximum(score, 0.05) * np.where(truncated, 0.15, 1.0),
-        truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k])
+        truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k],
+        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k])
     return obs, [inst[g] for g in keep]
+
+
+def _tolerance(px, start, cams: Cameras, projection: str, center, fis) -> np.ndarray:
+    """(n,) position tolerance per detection: depth noise at its range, plus how far the chosen
+    projection puts its mean pixel from where the exact camera geometry does (0 for pinhole)."""
+    n = len(start) - 1
+    r = np.hypot(*(center[:, :2] - cams.centers[fis, :2]).T)
+    model_error = np.zeros(n)
+    if projection != "pinhole" and n:
+        counts = np.maximum(np.diff(start), 1)
+        mean = {k: np.add.reduceat(px[k].astype(float), start[:-1]) / counts for k in ("u", "v", "z")}
+        u, v = np.round(mean["u"]).astype(int), np.round(mean["v"]).astype(int)
+        exact = backproject(u, v, mean["z"], fis, cams, "pinhole")
+        model = backproject(u, v, mean["z"], fis, cams, projection)
+        model_error = np.hypot(*(model[:, :2] - exact[:, :2]).T)
+    return position_tolerance(r, model_error)
 
 
 def _prior_or_nan(category: str) -> np.ndarray:
