@@ -86,7 +86,7 @@ D = [
     # ---------------------------------------------------------------- meeting room 2
     (MR2, "B", [
         ("Go to the chair.", lambda r, s: r.cat("chair")),
-        ("I mean a high chair.", lambda r, s: {i for i in s if r.top(i) > 1.0}),
+        ("I mean a high chair.", lambda r, s: r.taller_than(s, 1.0)),
         ("the one closest to you", lambda r, s: r.nearest_viewer(s)),
     ]),
     (MR2, "A", [
@@ -353,7 +353,7 @@ D = [
     (MR2, "B", [
         ("go to the chair", lambda r, s: r.cat("chair")),
         ("a wooden one", lambda r, s: r.color(s, "wood")),
-        ("ok, a high one", lambda r, s: {i for i in s if r.top(i) > 1.0}),
+        ("ok, a high one", lambda r, s: r.taller_than(s, 1.0)),
         ("the one farthest from you", lambda r, s: r.farthest_viewer(s)),
     ]),
     (MR2, "A", [
@@ -361,7 +361,7 @@ D = [
     ]),
     (MR2, "B", [
         ("Go to the table.", lambda r, s: r.cat("table")),
-        ("One of the low ones.", lambda r, s: {i for i in s if r.top(i) < 0.9}),
+        ("One of the low ones.", lambda r, s: r.shorter_than(s, 0.9)),
         ("The one closer to the door.", lambda r, s: r.nearest(s, "door1")),
     ]),
     (MR2, "A", [
@@ -422,7 +422,7 @@ D = [
         ("the one closest to you", lambda r, s: r.nearest_viewer(s)),
     ]),
     (CAFE, "A", [
-        ("Fetch the bottle on the counter.", lambda r, s: {i for i in r.cat("bottle") if r.supports(r.cat("counter"), i)}),
+        ("Fetch the bottle on the counter.", lambda r, s: r.on(r.cat("bottle"), "counter1") | r.on(r.cat("bottle"), "counter2")),
     ]),
     (KITCHEN, "A", [
         ("the second bar stool from the left", lambda r, s: r.leftmost(r.cat("bar stool"), 2)),
@@ -529,6 +529,56 @@ D = [
     (MR2, "B", [
         ("one of the chairs around the high table", lambda r, s: r.near(r.cat("chair"), "table1")),
         ("the one nearest you", lambda r, s: r.nearest_viewer(s)),
+    ]),
+    # ---------------------------------------------------------------- constraints added, pronouns
+    (MR1, "A", [
+        ("Go to the chair.", lambda r, s: r.cat("chair")),
+        ("It's wooden.", lambda r, s: r.color(s, "wood")),
+        ("It faces the table.", lambda r, s: r.facing(s, "table1")),
+        ("and it's the one closest to you", lambda r, s: r.nearest_viewer(s)),
+    ]),
+    (MR1, "A", [
+        ("Take the laptop to the whiteboard.", lambda r, s: r.cat("laptop")),
+    ]),
+    (MR2, "A", [
+        ("bring me the bottle closest to the window", lambda r, s: r.nearest(r.cat("bottle"), "window1")),
+    ]),
+    (OFFICE, "B", [
+        ("Go to the cup.", lambda r, s: r.cat("cup")),
+        ("a white one", lambda r, s: r.color(s, "white")),
+        ("the one closest to you", lambda r, s: r.nearest_viewer(s)),
+    ]),
+    (OFFICE, "B", [
+        ("Fetch the water bottle.", lambda r, s: r.cat("bottle")),
+        ("the light blue one", lambda r, s: r.color(s, "light blue")),
+    ]),
+    (CAFE, "A", [
+        ("go to the yellow chair", lambda r, s: r.color(r.cat("chair"), "yellow")),
+    ]),
+    (KITCHEN, "A", [
+        ("Go to the mug to the right of the kettle.", lambda r, s: r.right_of(r.cat("mug"), "kettle1")),
+    ]),
+    (KITCHEN, "A", [
+        ("the mug left of the kettle", lambda r, s: r.left_of(r.cat("mug"), "kettle1")),
+    ]),
+    (KITCHEN, "A", [
+        ("uh, could you like go to the yellow stool", lambda r, s: r.color(r.cat("bar stool"), "yellow")),
+    ]),
+    (LAB, "A", [
+        ("Go to the workbench above the blue box.", lambda r, s: r.above(r.cat("workbench"), "box3")),
+    ]),
+    (LAB, "A", [
+        ("Go to the chair at the desk.", lambda r, s: r.near(r.cat("office chair", "stool"), "desk1")),
+    ]),
+    (LAB, "A", [
+        ("go to the orange stool closest to the whiteboard", lambda r, s: r.nearest(r.color(r.cat("stool"), "orange"), "whiteboard1")),
+    ]),
+    (LAB, "B", [
+        ("Go to the stool.", lambda r, s: r.cat("stool")),
+        ("The closest one.", lambda r, s: r.nearest_viewer(s)),
+    ]),
+    (LAB, "A", [
+        ("go to the monitor that's furthest from the door", lambda r, s: r.farthest(r.cat("monitor"), "door1")),
     ]),
 ]
 

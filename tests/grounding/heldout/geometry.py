@@ -204,6 +204,10 @@ class Room:
         return {i for i in ids if i != support and self.inside_footprint(self.xy(i), support)
                 and self.top(i) < b - 0.05}
 
+    def above(self, ids: set[str], thing: str) -> set[str]:
+        """Those of ``ids`` that have ``thing`` under them."""
+        return {i for i in ids if thing in self.under({thing}, i)}
+
     def between(self, ids: set[str], a: str, b: str, slack: float = 0.3) -> set[str]:
         """In the space between the two anchors' footprints: the centre's distances to both add up
         to at most their gap plus ``slack`` (so "between the benches" is the whole aisle)."""
@@ -241,9 +245,22 @@ class Room:
                 continue
             d = self.xy(anchor) - self.xy(i)
             ang = math.degrees(math.atan2(d[1], d[0]) - f)
-            if abs((ang + 180) % 360 - 180) < tol and not self.blocked(i, anchor):
+            if (abs((ang + 180) % 360 - 180) < tol and not self.blocked(i, anchor)) or \
+                    self.first_hit(i, f) == anchor:
                 out.add(i)
         return out
+
+    def first_hit(self, oid: str, yaw: float, reach: float = 3.0, min_area: float = 0.3) -> str | None:
+        """The first piece of furniture a ray from the object's centre along ``yaw`` runs into
+        (a chair's front meets the long side of its table, not the table's centre)."""
+        p0 = self.xy(oid)
+        d = np.array([math.cos(yaw), math.sin(yaw)])
+        big = [k for k in self.objs if k != oid and np.prod(self.box(k)[1][:2]) >= min_area]
+        for t in np.arange(0.05, reach, 0.05):
+            for k in big:
+                if self.inside_footprint(p0 + t * d, k):
+                    return k
+        return None
 
     def blocked(self, a: str, b: str, min_area: float = 0.3) -> bool:
         """Whether a piece of furniture (footprint over ``min_area`` m^2) stands on the line from a to b."""
@@ -255,6 +272,13 @@ class Room:
             if any(self.inside_footprint(p, k) for p in pts):
                 return True
         return False
+
+    def taller_than(self, ids: set[str], z: float) -> set[str]:
+        """Those whose top is above ``z`` m ("the high chairs" where heights fall in two groups)."""
+        return {i for i in ids if self.top(i) > z}
+
+    def shorter_than(self, ids: set[str], z: float) -> set[str]:
+        return {i for i in ids if self.top(i) < z}
 
     def tallest(self, ids: set[str], margin: float = 0.1) -> set[str]:
         return self._one(ids, self.top, margin, "tallest", best=max)

@@ -70,7 +70,7 @@ def test_every_turn_is_played_and_answered(figures, items):
     assert figures["turns_without_reply"] == 0
 
 
-MEASURED = "measured 2026-12-12: target 81.3 %, sets per turn 87.2 % (benchmarks/grounding_heldout.py)"
+MEASURED = "measured 2026-12-12: target 81.8 %, sets per turn 87.0 % (benchmarks/grounding_heldout.py)"
 
 
 @pytest.mark.xfail(strict=False, reason=f"below issue 4's target on held-out phrasings; {MEASURED}")
