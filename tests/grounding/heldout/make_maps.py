@@ -6,6 +6,8 @@ Generated spaces are converted from their ground-truth scene spec (no Level-1 no
 their dashes (``chair-7`` -> ``chair7``), ``front`` is the scene yaw for objects that face
 somewhere (a chair's seat opening, a whiteboard's writing side), the viewpoint is the
 scene's first snapshot point. The kitchen and the lab are written by hand below.
+The maps are stored, not rebuilt by the tests: after the generator changes, a rerun can move
+or renumber objects, and dialogues.py must then be rerun and its dialogues re-read.
 """
 
 from __future__ import annotations
