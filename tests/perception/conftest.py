@@ -49,6 +49,12 @@ OBJECTS = {
     "chair-1": _chair("chair-1", 2.6, 0.75, -math.pi / 2),
     "chair-2": _chair("chair-2", 2.6, -0.75, math.pi / 2),
     "chair-3": _chair("chair-3", 3.65, 0.05, math.pi),
+    "cup-1": ('<body name="cup-1" pos="2.25 0.15 0.74"><geom name="cup-1_body" type="cylinder" '
+              'size="0.045 0.05" pos="0 0 0.05" rgba="0.85 0.15 0.1 1"/></body>'),
+    "laptop-1": ('<body name="laptop-1" pos="2.45 -0.2 0.74" euler="0 0 3.14159">'
+                 + _box("laptop-1_base", (0, 0, 0.01), (0.24, 0.34, 0.02), "0.7 0.7 0.72 1")
+                 + '<geom name="laptop-1_lid" type="box" size="0.005 0.17 0.11" pos="-0.12 0 0.12" '
+                   'euler="0 -0.25 0" rgba="0.2 0.2 0.22 1"/></body>'),
     "cabinet-1": ('<body name="cabinet-1" pos="4.2 -1.4 0">'
                   + _box("cabinet-1_box", (0, 0, 0.45), (0.5, 0.9, 0.9), "0.8 0.8 0.75 1") + "</body>"),
 }

@@ -7,6 +7,7 @@ import pytest
 
 from ambinav.errors import InputError
 from ambinav.perception.base import Detections, make_detector, make_segmenter
+from ambinav.perception.boxes import box_iou
 from ambinav.perception.depth import pixel_heights
 
 from .conftest import render_sweep
@@ -41,6 +42,8 @@ def test_masks_match_the_instance_masks(sweep, spec):
     ious = []
     for view in sweep.views:
         exact = make_detector("sim").detect(view)
+        if spec.endswith("grabcut=0"):  # depth alone cannot cut a cup off the table top under it
+            exact = exact[~np.isin(exact.category, ["cup", "laptop"])]
         if len(exact):
             ious += list(_ious(seg.segment(view, exact).mask, exact.mask))
     assert len(ious) >= 9
@@ -82,14 +85,16 @@ def test_holes_nan_zero_and_negative_depth(sweep):
 def test_box_without_valid_depth_gets_an_empty_mask_and_a_warning(sweep):
     view = sweep.views[0]
     exact = make_detector("sim").detect(view)
+    k = exact.meta["scene_ids"].index("chair-1")
     depth = view.depth.copy()
-    x1, y1, x2, y2 = exact.xyxy[0].astype(int)
+    x1, y1, x2, y2 = exact.xyxy[k].astype(int)
     depth[y1 - 3:y2 + 3, x1 - 3:x2 + 3] = np.nan  # and around it, so no hole filling reaches in
     blind = type(view)(view.index, view.rgb, depth, view.intrinsics, view.pose, view.mount)
     out = make_segmenter("depth").segment(blind, exact)
-    assert not out.mask[0].any()
-    assert out.mask[1:].any(axis=(1, 2)).all()
-    assert any("box 0" in w and "no valid depth" in w for w in out.meta["warnings"])
+    assert not out.mask[k].any()
+    elsewhere = box_iou(exact.xyxy, exact.xyxy[k:k + 1])[:, 0] == 0  # boxes clear of the blind one
+    assert elsewhere.sum() >= 2 and out.mask[elsewhere].any(axis=(1, 2)).all()
+    assert any(f"box {k} " in w and "no valid depth" in w for w in out.meta["warnings"])
 
 
 def test_boxes_partly_or_wholly_outside_the_image(sweep):
@@ -130,3 +135,12 @@ def test_a_false_box_on_bare_wall_gets_no_mask(sweep):
     out = make_segmenter("depth").segment(view, Detections(box, [0.4], ["chair"]))
     assert not out.mask.any()
     assert any("stands apart in depth" in w for w in out.meta["warnings"])
+
+
+def test_small_things_on_the_table_get_their_own_masks(sweep):
+    view = sweep.views[0]
+    exact = make_detector("sim").detect(view)
+    small = exact[np.isin(exact.category, ["cup", "laptop"])]
+    assert len(small) == 2
+    out = make_segmenter("depth").segment(view, small)
+    assert np.all(_ious(out.mask, small.mask) > 0.75)

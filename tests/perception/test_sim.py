@@ -51,7 +51,8 @@ def test_faults_are_seeded_and_realistic(sweep):
     # Jittered boxes stay near the true ones, and masks stay inside their boxes.
     iou = box_iou(a.xyxy[real], exact.xyxy)
     assert np.all(iou.max(axis=1) > 0.6)
-    assert np.all(box_iou(masks_to_xyxy(a.mask[real]), a.xyxy[real]).diagonal() > 0.8)
+    inner, box = masks_to_xyxy(a.mask[real]), a.xyxy[real]
+    assert np.all(inner[:, :2] >= np.floor(box[:, :2])) and np.all(inner[:, 2:] <= np.ceil(box[:, 2:]))
     assert len(a.meta["scene_ids"]) == len(a)
 
 

@@ -7,8 +7,7 @@
 Per box, all over whole pixel arrays:
 
 1. Missing readings are filled from their nearest neighbour, and the floor is removed by
-   height in the map frame (the view's T_map_cam is known); for small things that stand on
-   others (cups, laptops: CATEGORIES), the support surface under them is removed the same way.
+   height in the map frame (the view's T_map_cam is known).
 2. The box and the area around it are cut into depth-connected parts at steps of inverse
    depth (planes stay whole even at grazing angles; only the far side of a step is cut, so
    thin legs survive).
@@ -18,8 +17,9 @@ Per box, all over whole pixel arrays:
    object all spread beyond the box), and is no wider than the category can be.
 4. GrabCut on the RGB crop, seeded with it (sure foreground = the eroded region, sure
    background = around the box, the floor and what lies well behind), adds what depth missed
-   (holes, edges) where depth does not contradict it. When depth finds nothing of its own (a
-   whiteboard flush with its wall), GrabCut runs from the box alone.
+   (holes, edges) where depth does not contradict it. When depth finds little of its own (a
+   whiteboard flush with its wall, a cup whose base meets the table top), GrabCut runs from
+   the box alone.
 """
 
 from __future__ import annotations
@@ -67,52 +67,20 @@ def pixel_heights(view, depth: np.ndarray) -> np.ndarray:
     return pixel_points(view, depth)[2]
 
 
-def category_prior(category: str) -> tuple[float | None, bool, bool]:
-    """(largest footprint diagonal in m, whether it stands on other things, whether it may sit
-    flush with a wall) of a category, from ambinav.sim.scene.CATEGORIES; a category it does not
-    know: (None, False, True)."""
+def category_prior(category: str) -> tuple[float | None, bool]:
+    """(largest footprint diagonal in m, whether it may be flush with what holds it) of a
+    category, from ambinav.sim.scene.CATEGORIES: wall things (whiteboards, doors) and small
+    things that stand on others (cups, laptops, books); a category it does not know: (None, True)."""
     try:
         from ambinav.sim.scene import CATEGORIES
     except ImportError:
-        return None, False, True
+        return None, True
     info = CATEGORIES.get(str(category))
     if info is None:
-        return None, False, True
+        return None, True
     sizes = [info.size, *info.style_sizes.values()]
-    diag = max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes)
-    # Small things nothing stands on (cups, laptops, books) usually stand on a table or shelf.
-    return diag, info.surface is None and not info.wall and info.size[2] <= 0.6, info.wall
-
-
-def horizontal_surfaces(xyz: np.ndarray) -> np.ndarray:
-    """Pixels (H, W) whose surface faces up (normal within 25 degrees of map z), from map points (3, H, W)."""
-    pts = np.nan_to_num(xyz).astype(np.float32)
-    du = np.stack([cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=5) for c in pts])
-    dv = np.stack([cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=5) for c in pts])
-    n = np.cross(du, dv, axis=0)
-    norm = np.linalg.norm(n, axis=0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        up = np.abs(n[2]) / norm > 0.9
-    return up & np.isfinite(xyz).all(axis=0)
-
-
-def support_surface(z: np.ndarray, up: np.ndarray, floor: np.ndarray, sl, margin: float = 0.5) -> np.ndarray | None:
-    """The top of what a small object in box ``sl`` stands on: the pixels (H, W) of the most common
-    height among upward-facing surfaces around the lower half of the box, or None when there is
-    none (a bin on the floor: its own rim is in the upper half)."""
-    H, W = z.shape
-    r0, r1, c0, c1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
-    mr, mc = int(margin * (r1 - r0)) + 1, int(margin * (c1 - c0)) + 1
-    area = (slice((r0 + r1) // 2, min(r1 + mr, H)), slice(max(c0 - mc, 0), min(c1 + mc, W)))
-    cand = up[area] & ~floor[area]
-    if cand.sum() < 0.1 * cand.size:
-        return None
-    heights = z[area][cand]
-    hist, edges = np.histogram(heights, bins=max(1, int(np.ceil(np.ptp(heights) / 0.02))) + 1)
-    top = 0.5 * (edges[np.argmax(hist)] + edges[np.argmax(hist) + 1])
-    out = np.zeros_like(up)
-    out[area] = cand & (np.abs(z[area] - top) < 0.025)
-    return out
+    small = info.surface is None and info.size[2] <= 0.6
+    return max(float(np.hypot(sx, sy)) for sx, sy, _ in sizes), info.wall or small
 
 
 class DepthSegmenter:
@@ -148,7 +116,6 @@ class DepthSegmenter:
         z = xyz[2]
         inv_step = self.step / (0.5 * (view.intrinsics.fx + view.intrinsics.fy))
         floor = z < self.floor + 0.01 * d  # NaN compares False: no reading is not floor
-        up = None
         n = len(detections)
         masks = np.zeros((n, h, w), bool)
         warnings = list(detections.meta.get("warnings", []))
@@ -157,14 +124,8 @@ class DepthSegmenter:
             if sl is None:
                 warnings.append(f"view {view.index}: box {i} lies outside the image; empty mask.")
                 continue
-            diag, small, flush = category_prior(detections.category[i])
-            ground = floor
-            if small:
-                # A cup touches the table it stands on; cut it off like the floor.
-                up = horizontal_surfaces(xyz) if up is None else up
-                support = support_surface(z, up, floor, sl)
-                ground = floor if support is None else floor | support
-            m = self._segment_box(d, ground, rgb, sl, inv_step, xyz, diag, flush, measured)
+            diag, flush = category_prior(detections.category[i])
+            m = self._segment_box(d, floor, rgb, sl, inv_step, xyz, diag, flush, measured)
             if m is None:
                 warnings.append(f"view {view.index}: box {i} ({detections.category[i]}) has no valid "
                                 "depth above the floor; empty mask.")
@@ -182,8 +143,8 @@ class DepthSegmenter:
                      measured) -> np.ndarray | None:
         """Mask of the object in one box (the crop ``sl`` of the full-image depth d, floor mask and
         map points xyz (3, H, W)), or None when the crop has no usable depth. diag: the largest
-        footprint diagonal (m) the box's category has, if known; flush: it may be flush with a
-        wall, so colour alone may have to find it."""
+        footprint diagonal (m) the box's category has, if known; flush: it may be flush with what
+        holds it (a wall, a table top), so colour alone may have to find it."""
         dc, fc = d[sl], floor[sl]
         valid = np.isfinite(dc) & ~fc
         if valid.sum() < max(4, 0.01 * dc.size):
@@ -210,9 +171,9 @@ class DepthSegmenter:
                 best, best_score, best_out = region, score, parts.outside(keep)
         if best is None or best_out > 0.5:
             # Depth finds little of its own in the box: colour alone, GrabCut seeded with the
-            # box against what surrounds it (a whiteboard flush with its wall). When nearly all
-            # of what fills the box lies outside it, as for a false detection or a chair hidden
-            # by the one in front, only an object that may sit flush with a wall gets a mask.
+            # box against what surrounds it (a whiteboard flush with its wall, a cup on a table).
+            # When nearly all of what fills the box lies outside it, as for a false detection or
+            # a chair hidden by the one in front, only such flush things get a mask.
             if (flush or best_out <= 0.7) and self.grabcut and min(dc.shape) >= 8:
                 return self._refine(rgb, sl, np.zeros_like(valid), fc, measured[sl], np.ones_like(valid),
                                     from_box=True)
