@@ -217,6 +217,8 @@ class Evaluator:
             return self._between(c, S)
         if name == "middle_of":
             return self._middle_of(c, S)
+        if name == "corner_of" and c.anchors and c.anchors[0].place:  # "in the corner of the room"
+            return self._corner_or_end("corner", S)
         if name == "from":
             return None
         A, viewer = self.anchor_set(c)
@@ -415,10 +417,11 @@ class Evaluator:
     def _corner_or_end(self, side, S):
         ix = self.ix
         if side == "corner":
-            lo, hi = ix.xy.min(axis=0), ix.xy.max(axis=0)
-            corners = np.array([[lo[0], lo[1]], [lo[0], hi[1]], [hi[0], lo[1]], [hi[0], hi[1]]])
-            d = np.linalg.norm(ix.xy[S][:, None] - corners[None], axis=-1).min(axis=1)
-            return d <= d.min() + 0.5
+            # the room's corners: its outline or occupancy map when the map leads to one, else the
+            # objects' bounding box (see ambinav.grounding.room)
+            corners = ix.room_corners()
+            d = np.linalg.norm(ix.xy[S][:, None] - corners[None], axis=-1).min(axis=1) - ix.radius[S]
+            return d <= max(d.min(), 0.0) + 0.5
         P = ix.xy[S] - ix.xy[S].mean(axis=0)
         if len(S) < 3:
             return np.ones(len(S), bool)

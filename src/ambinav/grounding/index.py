@@ -32,6 +32,7 @@ class MapIndex:
     styles: list[set[str]]
     viewpoint: Pose2D | None
     objects: list[MapObject]
+    omap: ObjectMap | None = None  # the source map: its outline (room polygon, occupancy map) for "corner"
 
     @classmethod
     def build(cls, omap: ObjectMap, viewpoint: Pose2D | None) -> MapIndex:
@@ -62,7 +63,8 @@ class MapIndex:
             center=np.array([o.center for o in objs], float).reshape(n, 3), size=size, has_size=has,
             yaw=np.array([o.yaw if o.yaw is not None else 0.0 for o in objs], float),
             front=np.array([o.front if o.front is not None else math.nan for o in objs], float),
-            color=np.array(colors, dtype=object), styles=styles, viewpoint=viewpoint, objects=list(objs))
+            color=np.array(colors, dtype=object), styles=styles, viewpoint=viewpoint, objects=list(objs),
+            omap=omap)
 
     def __post_init__(self):
         self.pos = {oid: i for i, oid in enumerate(self.ids)}
@@ -115,6 +117,15 @@ class MapIndex:
             members = self.by_cat.get(cat)
             self.memo[key] = float(self.volume[members].mean()) if members is not None and len(members) else 0.0
         return self.memo[key]
+
+    def room_corners(self) -> np.ndarray:
+        """``(k, 2)`` corners of the room (see ``ambinav.grounding.room``), computed once per map."""
+        if "corners" not in self.memo:
+            from ambinav.grounding.room import room_corners
+
+            omap = self.omap if self.omap is not None else ObjectMap(self.objects)
+            self.memo["corners"], self.memo["corners_from"] = room_corners(omap)
+        return self.memo["corners"]
 
     def warm(self, max_objects: int = GAP_CACHE_MAX) -> MapIndex:
         """Compute the pairwise footprint gaps once (``(n, n)``, when n <= max_objects) for fast turns."""
