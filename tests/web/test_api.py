@@ -101,9 +101,13 @@ def _talk_to_target(served, pick: int = 0) -> tuple[str, dict]:
     for k in range(4):
         if out["target"]:
             break
-        choices = out["resolution"]["choices"]
-        label = choices[min(pick, len(choices) - 1) if k == 0 else 0]["label"]
-        out = c.post(f"/api/dialogues/{did}/turns", json={"text": label}, headers=served.auth).json()
+        choices = out["resolution"].get("choices")
+        if choices:
+            text = choices[min(pick, len(choices) - 1) if k == 0 else 0]["label"]
+        else:  # the robot asks for a position or the label
+            cands = out["resolution"]["candidates"]
+            text = f"I mean {cands[min(pick, len(cands) - 1)]}."
+        out = c.post(f"/api/dialogues/{did}/turns", json={"text": text}, headers=served.auth).json()
     assert out["target"] and out["mission"], out
     return did, out
 
