@@ -173,7 +173,10 @@ async function say(text) {
     showCandidates();
     renderViews();
     drawMap();
-    if (out.mission) refreshState();
+    if (out.mission) {
+      if (!(out.mission in seenStatus)) seenStatus[out.mission] = "queued";  // report how it ends
+      refreshState();
+    }
   } catch (e) {
     toast(e.message);
   } finally {
@@ -388,7 +391,21 @@ $("map").addEventListener("click", (ev) => {
 window.addEventListener("resize", drawMap);
 
 // -- missions -----------------------------------------------------------------------------------
+const seenStatus = {};
+function reportMissions(list) {
+  // The robot tells the chat how the missions of the open dialogue ended.
+  list.forEach((m) => {
+    const before = seenStatus[m.id];
+    seenStatus[m.id] = m.status;
+    if (before === undefined || before === m.status || !m.extra || m.extra.dialogue !== S.dialogue) return;
+    if (m.status === "active") addMsg("robot", `On my way to ${m.target} (${m.id}).`);
+    else if (m.status === "succeeded") addMsg("robot", `I am at ${m.target}: ${m.reason || "arrived"}.`);
+    else if (m.status === "failed") addMsg("robot", `I could not get to ${m.target}: ${m.reason || "no reason given"}.`, { failed: true });
+  });
+}
+
 function renderMissions(list) {
+  reportMissions(list);
   const body = $("missions");
   body.replaceChildren();
   const fmt = (t) => t ? new Date(t).toLocaleTimeString([], { hour: "2-digit", minute: "2-digit" }) : "now";
