@@ -34,6 +34,7 @@ class Evaluator:
         self.used: list[Constraint] = []
         self.before_selection: np.ndarray | None = None
         self.fixed = False  # True: trailing superlatives stay where the parser attached them
+        self.fixed_colors = False  # True: a colour means exactly that colour (for checking descriptions)
 
     def note(self, msg: str) -> None:
         if msg not in self.notes:
@@ -144,7 +145,24 @@ class Evaluator:
             return np.isin(col, list(lx.DARK_COLORS))
         if want == "light":
             return np.isin(col, list(lx.LIGHT_COLORS))
-        return col == want
+        exact = col == want
+        if exact.any() or c.negated or self.fixed_colors:
+            return exact
+        kin = self.ix.where(np.unique(self.ix.cat[S].astype(str)))
+        if (self.ix.color[kin] == want).any():
+            return exact  # the map does tell this colour on such things: none of these has it
+        # Level-1 names colours from pixels under indoor light: when it never says this colour
+        # for such things, take the colours it confuses it with and those it could not tell
+        near = np.isin(col, list(lx.COLOR_NEIGHBOURS.get(want, ())))
+        unknown = col == ""
+        if near.any():
+            names = " or ".join(sorted(set(col[near].tolist())))
+            self.note(f"I see nothing {want} here, so I took the {names} one{'s' if near.sum() > 1 else ''}"
+                      + (" and those whose colour I could not tell" if unknown.any() else ""))
+            return near | unknown
+        if unknown.any():
+            self.note(f"I see nothing {want}, but I could not tell the colour of some, so I kept those")
+        return unknown
 
     def c_style(self, c, S, plural=False):
         return np.array([c.value in self.ix.styles[i] for i in S], bool)
@@ -229,7 +247,10 @@ class Evaluator:
             if d is None:
                 self.note("I do not know where you are")
                 return None
-            if name in ("near", "with", "facing"):
+            if name in ("facing", "facing_away"):
+                return rel.facing_point(self.ix, S, np.array([self.ix.viewpoint.x, self.ix.viewpoint.y]),
+                                        away=name == "facing_away")
+            if name in ("near", "with"):
                 return d <= 1.5
             if name == "far":
                 return d >= rel.FAR

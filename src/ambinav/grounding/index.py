@@ -47,7 +47,7 @@ class MapIndex:
         styles = []
         for o in objs:
             c = o.color or o.attributes.get("color") or o.attributes.get("colour") or o.extra.get("color")
-            colors.append(lx.COLORS.get(str(c).lower(), str(c).lower()) if c else "")
+            colors.append(color_family(c) if isinstance(c, str) and c.strip() else "")
             st = set(o.category.split()[:-1])
             for k, v in o.attributes.items():
                 for val in v if isinstance(v, list) else [v]:
@@ -179,6 +179,15 @@ class MapIndex:
         if vp is None:
             return None
         return np.maximum(np.hypot(self.xy[P, 0] - vp.x, self.xy[P, 1] - vp.y) - self.radius[P], 0)
+
+
+def color_family(name: str) -> str:
+    """The canonical colour of a stored name: 'grey' -> 'gray', 'light gray' and 'navy blue' -> their last word's."""
+    low = name.strip().lower().replace("-", " ")
+    if low in lx.COLORS and low not in ("dark", "light", "dark colored", "light colored"):
+        return lx.COLORS[low]
+    last = low.split()[-1]
+    return lx.COLORS.get(last, low) if last not in ("dark", "light") else low
 
 
 def _rect_dist(local: np.ndarray, half: np.ndarray) -> np.ndarray:

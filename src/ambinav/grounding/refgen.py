@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ambinav.grounding import relations as rel
 from ambinav.grounding.evaluate import Evaluator
 from ambinav.language import lexicon as lx
 from ambinav.language.refexp import NP, Constraint, parse
@@ -63,6 +64,11 @@ def properties(ev: Evaluator, r: int, S: np.ndarray, marks: list[str]) -> list[C
             gaps[lm] = float(g.min())
     for lm in sorted(gaps, key=gaps.get):
         out.append(Constraint("rel", "near", anchors=[NP(categories=[lm], noun=lm)], text="by"))
+    if not np.isnan(ix.front[r]):  # Level-1 or a dataset knows which way it faces
+        for lm in marks:
+            A = ix.where([lm])
+            if len(A) and rel.facing(ix, np.array([r]), A)[0]:
+                out.append(Constraint("rel", "facing", anchors=[NP(categories=[lm], noun=lm)], text="facing"))
     return out
 
 
@@ -78,7 +84,7 @@ def render(props: list[Constraint], selector: str | None, cats: np.ndarray, arti
     """'the black one by the door', 'the high sofa on the left'."""
     noun = next((c.value for c in props if c.kind == "cat"), None) or "one"
     adjs = [c.text for c in props if c.kind in ("color", "adj", "style")]
-    rels = [f"by the {c.anchors[0].noun}" for c in props if c.kind == "rel"]
+    rels = [f"{c.text or 'by'} the {c.anchors[0].noun}" for c in props if c.kind == "rel"]
     words = [article] + adjs + [noun] + rels
     if selector:
         words.append(selector)
@@ -148,6 +154,7 @@ def describe_each(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> dict[int, st
 def _resolves_to(ev: Evaluator, text: str, S: np.ndarray, want: list[int], voc: Vocabulary) -> bool:
     q = parse(text, voc)
     check = Evaluator(ev.ix, ev.listing)
+    check.fixed_colors = True
     got = check.select(q.np, S)
     return sorted(got.tolist()) == sorted(want) and not check.notes
 
@@ -216,6 +223,16 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
     if len(lm_groups) >= 2:
         lm_groups.sort(key=lambda g: -len(g[1]))
         options.append(lm_groups[:MAX_LIST])
+    if not np.isnan(ix.front[S]).all():  # which way they face, when the map knows
+        groups = []
+        for lm in marks:
+            A = ix.where([lm])
+            facing = S[rel.facing(ix, S, A)] if len(A) else S[:0]
+            if 0 < len(facing) < len(S):
+                groups.append((f"one facing the {lm}", facing))
+        if len(groups) >= 2:
+            groups.sort(key=lambda g: -len(g[1]))
+            options.append(groups[:MAX_LIST])
     best, best_cost = [], float(len(S))
     for opt in options:
         opt = [(label, g) for label, g in opt if len(g)][:MAX_LIST]

@@ -203,6 +203,17 @@ def facing(ix: MapIndex, P, A, away: bool = False):
     return ok.any(axis=1)
 
 
+def facing_point(ix: MapIndex, P, xy: np.ndarray, away: bool = False):
+    """P turned towards (or away from) the point ``xy (2,)``, e.g. the viewer, by their fronts."""
+    f = ix.front[P]
+    known = ~np.isnan(f)
+    if not known.any():
+        raise Unsupported("the map does not say which way the objects face")
+    d = xy[None] - ix.xy[P]
+    c = np.cos(np.arctan2(d[:, 1], d[:, 0]) - np.nan_to_num(f))
+    return known & ((c < -np.cos(np.radians(50))) if away else (c > np.cos(np.radians(50))))
+
+
 def facing_away(ix: MapIndex, P, A):
     return facing(ix, P, A, away=True)
 

@@ -151,6 +151,15 @@ COLORS = {
     "violet": "purple", "brown": "brown", "beige": "beige", "tan": "beige", "cream": "beige",
     "wooden": "brown", "wood": "brown", "dark": "dark", "light": "light", "light colored": "light", "dark colored": "dark",
 }
+# Colours a camera under indoor light confuses with each other (a navy chair named black): when
+# nothing has the said colour, the resolver takes these, and says so.
+COLOR_NEIGHBOURS = {
+    "black": ("gray", "blue", "brown"), "gray": ("black", "white", "blue"), "white": ("gray", "beige"),
+    "beige": ("white", "yellow", "brown"), "brown": ("orange", "red", "black", "beige"),
+    "orange": ("brown", "yellow", "red"), "yellow": ("orange", "beige", "green"),
+    "red": ("pink", "orange", "brown", "purple"), "pink": ("red", "purple"), "purple": ("blue", "pink", "red"),
+    "blue": ("purple", "gray", "black", "green"), "green": ("blue", "yellow", "gray"),
+}
 DARK_COLORS = {"black", "gray", "brown", "blue", "purple", "red", "green"}
 LIGHT_COLORS = {"white", "beige", "yellow", "pink", "gray", "orange"}
 
