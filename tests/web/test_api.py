@@ -28,6 +28,9 @@ def test_reads_are_open_writes_need_the_token(served, token):
         assert r.status_code == 401
     r = c.post("/api/dialogues", headers=served.auth)
     assert r.status_code == 201 and r.json()["id"].startswith("d")
+    # open reads answer loopback names only: a rebinding page under another name gets nothing
+    assert c.get("/api/state", headers={"Host": "attacker.example"}).status_code == 400
+    assert c.get("/api/state", headers={"Host": "localhost:8000"}).status_code == 200
 
 
 def test_openapi_and_page_hold_no_secret(served, token):

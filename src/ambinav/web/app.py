@@ -4,7 +4,8 @@
     uvicorn.run(app, host="127.0.0.1", port=8000)
 
 Security: every POST and DELETE needs ``Authorization: Bearer <token>``; reads are open when
-the console is bound to loopback and need the token too when it is exposed. Bodies are capped
+the console is bound to loopback (and then only for a loopback Host name, against DNS
+rebinding) and need the token too when it is exposed. Bodies are capped
 at ``MAX_BODY`` bytes (413 beyond), a turn at ``MAX_TEXT`` characters. No route turns a
 request string into a file path: views are looked up by the current map's sweep ids, and
 the page's files come from a fixed table. Errors are ``{"error": "one sentence"}``.
@@ -28,10 +29,11 @@ from ambinav.errors import AmbinavError, NotFoundError
 from ambinav.web.console import ConflictError, Console, ConsoleConfig, is_loopback
 
 MAX_BODY = 16 * 1024  # bytes of a request body
+MAX_SPEECH_BODY = 4 * 1024 * 1024  # a recorded turn (/api/speech): about two minutes of 16 kHz WAV
 MAX_TEXT = 500  # characters of one turn
 MUTATING = ("POST", "PUT", "PATCH", "DELETE")
 STATIC = {"index.html": "text/html; charset=utf-8", "app.js": "text/javascript; charset=utf-8",
-          "style.css": "text/css; charset=utf-8"}
+          "style.css": "text/css; charset=utf-8", "speech.js": "text/javascript; charset=utf-8"}
 SECURITY_HEADERS = {
     "X-Content-Type-Options": "nosniff", "X-Frame-Options": "DENY", "Referrer-Policy": "no-referrer",
     "Content-Security-Policy": "default-src 'self'; img-src 'self' blob: data:; object-src 'none'; "
@@ -62,9 +64,10 @@ class BodyLimit:
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http" or scope["method"] not in MUTATING:
             return await self.app(scope, receive, send)
+        limit = MAX_SPEECH_BODY if scope.get("path") == "/api/speech" else self.limit
         for k, v in scope.get("headers", []):
-            if k == b"content-length" and (not v.isdigit() or int(v) > self.limit):
-                return await _send_json(send, 413, f"the request body is larger than {self.limit} bytes.")
+            if k == b"content-length" and (not v.isdigit() or int(v) > limit):
+                return await _send_json(send, 413, f"the request body is larger than {limit} bytes.")
         body, more = b"", True
         while more:
             msg = await receive()
@@ -72,8 +75,8 @@ class BodyLimit:
                 return  # the client went away
             body += msg.get("body", b"")
             more = msg.get("more_body", False)
-            if len(body) > self.limit:
-                return await _send_json(send, 413, f"the request body is larger than {self.limit} bytes.")
+            if len(body) > limit:
+                return await _send_json(send, 413, f"the request body is larger than {limit} bytes.")
         done = False
 
         async def replay():
@@ -130,6 +133,10 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
         return response
 
     app.add_middleware(BodyLimit)
+    if open_reads:  # open reads on loopback: refuse other Host names (DNS rebinding)
+        from starlette.middleware.trustedhost import TrustedHostMiddleware
+
+        app.add_middleware(TrustedHostMiddleware, allowed_hosts=["127.0.0.1", "localhost", "::1", "[::1]"])
 
     @app.exception_handler(AmbinavError)
     async def ambinav_error(request: Request, e: AmbinavError):
@@ -236,6 +243,16 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
     @app.delete("/api/missions/{mission_id}", summary="Cancel a mission (an active one stops driving)")
     def cancel(mission_id: str):
         return con.cancel(mission_id).to_dict()
+
+    @app.post("/api/speech", summary="Transcribe a recorded turn (WAV/Ogg body); the page shows it to edit and send")
+    async def speech(request: Request):
+        from starlette.concurrency import run_in_threadpool
+
+        from ambinav.speech.service import stt_from_env, transcribe_for_dialogue
+
+        body = await request.body()
+        omap = con._need_map().omap
+        return await run_in_threadpool(transcribe_for_dialogue, body, omap, stt_from_env())
 
     @app.post("/api/sweeps", status_code=202, summary="Take a new sweep where the robot stands and re-map")
     def sweep():

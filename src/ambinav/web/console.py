@@ -260,7 +260,7 @@ class Console:
 
         from ambinav.mapping.sweep import load_sweep
         from ambinav.sim.generate import generate_scene
-        from ambinav.web.pipeline import map_room, render_room
+        from ambinav.web.pipeline import render_room
 
         cfg = self.cfg
         if cfg.scene is not None:
@@ -281,12 +281,25 @@ class Console:
             done.write_text(key, encoding="utf-8")
         _progress(job, 0.62, f"Level-1 mapping ({cfg.perception})")
         sweeps = [load_sweep(p) for p in paths]
-        omap, notes = map_room(sweeps, cfg.perception)
+        omap, notes = self._map_room(sweeps)
         mid = self.store.add_map(omap, label=f"{spec['name']}: first sweep", grid=(render / "map.yaml").resolve(),
                                  scene=(render / "scene.json").resolve(),
                                  sweeps={s.id: str(p.resolve()) for s, p in zip(sweeps, paths, strict=True)},
                                  notes=notes)
         return self.store.get_map(mid)
+
+    def _map_room(self, sweeps):
+        """Level-1 with the configured perception; without the SSD model file, the simulator's
+        masks, and the map's notes say so (the console works out of the box)."""
+        from ambinav.web.pipeline import map_room
+
+        try:
+            return map_room(sweeps, self.cfg.perception)
+        except NotFoundError as e:
+            if self.cfg.perception != "ssd":
+                raise
+            omap, notes = map_room(sweeps, "sim")
+            return omap, [f"The offline detector is not available ({e}) so the simulator's masks were used."] + notes
 
     def _navigator(self, rec: MapRecord):
         from ambinav.mapping.occupancy import OccupancyGrid
@@ -461,7 +474,7 @@ class Console:
 
     def _sweep(self, job: Job, rec: MapRecord) -> None:
         from ambinav.mapping.sweep import load_sweep
-        from ambinav.web.pipeline import map_room, take_sweep
+        from ambinav.web.pipeline import take_sweep
 
         pose = self.robot.current_pose()
         sid = f"s{len(rec.sweeps) + 1}"
@@ -473,7 +486,7 @@ class Console:
         _progress(job, 0.62, f"Level-1 mapping of {len(rec.sweeps) + 1} sweeps ({self.cfg.perception})")
         dirs = {**rec.sweeps, sid: str(out)}
         sweeps = [load_sweep(p) for p in dirs.values()]
-        omap, notes = map_room(sweeps, self.cfg.perception)
+        omap, notes = self._map_room(sweeps)
         mid = self.store.add_map(omap, label=f"sweep {sid} at ({pose.x:.2f}, {pose.y:.2f})", grid=rec.grid,
                                  scene=rec.scene, sweeps=dirs, notes=notes)
         with self.lock:
@@ -562,6 +575,7 @@ class Console:
         running = [j.to_dict() for j in self.jobs.values() if j.state == "running"]
         last = max(self.jobs.values(), key=lambda j: j.started).to_dict() if self.jobs else None
         return {"backend": self.cfg.backend, "ready": self.robot is not None and rec is not None,
+                "sweeps": self.cfg.backend == "sim",
                 "map": None if rec is None else {"id": rec.id, "label": rec.label, "objects": len(rec.omap.objects)},
                 "robot": None if self.robot is None else self.robot.to_dict(),
                 "job": running[0] if running else last,

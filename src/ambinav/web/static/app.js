@@ -23,21 +23,29 @@ function updateTokenButton() {
   $("token-btn").textContent = S.token ? "Token set" : "Set token";
 }
 
+let tokenAsked = null;
 function askToken() {
+  if (tokenAsked) return tokenAsked;  // one dialog for all the requests that need it
   const dlg = $("token-dialog");
   $("token-input").value = "";
   dlg.showModal();
-  return new Promise((resolve) => {
+  tokenAsked = new Promise((resolve) => {
     dlg.addEventListener("close", () => {
       const v = $("token-input").value.trim();
       if (dlg.returnValue === "ok" && v) {
         S.token = v;
         sessionStorage.setItem("ambinav-token", v);
         updateTokenButton();
+        S.declined = false;
         resolve(true);
-      } else resolve(false);
+      } else {
+        S.declined = true;  // polling stops asking; "Set token" asks again
+        resolve(false);
+      }
+      tokenAsked = null;
     }, { once: true });
   });
+  return tokenAsked;
 }
 $("token-btn").addEventListener("click", askToken);
 
@@ -47,7 +55,7 @@ async function api(method, path, body, retry = true) {
   if (S.token) headers["Authorization"] = "Bearer " + S.token;
   if (body !== undefined) headers["Content-Type"] = "application/json";
   const r = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
-  if (r.status === 401 && retry) {
+  if (r.status === 401 && retry && (method !== "GET" || !S.declined)) {
     if (await askToken()) return api(method, path, body, false);
   }
   const isJson = (r.headers.get("content-type") || "").includes("json");
@@ -490,6 +498,9 @@ async function refreshState() {
   try {
     const st = await api("GET", "/api/state");
     $("backend").textContent = st.backend;
+    if (!st.sweeps) {
+      $("sweep-btn").hidden = true;  // a robot's sweeps are recorded on the robot
+    }
     renderJob(st.job);
     S.robot = st.robot;
     const rs = $("robot-status");
