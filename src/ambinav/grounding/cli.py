@@ -148,10 +148,15 @@ def chat(
     detail: str = typer.Option(None, "--detail", help=_DETAIL_HELP),
     sweeps: list[Path] = typer.Option(None, "--sweeps", help=_SWEEPS_HELP),
     max_turns: int = typer.Option(None, "--max-turns", help="Give up after this many turns."),
+    voice: bool = typer.Option(False, "--voice", help="Speak instead of typing (push-to-talk; see --wav)."),
+    wav: list[Path] = typer.Option(None, "--wav", help="With --voice: recorded turns, in order, instead of the microphone."),
+    stt: str = typer.Option("sphinx", "--stt", help="Speech to text: sphinx, sphinx-general, openai:whisper-1, URL#model."),
+    tts: str = typer.Option("espeak", "--tts", help="The robot's voice with --voice: espeak[:VOICE], openai:tts-1 or none."),
 ) -> None:
     """Talk to the robot in the terminal: candidates, its question, and the mission once resolved.
 
     Type a choice's number to pick it, 'new' to start over, 'quit' (or Ctrl-D) to stop.
+    With --voice every heard turn is shown (and can be corrected) before it is sent.
     """
     from rich.console import Console
     from rich.markup import escape
@@ -169,9 +174,15 @@ def chat(
     console.print(f"[bold]{len(omap.objects)} objects[/bold] in {map_path}. Say what you want, e.g. "
                   "'Please go to the chair.' ('quit' to stop)")
     choices: list[dict] = []
+    read, say = input, None
+    if voice or wav:
+        from ambinav.speech.voice import VoiceTurns
+
+        turns = VoiceTurns(omap, stt=stt, wavs=wav, tts=tts, echo=lambda t: console.print(t, markup=False))
+        read, say = turns.read, turns.say
     while True:
         try:
-            text = input("you> ")
+            text = read("you> ")
         except EOFError:
             break
         cmd = text.strip().lower()
@@ -198,6 +209,8 @@ def chat(
             console.print(f"[yellow]robot asks:[/yellow] {r.question}")
             for i, c in enumerate(choices, 1):
                 console.print(f"  [{i}] {c['label']}")
+        if say is not None:
+            say(f"{show} {r.question or ''}")
         if session.target is not None and session.mission is not None:
             m = session.mission
             console.print(f"[green]mission:[/green] action={m.action} target={session.target} "

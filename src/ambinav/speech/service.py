@@ -11,6 +11,7 @@ map's parser would not understand, for the caller to highlight.
 
 from __future__ import annotations
 
+import os
 import threading
 
 from ambinav.errors import InputError
@@ -20,6 +21,11 @@ from ambinav.speech.stt import SpeechToText, make_stt
 
 _ENGINES: dict[str, SpeechToText] = {}
 _LOCK = threading.Lock()
+
+
+def stt_from_env() -> str:
+    """The backend the console uses: AMBINAV_STT (read per request), else ``sphinx``."""
+    return os.environ.get("AMBINAV_STT", "").strip() or "sphinx"
 
 
 def engine(spec: str = "sphinx", omap: ObjectMap | None = None) -> SpeechToText:

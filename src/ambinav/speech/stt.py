@@ -23,7 +23,7 @@ from typing import Protocol
 from ambinav.errors import AmbinavError, InputError
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.speech.audio import Audio, SpeechError, check_speech
-from ambinav.speech.vocab import spoken_id
+from ambinav.speech.vocab import number_to_words
 
 
 @dataclass
@@ -80,13 +80,19 @@ def clean_text(raw: str, omap: ObjectMap | None) -> str:
 
 
 def join_ids(text: str, omap: ObjectMap | None) -> str:
-    """Spoken ids back to map ids: "c eight" -> "c8", "chair twelve" -> "chair12" when the map has it."""
+    """Spoken ids back to map ids: "c eight" or "c 8" -> "c8", "chair twelve" -> "chair12" when the map has it."""
     if not omap or not text:
         return text
-    for obj in sorted(omap.objects, key=lambda o: -len(spoken_id(o.id))):
-        spoken = spoken_id(obj.id)
-        if " " in spoken and any(c.isdigit() for c in obj.id):
-            text = re.sub(rf"\b{re.escape(spoken)}\b", obj.id, text)
+    words = {w for c in omap.categories for w in c.split()}
+    for obj in sorted(omap.objects, key=lambda o: -len(o.id)):
+        parts = re.findall(r"[a-z]+|\d+", obj.id.lower())
+        if len(parts) < 2 or not any(p.isdigit() for p in parts):
+            continue
+        # "table one" stays words ("the table, one with a laptop"); "table 1" and "c eight" are ids
+        spell = not any(p in words for p in parts)
+        alts = [(f"(?:{p}|{re.escape(number_to_words(int(p)))})" if spell else p) if p.isdigit()
+                else re.escape(p) for p in parts]
+        text = re.sub(r"\b" + r"\s*".join(alts) + r"\b", obj.id, text)
     return text
 
 
