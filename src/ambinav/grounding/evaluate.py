@@ -15,7 +15,7 @@ from dataclasses import replace
 import numpy as np
 
 from ambinav.grounding import relations as rel
-from ambinav.grounding.index import MapIndex
+from ambinav.grounding.index import MapIndex, color_shade
 from ambinav.language import lexicon as lx
 from ambinav.language.refexp import NP, Constraint
 
@@ -145,6 +145,10 @@ class Evaluator:
             return np.isin(col, list(lx.DARK_COLORS))
         if want == "light":
             return np.isin(col, list(lx.LIGHT_COLORS))
+        said = color_shade(c.text) if c.text else want
+        shade = self.ix.color_name[S] == said
+        if said != want and shade.any():
+            return shade  # "the navy one" among blue ones: the shade, when the map stores it
         exact = col == want
         if exact.any() or c.negated or self.fixed_colors:
             return exact

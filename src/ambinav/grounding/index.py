@@ -29,6 +29,7 @@ class MapIndex:
     yaw: np.ndarray  # (n,) box yaw, 0 where unknown
     front: np.ndarray  # (n,) facing yaw, NaN where unknown
     color: np.ndarray  # (n,) canonical colour family, "" where unknown
+    color_name: np.ndarray  # (n,) the shade as stored ("navy", "light blue", "dark wood"), "" where unknown
     styles: list[set[str]]
     viewpoint: Pose2D | None
     objects: list[MapObject]
@@ -43,11 +44,12 @@ class MapIndex:
         for i, o in enumerate(objs):
             if o.size is not None:
                 size[i], has[i] = np.abs(o.size), True
-        colors = []
+        colors, names = [], []
         styles = []
         for o in objs:
             c = o.color or o.attributes.get("color") or o.attributes.get("colour") or o.extra.get("color")
             colors.append(color_family(c) if isinstance(c, str) and c.strip() else "")
+            names.append(color_shade(c) if isinstance(c, str) and c.strip() else "")
             st = set(o.category.split()[:-1])
             for k, v in o.attributes.items():
                 for val in v if isinstance(v, list) else [v]:
@@ -63,7 +65,7 @@ class MapIndex:
             center=np.array([o.center for o in objs], float).reshape(n, 3), size=size, has_size=has,
             yaw=np.array([o.yaw if o.yaw is not None else 0.0 for o in objs], float),
             front=np.array([o.front if o.front is not None else math.nan for o in objs], float),
-            color=np.array(colors, dtype=object), styles=styles, viewpoint=viewpoint, objects=list(objs),
+            color=np.array(colors, dtype=object), color_name=np.array(names, dtype=object), styles=styles, viewpoint=viewpoint, objects=list(objs),
             omap=omap)
 
     def __post_init__(self):
@@ -179,6 +181,12 @@ class MapIndex:
         if vp is None:
             return None
         return np.maximum(np.hypot(self.xy[P, 0] - vp.x, self.xy[P, 1] - vp.y) - self.radius[P], 0)
+
+
+def color_shade(name: str) -> str:
+    """A colour name as said and stored, spelled one way: 'Light-Grey' -> 'light gray'."""
+    words = name.strip().lower().replace("-", " ").split()
+    return " ".join("gray" if w == "grey" else w for w in words)
 
 
 def color_family(name: str) -> str:

@@ -18,6 +18,7 @@ import numpy as np
 
 from ambinav.grounding import relations as rel
 from ambinav.grounding.evaluate import Evaluator
+from ambinav.grounding.index import color_family
 from ambinav.language import lexicon as lx
 from ambinav.language.refexp import NP, Constraint, parse
 from ambinav.language.vocab import Vocabulary
@@ -48,8 +49,11 @@ def properties(ev: Evaluator, r: int, S: np.ndarray, marks: list[str]) -> list[C
     out: list[Constraint] = []
     if len(set(ix.cat[S].tolist())) > 1:
         out.append(Constraint("cat", str(ix.cat[r]), text=str(ix.cat[r])))
-    if ix.color[r]:
+    if ix.color[r]:  # the shade as stored when it says more ("the navy one" beside a light blue one)
+        name = ix.color_name[r] if ix.color_name[r] and len(ix.color_name[r]) <= 12 else ix.color[r]
         out.append(Constraint("color", ix.color[r], text=ix.color[r]))
+        if name != ix.color[r]:
+            out.append(Constraint("color", ix.color[r], text=name))
     for dim in ("height", "size"):
         cls = ev.classes(np.array([r]), dim)
         if cls is not None and cls[0]:
@@ -83,7 +87,9 @@ def _filter(ev: Evaluator, c: Constraint, S: np.ndarray) -> np.ndarray:
 def render(props: list[Constraint], selector: str | None, cats: np.ndarray, article: str = "the") -> str:
     """'the black one by the door', 'the high sofa on the left'."""
     noun = next((c.value for c in props if c.kind == "cat"), None) or "one"
-    adjs = [c.text for c in props if c.kind in ("color", "adj", "style")]
+    colors = [c for c in props if c.kind == "color"]
+    # a shade says its family too: "the navy one", not "the blue navy one"
+    adjs = [c.text for c in props if c.kind in ("adj", "style") or colors and c is colors[-1]]
     rels = [f"{c.text or 'by'} the {c.anchors[0].noun}" for c in props if c.kind == "rel"]
     words = [article] + adjs + [noun] + rels
     if selector:
@@ -204,10 +210,10 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
     if len(set(cats.tolist())) > 1:
         options.append([(f"a {c}" if c[0] not in "aeiou" else f"an {c}", S[cats == c])
                         for c in sorted(set(cats.tolist()))])
-    col = ix.color[S]
-    if (col != "").any() and len(set(col.tolist()) - {""}) > 1:
-        options.append([(render([Constraint("color", c, text=c)], None, cats, "a"), S[col == c])
-                        for c in sorted(set(col.tolist()) - {""})])
+    for col in (ix.color[S], ix.color_name[S]):  # by colour family, then by shade as stored
+        if (col != "").any() and len(set(col.tolist()) - {""}) > 1:
+            options.append([(render([Constraint("color", color_family(c), text=c)], None, cats, "a"), S[col == c])
+                            for c in sorted(set(col.tolist()) - {""})])
     for dim in ("height", "size"):
         cls = ev.classes(S, dim)
         if cls is not None and (cls == 1).any() and (cls == -1).any():

@@ -151,6 +151,7 @@ COLORS = {
     "violet": "purple", "brown": "brown", "beige": "beige", "tan": "beige", "cream": "beige",
     "wooden": "brown", "wood": "brown", "dark": "dark", "light": "light", "light colored": "light", "dark colored": "dark",
 }
+SHADE_WORDS = {"light", "dark", "pale", "bright", "deep", "navy", "sky", "baby", "royal", "off", "jet"}
 # Colours a camera under indoor light confuses with each other (a navy chair named black): when
 # nothing has the said colour, the resolver takes these, and says so.
 COLOR_NEIGHBOURS = {

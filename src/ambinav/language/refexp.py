@@ -169,6 +169,7 @@ class _Parser:
         if self.fronted is not None and not target.has_head:
             target.one = True
         _rewrite_with(target)
+        _one_means_head(target, target)
         return q
 
     def on_comma(self, t: Token, i: int) -> None:
@@ -440,6 +441,15 @@ class _Parser:
         if not np.has_head:
             np.one, np.plural = True, bool(t.value)
             self.flush(np)
+
+
+def _one_means_head(np: NP, target: NP) -> None:
+    """'the chair between the grey one and the navy one': an anchor 'one' is one of the target's kind."""
+    for c in np.constraints:
+        for a in c.anchors:
+            if a.one and not a.categories and target.categories:
+                a.categories, a.noun = target.categories, target.noun
+            _one_means_head(a, target)
 
 
 def _rewrite_with(np: NP) -> None:

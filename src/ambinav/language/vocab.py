@@ -92,7 +92,7 @@ class Vocabulary:
             tok, n = self._longest(words, i)
             out.append(tok)
             i += n
-        return _merge_ids(out, self)
+        return _modal_can(_merge_ids(out, self), words)
 
     def _longest(self, words: list[str], i: int) -> tuple[Token, int]:
         # phrases recur across turns and across the robot's own checked descriptions: look each up once
@@ -129,6 +129,8 @@ class Vocabulary:
             return Token("style", p, self.styles[p])
         if p in lx.COLORS:
             return Token("color", p, lx.COLORS[p])
+        if n == 2 and p.split()[0] in lx.SHADE_WORDS and p.split()[1] in lx.COLORS:
+            return Token("color", p, lx.COLORS[p.split()[1]])  # "light blue", "dark wood": a shade of one
         if p in lx.ADJECTIVES:
             return Token("adj", p, lx.ADJECTIVES[p])
         if p in lx.VIEWER_WORDS:
@@ -202,6 +204,14 @@ def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
         out.append(t)
         i += 1
     return out
+
+
+def _modal_can(tokens: list[Token], words: list[str]) -> list[Token]:
+    """'can you go to ...': the verb, not a (trash) can."""
+    for k, t in enumerate(tokens[:-1]):
+        if t.kind == "cat" and t.text == "can" and tokens[k + 1].text in ("you", "u", "i", "we", "someone", "one"):
+            tokens[k] = Token("filler", t.text)
+    return tokens
 
 
 def _suffix_ids(voc: Vocabulary, digits: str) -> list[str]:
