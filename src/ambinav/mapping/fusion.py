@@ -80,6 +80,7 @@ class Observations:
     n_points: np.ndarray
     visible: np.ndarray
     tol: np.ndarray
+    row: np.ndarray | None = None  # (n,) index of each row's detection in the caller's table
 
     def __len__(self) -> int:
         return len(self.view)

@@ -24,8 +24,10 @@ from collections import Counter
 import numpy as np
 
 from ambinav.errors import InputError
+from ambinav.geometry.camera import wrap_angle
 from ambinav.geometry.projection import Cameras, backproject, project_points
 from ambinav.mapping.fusion import (
+    FLOOR_CUT,
     MAX_RANGE,
     Observations,
     associate,
@@ -43,6 +45,8 @@ from ambinav.perception.base import Detections, make_detector, make_segmenter
 from ambinav.perception.boxes import box_iou, clip_xyxy
 
 MAX_POINTS = 800  # sampled pixels per detection
+BOX_MARGIN = 0.05  # m; a point this far outside its object's box still describes it
+ERODE = 2  # pixels; colour comes from this far inside the mask
 
 
 def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
@@ -105,7 +109,8 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     masks = [d.mask for d in flat_dets]
     obs, inst = _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection,
                          warnings)
-    objects = _fuse(obs, inst, flat, sweeps)
+    objects, labels = _fuse(obs, inst, flat, sweeps)
+    _describe(objects, labels, obs, px, points, table, flat, masks, cams)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
     sps = [SnapshotPoint(s.id, s.pose) for s in sweeps]
@@ -213,7 +218,7 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
         center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
         weight=est["n_points"][k] * np.maximum(score, 0.05) * np.where(truncated, 0.15, 1.0),
         truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k],
-        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k])
+        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=k)
     return obs, [inst[g] for g in keep]
 
 
@@ -264,7 +269,8 @@ def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     return out
 
 
-def _fuse(obs: Observations, inst, flat, sweeps) -> list[MapObject]:
+def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.ndarray]:
+    """One object per cluster of observations (in cluster order) and each observation's cluster."""
     labels = associate(obs)
     objects = []
     for k in range(labels.max() + 1 if len(labels) else 0):
@@ -283,7 +289,68 @@ def _fuse(obs: Observations, inst, flat, sweeps) -> list[MapObject]:
         objects.append(MapObject(
             id="", category=str(obs.category[idx[0]]), center=center, size=size, yaw=yaw,
             score=score, views=views, footprint=footprint(center, size, yaw), extra=extra))
-    return objects
+    return objects, labels
+
+
+def _describe(objects: list[MapObject], labels, obs: Observations, px, points, table, flat, masks,
+              cams: Cameras) -> None:
+    """Colour and front of each object (``objects[k]`` is cluster k) from its detections' points.
+
+    The pixels used are those whose points lie in the object's box (grown by ``BOX_MARGIN``);
+    for the colour also at least ``ERODE`` pixels inside the mask each way (edges mix in the
+    background), scaled by their view's exposure gain.
+    """
+    from ambinav.mapping.colornames import NO_COLOR, exposure_gain, name_pixels, vote
+    from ambinav.mapping.facing import fronts
+
+    m = len(objects)
+    if m == 0:
+        return
+    det_obj = np.full(len(table), -1)
+    det_obj[obs.row] = labels
+    owner = det_obj[px["det"]]
+    centers = np.array([o.center for o in objects])
+    sizes = np.array([o.size for o in objects])
+    yaws = np.array([o.yaw for o in objects], float)
+    inside = owner >= 0
+    o = np.where(inside, owner, 0)
+    d = points[:, :2] - centers[o, :2]
+    c, s = np.cos(yaws[o]), np.sin(yaws[o])
+    local = np.abs(np.c_[c * d[:, 0] + s * d[:, 1], c * d[:, 1] - s * d[:, 0]])
+    half = sizes[o] / 2 + BOX_MARGIN
+    inside &= (local[:, 0] <= half[:, 0]) & (local[:, 1] <= half[:, 1]) & (points[:, 2] > FLOOR_CUT) \
+        & (np.abs(points[:, 2] - centers[o, 2]) <= half[:, 2])
+    # Colour: eroded mask pixels, view by view (each view's masks are one stack).
+    det_j = np.array([t[1] for t in table], int).reshape(-1)
+    keep = np.zeros(len(owner), bool)
+    rgb = np.zeros((len(owner), 3), np.uint8)
+    for fi, (_, view) in enumerate(flat):
+        sel = np.flatnonzero(inside & (px["view"] == fi))
+        if not len(sel):
+            continue
+        u, v = px["u"][sel], px["v"][sel]
+        ok = np.ones(len(sel), bool)
+        if masks[fi] is not None:
+            stack, j = masks[fi], det_j[px["det"][sel]]
+            h, w = stack.shape[1:]
+            for du, dv in ((ERODE, 0), (-ERODE, 0), (0, ERODE), (0, -ERODE)):
+                ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
+        keep[sel] = ok
+        rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
+    words = vote(owner[keep], name_pixels(rgb[keep]), m)
+    viewers = np.full((m, 2), np.nan)
+    for k in range(m):
+        viewers[k] = cams.centers[obs.view[labels == k], :2].mean(axis=0)
+    front = fronts([o.category for o in objects], centers, sizes, yaws, points[inside], owner[inside], viewers)
+    for k, obj in enumerate(objects):
+        obj.color = None if obj.category in NO_COLOR else words[k]
+        if np.isfinite(front[k]):
+            obj.front = float(front[k])
+            if abs(math.remainder(obj.front - obj.yaw, math.pi)) > math.pi / 4:
+                # The box's own x axis is its front (as in scene specs): turn it a quarter.
+                obj.size = obj.size[[1, 0, 2]]
+            obj.yaw = float(wrap_angle(2 * obj.front) / 2)
+            obj.footprint = footprint(obj.center, obj.size, obj.yaw)
 
 
 def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:

@@ -1,0 +1,64 @@
+"""Which way objects face (``MapObject.front``), from the geometry of their points.
+
+    front = fronts(categories, centers, sizes, yaws, points, owner, viewers)   # (m,) rad, NaN: none
+
+How a category's front is found (``FRONT_FROM``):
+
+- ``back``: the tall part is at the back — a chair's or sofa's backrest, a laptop's screen. The
+  front points from the centroid of the object's high points (above ``HIGH`` of its height)
+  to its centre.
+- ``viewer``: objects on or in a wall and furniture that stands against one (whiteboards, TVs,
+  doors, windows, cabinets, shelves, counters) face away from the wall, towards the free side:
+  the side of their thin (depth) axis the cameras that saw them stand on.
+
+Either way the direction is snapped to the box's axes: the nearest of the four for ``back``,
+the nearer end of the depth axis (own x) for ``viewer``. Categories not listed (tables, cups,
+plants...) get no front.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ambinav.geometry.camera import wrap_angle
+
+FRONT_FROM: dict[str, str] = {
+    "chair": "back", "sofa": "back", "laptop": "back",
+    "whiteboard": "viewer", "tv": "viewer", "monitor": "viewer", "door": "viewer", "window": "viewer",
+    "cabinet": "viewer", "shelf": "viewer", "counter": "viewer",
+}
+HIGH = 0.7  # share of the height above which a point belongs to the backrest
+MIN_HIGH = 8  # fewer high points than this: no front from the back
+MIN_OFFSET = 0.03  # m; a backrest centroid this close to the centre says nothing
+
+
+def fronts(categories, centers: np.ndarray, sizes: np.ndarray, yaws: np.ndarray, points: np.ndarray,
+           owner: np.ndarray, viewers: np.ndarray) -> np.ndarray:
+    """(m,) front yaw (rad, map frame) of m objects, NaN where unknown.
+
+    categories (m,) str; centers, sizes (m, 3) and yaws (m,) their boxes; points (N, 3) map-frame
+    points of their masks with owner (N,) the object index of each (-1: none); viewers (m, 2) the
+    mean position of the cameras that saw each object.
+    """
+    m = len(centers)
+    out = np.full(m, np.nan)
+    if m == 0:
+        return out
+    how = np.array([FRONT_FROM.get(str(c), "") for c in categories])
+    bottom = centers[:, 2] - sizes[:, 2] / 2.0
+    sel = owner >= 0
+    o, p = owner[sel], points[sel]
+    high = p[:, 2] > bottom[o] + HIGH * sizes[o, 2]
+    n_high = np.bincount(o[high], minlength=m)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        hx = np.bincount(o[high], p[high, 0], minlength=m) / n_high
+        hy = np.bincount(o[high], p[high, 1], minlength=m) / n_high
+    back = np.c_[centers[:, 0] - hx, centers[:, 1] - hy]
+    use_back = (how == "back") & (n_high >= MIN_HIGH) & (np.hypot(back[:, 0], back[:, 1]) >= MIN_OFFSET)
+    ang = np.arctan2(back[:, 1], back[:, 0])
+    quarter = np.round((ang - yaws) / (np.pi / 2))
+    out = np.where(use_back, wrap_angle(yaws + quarter * np.pi / 2), out)
+    view = viewers - centers[:, :2]
+    use_view = (how == "viewer") & np.all(np.isfinite(viewers), axis=1)
+    half = np.round((np.arctan2(view[:, 1], view[:, 0]) - yaws) / np.pi)
+    return np.where(use_view, wrap_angle(yaws + half * np.pi), out)
