@@ -28,10 +28,10 @@ import numpy as np
 from ambinav.errors import AmbinavError, InputError, NotFoundError
 from ambinav.geometry.camera import Pose2D
 from ambinav.mapping.objectmap import ObjectMap
+from ambinav.web.robot import Robot, mission_executor
 from ambinav.web.store import MapRecord, Store
 
 LOG = logging.getLogger(__name__)
-MAX_DRIVEN = 4000  # poses kept of the live driven path
 BACKENDS = ("sim", "ros2", "ros1")
 
 
@@ -106,89 +106,6 @@ class Job:
                 "message": self.message, "error": self.error, "started": self.started, "finished": self.finished}
 
 
-class Robot:
-    """The navigator the missions drive, with what the page shows live: the pose, the goal,
-    the planned path and the path driven in the current (or last) mission."""
-
-    name = "console"
-
-    def __init__(self, console: Console, navigator):
-        self.console = console
-        self.inner = navigator
-        self.name = navigator.name
-        self.goal: Pose2D | None = None
-        self.planned: np.ndarray | None = None
-        self.driven: list[list[float]] = []
-        self.remaining: float | None = None
-        self.moving = False
-        self.mission: str | None = None
-        self._fallback_pose: Pose2D | None = None
-
-    def current_pose(self) -> Pose2D | None:
-        return self.inner.current_pose() or self._fallback_pose
-
-    def navigate(self, goal: Pose2D, *, cancel=None, feedback=None):
-        from ambinav.navigation.planner import plan
-
-        start = self.current_pose()
-        self.goal, self.driven, self.remaining = goal, [], None
-        self.planned = None
-        cmap = self.console.costmap()
-        if start is not None and cmap is not None:
-            try:
-                self.planned = plan(cmap, start, goal)
-            except InputError:
-                self.planned = None
-        traj = getattr(self.inner, "trajectory", None)
-        mark = len(traj) if traj is not None else 0
-
-        def on_feedback(info: dict) -> None:
-            if info.get("pose") is not None:
-                self._fallback_pose = Pose2D(*info["pose"][:3])
-                if traj is None and len(self.driven) < MAX_DRIVEN:
-                    self.driven.append([round(v, 3) for v in info["pose"][:2]])
-            if info.get("distance_remaining") is not None:
-                self.remaining = float(info["distance_remaining"])
-            if feedback is not None:
-                feedback(info)
-
-        self.moving = True
-        follower = None
-        if traj is not None:  # the simulator records every step: show it while it drives
-            stop = threading.Event()
-
-            def follow():
-                while not stop.wait(0.1):
-                    self.driven = [[round(p.x, 3), round(p.y, 3)] for p in traj[mark::2][-MAX_DRIVEN:]]
-            follower = threading.Thread(target=follow, daemon=True)
-            follower.start()
-        try:
-            result = self.inner.navigate(goal, cancel=cancel, feedback=on_feedback)
-        finally:
-            self.moving = False
-            if follower is not None:
-                stop.set()
-                follower.join()
-                self.driven = [[round(p.x, 3), round(p.y, 3)] for p in traj[mark::2][-MAX_DRIVEN:]]
-                if len(traj) > mark:
-                    self.driven.append([round(traj[-1].x, 3), round(traj[-1].y, 3)])
-            pose = self.current_pose()
-            if pose is not None:
-                self.console.store.put("robot_pose", pose.as_list())
-        return result
-
-    def close(self) -> None:
-        self.inner.close()
-
-    def to_dict(self) -> dict:
-        pose = self.current_pose()
-        return {"backend": self.name, "pose": None if pose is None else [round(v, 3) for v in pose.as_list()],
-                "moving": self.moving, "mission": self.mission,
-                "goal": None if self.goal is None else [round(v, 3) for v in self.goal.as_list()],
-                "planned": None if self.planned is None else np.round(self.planned, 3).tolist(),
-                "driven": self.driven, "remaining": None if self.remaining is None else round(self.remaining, 2)}
-
-
 class Console:
     """See the module docstring. Public methods raise AmbinavError subclasses for user errors."""
 
@@ -249,7 +166,8 @@ class Console:
         with self.lock:
             self._set_map(rec)
         job.message, job.progress = "connecting to the robot", 0.97
-        self.robot = Robot(self, self._navigator(rec))
+        self.robot = Robot(self._navigator(rec), costmap=self.costmap,
+                           on_stop=lambda pose: self.store.put("robot_pose", pose.as_list()))
         self._runner = threading.Thread(target=self._run_missions, daemon=True, name="missions")
         self._runner.start()
         job.message = f"ready: map {rec.id} with {len(rec.omap.objects)} objects"
@@ -343,15 +261,7 @@ class Console:
     # -- missions ------------------------------------------------------------------------------
 
     def _run_missions(self) -> None:
-        from ambinav.mission.execute import NavigationExecutor
-
-        cache = self._cache
-        executor = NavigationExecutor(self.robot, cache=cache)
-
-        def run(m, cancel):
-            self.robot.mission = m.id
-            return executor(m, cancel)
-
+        run = mission_executor(self.robot, self._cache)
         while not self._stop.is_set():
             try:
                 self.sched.run(run, stop=self._stop, poll=0.2)

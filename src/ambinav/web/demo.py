@@ -94,13 +94,14 @@ def run_demo(out: str | Path, *, space: str = "meeting-room-1", seed: int = 0, p
     """Run every stage; write report.html and summary.json into ``out``; return the summary."""
     from ambinav.mapping.occupancy import OccupancyGrid
     from ambinav.mapping.sweep import load_sweep
-    from ambinav.mission.execute import MapCache, NavigationExecutor, check_mission
+    from ambinav.mission.execute import MapCache, check_mission
     from ambinav.mission.model import Mission, parse_when
     from ambinav.mission.scheduler import Scheduler
     from ambinav.navigation.base import make_navigator
     from ambinav.navigation.planner import path_length, plan
     from ambinav.sim.generate import generate_scene
     from ambinav.sim.scene import load_scene
+    from ambinav.web.robot import Robot, mission_executor
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -133,16 +134,17 @@ def run_demo(out: str | Path, *, space: str = "meeting-room-1", seed: int = 0, p
                                     map=str(map_path), grid=str(grid_path)),
                             validate=check_mission(cache))
     nav = make_navigator("sim", scene=scene, grid=OccupancyGrid.load(grid_path), omap=omap)
+    robot = Robot(nav, costmap=lambda: cache.costmap(mission))
     start = nav.current_pose()
     with stage("plan"):
         choice = cache.goal(mission, start)
         planned = plan(cache.costmap(mission), start, choice.pose)
     with stage("drive"):
-        sched.run(NavigationExecutor(nav, cache=cache), until_idle=True, poll=0.05)
+        sched.run(mission_executor(robot, cache), until_idle=True, poll=0.05)
     done = sched.get(mission.id)
     sched.close()
     final = nav.current_pose()
-    goal = done.goal or choice.pose
+    goal = robot.goal or done.goal or choice.pose  # the goal last driven to (it may be chosen again)
     dist = math.hypot(final.x - goal.x, final.y - goal.y)
     scene_target = next((sid for sid, name in truth_ids.items() if name == target), None)
     driven = np.array([[p.x, p.y] for p in nav.trajectory])
@@ -153,7 +155,8 @@ def run_demo(out: str | Path, *, space: str = "meeting-room-1", seed: int = 0, p
     transcript = session.transcript()
     summary = {
         "target": target, "scene_target": scene_target, "arrived": done.status.value == "succeeded",
-        "mission": {"id": done.id, "status": done.status.value, "reason": done.reason},
+        "mission": {"id": done.id, "status": done.status.value, "reason": done.reason,
+                    "retried": list(robot.notes)},
         "distance_to_goal": round(dist, 3), "goal": [round(v, 3) for v in goal.as_list()],
         "final_pose": [round(v, 3) for v in final.as_list()], "start_pose": [round(v, 3) for v in start.as_list()],
         "planned_length": round(path_length(planned), 3), "driven_length": round(_length(driven), 3),
@@ -240,7 +243,8 @@ img.map{{max-width:100%;border-radius:4px}} table{{border-collapse:collapse}} td
 <div>{status}; {s["turns"]} turns; {s["objects"]} objects mapped; {s["timings"]["total"]:.1f} s in all</div></header>
 <main>
 <section><h2>Dialogue</h2>{"".join(chat)}
-<p>Mission {e(s["mission"]["id"])}: {e(s["mission"]["status"])} — {e(s["mission"]["reason"] or "")}</p></section>
+<p>Mission {e(s["mission"]["id"])}: {e(s["mission"]["status"])} — {e(s["mission"]["reason"] or "")}</p>
+{"".join(f'<p class="cands">{e(n)}</p>' for n in s["mission"].get("retried", []))}</section>
 <section><h2>Map, planned and driven path</h2><img class="map" src="{e(s["images"]["map"])}" alt="map">
 <div class="legend"><span style="color:#006ee6">- - planned ({s["planned_length"]:.2f} m)</span>
 <span style="color:#14a03c">— driven ({s["driven_length"]:.2f} m)</span><span style="color:#e67800">○ goal</span>
