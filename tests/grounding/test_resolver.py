@@ -99,3 +99,16 @@ def test_cached_gaps_match_the_direct_computation(room):
     chairs = ix.where(["chair"])
     assert list(chairs) == [i for i, c in enumerate(ix.cat) if c == "chair"]
     assert ix.where(["chair", "piano"]).tolist() == chairs.tolist() and len(ix.where(["piano"])) == 0
+
+
+@pytest.mark.parametrize("text, want", [("go to the chiar by the windw", "'chiar' as 'chair'"),
+                                        ("teh red chair on the rigth pls", "'rigth' as 'right'")])
+def test_slips_are_read_as_the_word_meant_and_said(room, text, want):
+    res = DialogueSession(room).turn(text)
+    assert want in res.reply and res.candidates and not res.not_understood
+    assert set(res.candidates) <= {o.id for o in room.objects if o.category == "chair"}
+
+
+def test_unknown_words_are_not_forced_into_known_ones(room):
+    res = DialogueSession(room).turn("go to the red chair and frobnicate")
+    assert res.not_understood == ["frobnicate"]

@@ -169,7 +169,11 @@ class Evaluator:
         return unknown
 
     def c_style(self, c, S, plural=False):
-        return np.array([c.value in self.ix.styles[i] for i in S], bool)
+        got = np.array([c.value in self.ix.styles[i] for i in S], bool)
+        if not got.any() and c.text in lx.ADJECTIVES:
+            # "the high table" where only chairs have the style 'high': the word's everyday sense
+            return self.c_adj(Constraint("adj", lx.ADJECTIVES[c.text], text=c.text), S)
+        return got
 
     def gradable(self, S: np.ndarray, dim: str) -> np.ndarray:
         ix = self.ix

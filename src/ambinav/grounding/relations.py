@@ -91,12 +91,22 @@ def inside(ix: MapIndex, P, A):
         if not ix.flat else _inside(ix, P, A, 0.0).any(axis=1)
 
 
+def _under_matrix(ix: MapIndex, P, A):
+    """(p, a) True where P[i] is under A[j]: below its bottom, or - a table's or bench's box
+    reaches the floor on its legs - within its footprint and well below its top surface."""
+    inside = _inside(ix, P, A, 0.1)
+    below_box = (ix.top[P][:, None] <= ix.bottom[A][None] + 0.1) & (ix.center[P, 2][:, None] < ix.center[A, 2][None])
+    below_top = (ix.top[P][:, None] <= ix.top[A][None] - 0.1) & (ix.bottom[P][:, None] < ix.bottom[A][None] + 0.1) \
+        & (ix.size[A, 2][None] >= 0.4)
+    out = inside & (below_box | below_top)
+    out[P[:, None] == A[None]] = False
+    return out
+
+
 def under(ix: MapIndex, P, A):
     if ix.flat:
         raise Unsupported("the map has no heights, so I cannot tell what is under what")
-    out = _inside(ix, P, A, 0.1) & (ix.top[P][:, None] <= ix.bottom[A][None] + 0.1) & \
-        (ix.center[P, 2][:, None] < ix.center[A, 2][None])
-    return out.any(axis=1)
+    return _under_matrix(ix, P, A).any(axis=1)
 
 
 def above(ix: MapIndex, P, A):
@@ -104,7 +114,7 @@ def above(ix: MapIndex, P, A):
         raise Unsupported("the map has no heights, so I cannot tell what is above what")
     out = _inside(ix, P, A, 0.3) & (ix.bottom[P][:, None] >= ix.top[A][None] - TOUCH)
     out[P[:, None] == A[None]] = False
-    return out.any(axis=1)
+    return out.any(axis=1) | _under_matrix(ix, A, P).any(axis=0)
 
 
 def below(ix: MapIndex, P, A):
@@ -112,7 +122,7 @@ def below(ix: MapIndex, P, A):
         raise Unsupported("the map has no heights, so I cannot tell what is below what")
     out = _inside(ix, P, A, 0.3) & (ix.top[P][:, None] <= ix.bottom[A][None] + TOUCH)
     out[P[:, None] == A[None]] = False
-    return out.any(axis=1)
+    return out.any(axis=1) | _under_matrix(ix, P, A).any(axis=1)
 
 
 def _front_cone(ix: MapIndex, P, A, sign: float):

@@ -152,6 +152,8 @@ class MapResolver:
                              f"{'them' if len(cur_idx) > 1 else 'it'}.")
             got = kept
         got = np.array(sorted(set(got.tolist()), key=lambda i: ix.ids[i]), int)
+        if q.corrected:
+            notes.insert(0, "I read " + ", ".join(f"'{a}' as '{b}'" for a, b in q.corrected[:4]) + ".")
         if q.unknown:
             notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
         res = self._reply(ix, voc, ev, got, notes, ctx)
@@ -160,7 +162,7 @@ class MapResolver:
         if ev.before_selection is not None and len(ev.before_selection) > len(got):
             res.alternatives = [ix.ids[i] for i in ev.before_selection]
         res.not_understood = list(q.unknown)
-        res.confidence = q.confidence * (0.8 if ev.notes else 1.0)
+        res.confidence = q.confidence * (0.8 if ev.notes else 1.0) * (0.9 if q.corrected else 1.0)
         return res
 
     # -- replies -------------------------------------------------------------------------------

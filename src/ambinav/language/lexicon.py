@@ -313,3 +313,19 @@ PLACES = {"kitchen", "bathroom", "bedroom", "hallway", "corridor", "office", "lo
           "reception", "hall", "room", "meeting room", "classroom", "cafeteria", "lab", "garage",
           "living room", "dining room", "toilet", "restroom", "balcony", "elevator", "lift", "stairs",
           "charging station", "dock", "home", "base"}
+
+# Chat spellings and slips read as the word meant (longer slips are matched by similarity).
+SPELLINGS = {"pls": "please", "plz": "please", "teh": "the", "u": "you", "ur": "your", "thx": "thanks",
+             "hte": "the", "adn": "and", "nd": "and", "n": "and", "r": "are", "cn": "can", "2nd": "second",
+             "3rd": "third", "1st": "first", "nxt": "next", "lft": "left", "rght": "right"}
+
+
+def known_words() -> set[str]:
+    """Every word some table of this module knows, alone or inside a phrase."""
+    tables = (SYNONYMS, NUMBERS, ORDINALS, COLORS, ADJECTIVES, SUPERLATIVES, RELATIONS, POSITIONS,
+              VIEWER_WORDS, NEGATIONS, FILLERS, CORRECTIONS, KNOWN_NOUNS, PLACES, SHADE_WORDS)
+    words = {w for t in tables for phrase in t for w in phrase.split()}
+    words |= {w for alts in SYNONYMS.values() for phrase in alts for w in phrase.split()}
+    return words | set(ORDINAL_NAMES) | {"one", "ones", "it", "that", "this", "them", "those", "these",
+                                         "there", "and", "plus", "also", "but", "from", "of", "left",
+                                         "right", "front", "back", "middle", "end", "rear", "door"}

@@ -86,6 +86,7 @@ class Query:
     leading_no: bool = False
     unknown: list[str] = field(default_factory=list)
     n_known: int = 0
+    corrected: list[tuple[str, str]] = field(default_factory=list)  # (as typed, as read) for slips
 
     @property
     def confidence(self) -> float:
@@ -151,6 +152,8 @@ class _Parser:
             k = t.kind
             if k not in ("filler", "unknown", "comma"):
                 q.n_known += 1
+                if t.said is not None:
+                    q.corrected.append((t.said, t.text))
             handler = getattr(self, f"on_{k}", None)
             if handler is not None:
                 handler(t, i)

@@ -11,6 +11,7 @@ break a parse, they lower its confidence and are reported.
 
 from __future__ import annotations
 
+import difflib
 import re
 import unicodedata
 from dataclasses import dataclass, field
@@ -26,6 +27,7 @@ class Token:
     kind: str  # id cat noun place color adj super rel pos ord num neg corr viewer pron one and comma from filler unknown
     text: str
     value: object = None
+    said: str | None = None  # the word as typed, when it was a slip read as ``text`` ("chiar")
 
 
 def _norm_id(s: str) -> str:
@@ -76,6 +78,10 @@ class Vocabulary:
         heads = [c for c in self.categories if c.endswith(" " + noun)]
         if heads:
             return heads
+        # a closed compound: "bench" for a workbench, "shelf" for a bookshelf
+        heads = [c for c in self.categories if len(noun) >= 4 and c.endswith(noun) and " " not in c]
+        if heads and noun in lx.KNOWN_NOUNS:
+            return heads
         syn = dict(lx.SYNONYMS)
         if self.desk_is_table:
             syn.update(lx.DESK_TABLE)
@@ -85,14 +91,45 @@ class Vocabulary:
         return found
 
     def tokenize(self, text: str) -> list[Token]:
-        words = normalize(text).split()
+        said = normalize(text).split()
+        words = [self.spelled(w) for w in said]
         out: list[Token] = []
         i = 0
         while i < len(words):
             tok, n = self._longest(words, i)
+            if n == 1 and words[i] != said[i]:
+                tok = Token(tok.kind, tok.text, tok.value, said=said[i])
             out.append(tok)
             i += n
         return _modal_can(_merge_ids(out, self), words)
+
+    def spelled(self, word: str) -> str:
+        """The word meant by a slip ('chiar' -> 'chair', 'pls' -> 'please'); known words stay."""
+        memo = self.__dict__.setdefault("_spelling_memo", {})
+        if word not in memo:
+            memo[word] = self._spelled(word)
+        return memo[word]
+
+    def _spelled(self, word: str) -> str:
+        if word in lx.SPELLINGS:
+            return lx.SPELLINGS[word]
+        known = self.__dict__.get("_known")
+        if known is None:
+            known = lx.known_words() | {w for c in self.categories for w in c.split()} | set(self.styles)
+            by_first: dict[str, list[str]] = {}
+            for w in sorted(known):
+                if len(w) >= 4:
+                    by_first.setdefault(w[0], []).append(w)
+            self.__dict__["_known"], self.__dict__["_by_first"] = known, by_first
+        if len(word) < 4 or word in known or _norm_id(word) in self.ids or not word.isalpha() \
+                or lx.singular(word) in known:
+            return word
+        # slips keep the first letter, or swap the first two ('hcair'); lengths differ by one at most
+        by_first = self.__dict__["_by_first"]
+        pool = [w for w in by_first.get(word[0], []) + by_first.get(word[1], [])
+                if abs(len(w) - len(word)) <= 1 and (w[0] == word[0] or w[:2] == word[1::-1])]
+        near = difflib.get_close_matches(word, pool, n=1, cutoff=0.8)
+        return near[0] if near else word
 
     def _longest(self, words: list[str], i: int) -> tuple[Token, int]:
         # phrases recur across turns and across the robot's own checked descriptions: look each up once
