@@ -153,7 +153,7 @@ class _Parser:
             if k not in ("filler", "unknown", "comma"):
                 q.n_known += 1
                 if t.said is not None:
-                    q.corrected.append((t.said, t.text))
+                    q.corrected += [(a, b) for a, b in zip(t.said.split(), t.text.split(), strict=False) if a != b]
             handler = getattr(self, f"on_{k}", None)
             if handler is not None:
                 handler(t, i)

@@ -97,8 +97,8 @@ class Vocabulary:
         i = 0
         while i < len(words):
             tok, n = self._longest(words, i)
-            if n == 1 and words[i] != said[i]:
-                tok = Token(tok.kind, tok.text, tok.value, said=said[i])
+            if words[i:i + n] != said[i:i + n]:
+                tok = Token(tok.kind, tok.text, tok.value, said=" ".join(said[i:i + n]))
             out.append(tok)
             i += n
         return _modal_can(_merge_ids(out, self), words)
