@@ -87,3 +87,12 @@ def test_box_yaw_turns_the_table_ends():
                       "yaw": math.pi / 2},
                      _chair("n", 3.0, 4.3), _chair("e", 3.7, 3.0)]}
     assert DialogueSession(ObjectMap.from_dict(d)).turn("the chair at the end of the table").candidates == ["n"]
+
+
+def test_stored_shades_win_over_their_family():
+    d = {"objects": [_chair("a", 1, 1, color="navy"), _chair("b", 2, 1, color="blue"),
+                     _chair("c", 3, 1, color="silver"), _chair("e", 4, 1, color="gray")]}
+    omap = ObjectMap.from_dict(d)
+    assert DialogueSession(omap).turn("the navy chair").candidates == ["a"]
+    assert DialogueSession(omap).turn("the gray chair").candidates == ["e"]
+    assert DialogueSession(omap).turn("the grey or silver chair").candidates  # never empty-handed

@@ -62,3 +62,9 @@ def test_time_spans_are_what_the_date_parser_reads(text, spans):
 def test_second_is_not_a_time():
     assert parse_mission("go to the second chair from the left", now=NOW).time is None
     assert parse_mission("on Monday at 10 am check the tv", now=NOW).time == "2026-12-14T10:00"
+
+
+def test_the_request_clause_names_the_object():
+    m = parse_mission("I'm thirsty for some water, please bring me the bottle", now=NOW)
+    assert (m.action, m.category) == ("bring", "bottle")
+    assert parse_mission("Go to the chair, the one by the window", now=NOW).category == "chair"

@@ -48,3 +48,29 @@ def test_negation_corrections_and_ids():
 def test_unknown_words_lower_confidence_but_parse():
     q = parse("the flurbish chair by the zorp window", VOC)
     assert q.np.categories and q.unknown == ["flurbish", "zorp"] and q.confidence < 1
+
+
+def test_can_you_is_a_request_not_a_trash_can():
+    np_ = parse("can you go to one of the chairs", VOC).np
+    assert np_.categories == ["chair", "office chair"]
+
+
+def test_an_anchor_one_is_of_the_targets_kind():
+    c = parse("the chair between the red one and the blue one", VOC).np.constraints[0]
+    assert [a.categories for a in c.anchors] == [["chair", "office chair"]] * 2
+
+
+def test_just_left_of_adds_the_nearest():
+    kinds = [(c.kind, c.value) for c in parse("the sofa just to the left of the tv", VOC).np.constraints]
+    assert kinds == [("rel", "left_of"), ("super", ("distance", -1))]
+
+
+def test_comparatives_and_far_left():
+    c = parse("the one nearer the window", VOC).np.constraints[0]
+    assert c.value == ("distance", -1) and c.anchors[0].categories == ["window"]
+    assert parse("the chair on the far left", VOC).np.constraints[0].value == "left"
+
+
+def test_shades_are_one_colour_word():
+    toks = [(t.kind, t.text, t.value) for t in VOC.tokenize("the light blue chair")]
+    assert toks[1] == ("color", "light blue", "blue")

@@ -147,8 +147,9 @@ class Evaluator:
             return np.isin(col, list(lx.LIGHT_COLORS))
         said = color_shade(c.text) if c.text else want
         shade = self.ix.color_name[S] == said
-        if said != want and shade.any():
-            return shade  # "the navy one" among blue ones: the shade, when the map stores it
+        if shade.any() and (said != want or (col[~shade] == want).any()):
+            # "the navy one" among blue ones, or "the gray one" beside silver ones: the shade as stored
+            return shade
         exact = col == want
         if exact.any() or c.negated or self.fixed_colors:
             return exact

@@ -180,6 +180,9 @@ SUPERLATIVES = {
     "narrowest": ("width", -1),
     "closest": ("distance", -1), "nearest": ("distance", -1), "farthest": ("distance", 1),
     "furthest": ("distance", 1), "most distant": ("distance", 1),
+    # comparatives pick one of two the same way ("the one nearer the window")
+    "nearer": ("distance", -1), "closer": ("distance", -1), "farther": ("distance", 1),
+    "further": ("distance", 1),
     "leftmost": ("lateral", 1), "left most": ("lateral", 1), "rightmost": ("lateral", -1),
     "right most": ("lateral", -1), "frontmost": ("depth", -1), "front most": ("depth", -1),
     "backmost": ("depth", 1), "rearmost": ("depth", 1),
@@ -250,6 +253,10 @@ POSITIONS = {
     "in the back": "back", "at the back": "back", "in the rear": "back", "at the rear": "back",
     "in the corner": "corner", "in a corner": "corner", "in the corners": "corner",
     "at the end": "end", "at the end of the row": "end", "at the edge": "end",
+    "on the far left": "left", "at the far left": "left", "to the far left": "left", "far left": "left",
+    "on the very left": "left", "furthest left": "left",
+    "on the far right": "right", "at the far right": "right", "to the far right": "right",
+    "far right": "right", "on the very right": "right", "furthest right": "right",
 }
 # Words for the viewer (the robot, and the speaker standing by it).
 VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the robot", "where you are",
@@ -278,6 +285,7 @@ them him her his their theirs being have has had having located sitting standing
 kept lying stands sits lies set positioned one, also, which, that, to, is, seems seem seemed
 looks looked appear appears appeared needs, should, must, also, so, really, definitely certainly
 probably maybe perhaps possibly hopefully surely obviously clearly literally basically
+wait oops whoops sorry, excuse pardon hang mistake my bad immediately directly
 clean wipe open close shut switch turn check inspect examine tidy bring fetch deliver give hand
 """.split())
 CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other": "other",

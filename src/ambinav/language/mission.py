@@ -83,6 +83,7 @@ def split_mission(text: str, voc: Vocabulary | None = None,
     # "go to the shade to close them": the purpose clause names the action, not the object
     rest = re.sub(r"\bto\s+(close|open|clean|wipe|check|turn\s+\w+|switch\s+\w+|shut)\b.*$", " ", rest,
                   flags=re.I)
+    rest = _action_clause(rest, voc)
     q = parse(rest, voc)
     np_ = q.np
     if np_.categories:
@@ -170,6 +171,25 @@ def _spelled_out(text: str) -> str:
     """Phrases dateparser does not read, in words it does ("half an hour" -> "30 minutes")."""
     t = re.sub(r"\bhalf an hour\b", "30 minutes", text, flags=re.I)
     return re.sub(r"\ba quarter of an hour\b", "15 minutes", t, flags=re.I)
+
+
+def _action_clause(text: str, voc: Vocabulary) -> str:
+    """'I'd like a cup of tea, take me to the kettle': the object is the one the request names.
+
+    When the first clause that asks for something comes after others that do not, and it names
+    an object, the text from it on describes the target; the clauses before give the reason.
+    """
+    parts = re.split(r"\s*[,;]\s*", text)
+    if len(parts) < 2:
+        return text
+    for k, part in enumerate(parts):
+        if any(re.search(p, normalize(part)) for _, p in ACTIONS):
+            if k == 0:
+                return text
+            tail = ", ".join(parts[k:])
+            np_ = parse(tail, voc).np
+            return tail if (np_.categories or np_.ids or np_.missing) else text
+    return text
 
 
 def _position(text: str, noun: str | None) -> str | None:

@@ -18,6 +18,7 @@ from ambinav.language.vocab import Token, Vocabulary
 _WEAK_PREPOSITIONS = {"at", "on", "in", "over", "around", "along", "with", "by", "before", "from",
                       "upon", "onto", "against"}
 _SELECTING_RELS = {"closest", "farthest"}
+_ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
 
 @dataclass
@@ -327,6 +328,10 @@ class _Parser:
         c.trailing = t.value in _SELECTING_RELS and owner is not head and not self._relative_clause(i)
         owner.constraints.append(c)
         self.open_anchor(c)
+        if self.prev_word in ("just", "immediately", "directly") and t.value in _ADJACENT_RELS:
+            # "just to the left of the yellow one": the nearest of those to its left
+            owner.constraints.append(Constraint("super", ("distance", -1), anchors=[self.anchor],
+                                                text=f"{self.prev_word} {t.text}"))
 
     def _relative_clause(self, i: int) -> bool:
         """'... the table that is closest to the door': the clause marks the anchor explicitly."""
