@@ -66,13 +66,30 @@ def lab(rgb: np.ndarray) -> np.ndarray:
                         cv2.COLOR_RGB2Lab)[0]
 
 
-def name_pixels(rgb: np.ndarray) -> np.ndarray:
-    """(n,) index into ``words()`` naming each (n, 3) uint8 RGB pixel."""
-    L = lab(rgb)
+def _name_lab(L: np.ndarray) -> np.ndarray:
     chroma = np.hypot(L[:, 1], L[:, 2])
     gray = np.where(L[:, 0] < BLACK_BELOW, 0, np.where(L[:, 0] > WHITE_ABOVE, 2, 1))
     d = (((L[:, None, :] - _LAB[None]) * np.array([L_WEIGHT, 1.0, 1.0], np.float32)) ** 2).sum(axis=2)
     return np.where(chroma < CHROMA_MIN, gray, _TO_WORD[np.argmin(d, axis=1)])
+
+
+_LUT_BITS = 5
+_lut: np.ndarray | None = None
+
+
+def name_pixels(rgb: np.ndarray) -> np.ndarray:
+    """(n,) index into ``words()`` naming each (n, 3) uint8 RGB pixel.
+
+    Through a table over RGB quantised to 5 bits a channel (built once, on first use): naming
+    is then one lookup per pixel.
+    """
+    global _lut
+    if _lut is None:
+        q = (np.arange(1 << _LUT_BITS) + 0.5) * (256 >> _LUT_BITS)
+        grid = np.stack(np.meshgrid(q, q, q, indexing="ij"), -1).reshape(-1, 3)
+        _lut = _name_lab(lab(grid.astype(np.uint8))).astype(np.uint8)
+    q = np.asarray(rgb, np.uint8).reshape(-1, 3) >> (8 - _LUT_BITS)
+    return _lut[(q[:, 0].astype(np.int32) << (2 * _LUT_BITS)) | (q[:, 1].astype(np.int32) << _LUT_BITS) | q[:, 2]]
 
 
 def words() -> list[str]:
@@ -87,15 +104,15 @@ def color_name(rgb: np.ndarray) -> str | None:
     return vote(np.zeros(len(rgb), int), name_pixels(rgb), 1)[0]
 
 
-def exposure_gain(rgb: np.ndarray, q: float = 90.0, target: float = 235.0, max_gain: float = 3.0,
-                  step: int = 4) -> float:
-    """The factor that brings a view's (H, W, 3) uint8 bright surfaces (the ``q`` percentile of
+def exposure_gain(rgb: np.ndarray, q: float = 0.9, target: float = 235.0, max_gain: float = 3.0,
+                  step: int = 8) -> float:
+    """The factor that brings a view's (H, W, 3) uint8 bright surfaces (the ``q`` quantile of
     the brightest channel over every ``step``-th pixel, saturated lamps left out) near white:
     indoor light and exposure darken every colour by about as much, and rooms are mostly light
     walls. Never below 1."""
-    top = rgb[::step, ::step].max(axis=2)
+    top = rgb[::step, ::step].max(axis=2).ravel()
     lit = top[top < 250]
-    ref = float(np.percentile(lit, q)) if lit.size else 255.0
+    ref = float(np.partition(lit, int(q * (len(lit) - 1)))[int(q * (len(lit) - 1))]) if lit.size else 255.0
     return min(max(target / max(ref, 1.0), 1.0), max_gain)
 
 

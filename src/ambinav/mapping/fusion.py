@@ -86,71 +86,78 @@ class Observations:
         return len(self.view)
 
 
-@dataclass(frozen=True)
-class Cuts:
-    """Which sides of a detection's box are cut — by the image border or by something nearer
-    in front (an occluder) — so that the seen extent there is only a bound."""
-
-    left: bool = False
-    right: bool = False
-    top: bool = False
-    bottom: bool = False
-    bottom_occluded: bool = False  # cut at the bottom by an occluder, not the image border
-
-    @property
-    def sideways(self) -> bool:
-        return self.left or self.right
+CUT_SIDES = ("left", "right", "top", "bottom")
 
 
-def find_cuts(depth: np.ndarray, box, z_near: float, height_of=None, mask: np.ndarray | None = None,
-              band: int = 3, margin: float = 0.15, share: float = 0.3) -> Cuts:
-    """Cuts of ``box`` [x1, y1, x2, y2] in a z-depth image (H, W); 0, NaN, negative = no reading.
+def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, det: np.ndarray,
+              z_near: np.ndarray, height_of=None, band: int = 3, lines: int = 32, margin: float = 0.15,
+              share: float = 0.3) -> dict[str, np.ndarray]:
+    """Which sides of n detection boxes are cut — by the image border or by something nearer in
+    front (an occluder) — so that the seen extent there is only a bound. All boxes at once.
 
-    A side is cut when the box touches the image border there, or when on ``share`` of the
-    lines (rows for the left and right sides, columns for the top and bottom) where the object
-    reaches that edge, a reading in the ``band`` pixels just outside is nearer than the object's
-    own edge there by ``margin`` and above the floor: an occluding contour. The object's edge is
-    its mask (H, W) bool within ``band`` pixels of the side; without a mask, every line, at
-    ``z_near``. ``height_of(u, v, z) -> (n,)`` gives map heights of pixels (the floor just below
-    an object is nearer than it but hides nothing).
+    depths: z-depth image (H, W) per view (0, NaN, negative = no reading); masks: per view the
+    (k, H, W) bool masks of its detections, or None; boxes (n, 4) [x1, y1, x2, y2]; view (n,),
+    det (n,) each box's view and index among that view's masks; z_near (n,) a near depth of the
+    object, its edge where there is no mask; ``height_of(u, v, z, view) -> (...)`` map heights
+    of pixels. On ``lines`` lines across each side (rows for left and right, columns for top and
+    bottom) where the object reaches that edge (its mask within ``band`` pixels of it), the side
+    is cut when on ``share`` of them a reading in the ``band`` pixels just outside is nearer than
+    the object's edge there by ``margin`` and above the floor (the floor just below an object is
+    nearer than it but hides nothing): an occluding contour.
+
+    Returns (n,) bool arrays ``left, right, top, bottom`` and ``bottom_occluded`` (cut at the
+    bottom by an occluder, not the image border).
     """
-    h, w = depth.shape
-    x1, y1, x2, y2 = (int(round(float(v))) for v in box)
-    x1, y1, x2, y2 = max(x1, 0), max(y1, 0), min(x2, w), min(y2, h)
-    b = band
-    sides = {  # (inside, outside, axis along which a line's pixels lie)
-        "left": ((slice(y1, y2), slice(x1, x1 + b)), (slice(y1, y2), slice(max(x1 - b, 0), x1)), 1),
-        "right": ((slice(y1, y2), slice(max(x2 - b, x1), x2)), (slice(y1, y2), slice(x2, x2 + b)), 1),
-        "top": ((slice(y1, y1 + b), slice(x1, x2)), (slice(max(y1 - b, 0), y1), slice(x1, x2)), 0),
-        "bottom": ((slice(max(y2 - b, y1), y2), slice(x1, x2)), (slice(y2, y2 + b), slice(x1, x2)), 0),
-    }
-
-    def occluded(side: str) -> bool:
-        inner, outer, axis = sides[side]
-        zo = depth[outer]
-        if zo.size == 0:
-            return False
-        if mask is None:
-            edge = np.full(zo.shape[1 - axis], z_near, np.float32)
-        else:
-            zi = depth[inner]
-            edge = np.where(mask[inner] & (zi > 0) & (zi < MAX_RANGE), zi, np.inf).min(axis=axis)
-        near = (zo > 0) & (zo < np.expand_dims(edge, axis) - margin)  # False for NaN (no reading) too
-        if not near.any():  # the usual case, decided cheaply
-            return False
-        if height_of is not None:
-            rr, cc = np.nonzero(near)
-            above = height_of(cc + outer[1].start, rr + outer[0].start, zo[rr, cc]) > FLOOR_CUT + 0.03
-            near[rr[~above], cc[~above]] = False
-        lines = np.isfinite(edge)
-        return np.count_nonzero(near.any(axis=axis) & lines) >= max(share * np.count_nonzero(lines), 1)
-
-    edge = int(EDGE_PX)
-    left_b, right_b = x1 <= edge, x2 >= w - edge
-    top_b, bottom_b = y1 <= edge, y2 >= h - edge
-    bottom_occ = not bottom_b and occluded("bottom")
-    return Cuts(left=left_b or occluded("left"), right=right_b or occluded("right"),
-                top=top_b or occluded("top"), bottom=bottom_b or bottom_occ, bottom_occluded=bottom_occ)
+    n = len(boxes)
+    if n == 0:
+        return {k: np.zeros(0, bool) for k in (*CUT_SIDES, "bottom_occluded")}
+    shape = np.array([depths[i].shape if depths[i] is not None else (1, 1) for i in view.tolist()])
+    h, w = shape[:, 0], shape[:, 1]
+    b = np.round(np.asarray(boxes, float)).astype(int)
+    x1, y1 = np.clip(b[:, 0], 0, w), np.clip(b[:, 1], 0, h)
+    x2, y2 = np.clip(b[:, 2], x1, w), np.clip(b[:, 3], y1, h)
+    t = (np.arange(lines) + 0.5) / lines
+    rows = (y1[:, None] + t * (y2 - y1)[:, None]).astype(int)[:, :, None]  # (n, K, 1)
+    cols = (x1[:, None] + t * (x2 - x1)[:, None]).astype(int)[:, :, None]
+    k_in, k_out = np.arange(band), np.arange(1, band + 1)
+    c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, K, band)
+    # (4 sides, n, K, band) pixel rows and columns just inside and just outside each side
+    r_in = np.stack(np.broadcast_arrays(rows, rows, c(y1) + k_in, c(y2) - 1 - k_in))
+    c_in = np.stack(np.broadcast_arrays(c(x1) + k_in, c(x2) - 1 - k_in, cols, cols))
+    r_out = np.stack(np.broadcast_arrays(rows, rows, c(y1) - k_out, c(y2) - 1 + k_out))
+    c_out = np.stack(np.broadcast_arrays(c(x1) - k_out, c(x2) - 1 + k_out, cols, cols))
+    zi = np.full(r_in.shape, np.nan, np.float32)
+    zo = np.full(r_in.shape, np.nan, np.float32)
+    mi = np.ones(r_in.shape, bool)
+    for fi in np.unique(view).tolist():
+        sel = np.flatnonzero(view == fi)
+        d = depths[fi]
+        if d is None:
+            continue
+        H, W = d.shape
+        ri, ci = np.clip(r_in[:, sel], 0, H - 1), np.clip(c_in[:, sel], 0, W - 1)
+        ro, co = r_out[:, sel], c_out[:, sel]
+        inside = (ro >= 0) & (ro < H) & (co >= 0) & (co < W)
+        zi[:, sel] = d[ri, ci]
+        zo[:, sel] = np.where(inside, d[np.clip(ro, 0, H - 1), np.clip(co, 0, W - 1)], np.nan)
+        if masks[fi] is not None:
+            mi[:, sel] = masks[fi][det[sel][None, :, None, None], ri, ci]
+    own = mi & (zi > 0) & (zi < MAX_RANGE)
+    edge = np.where(own, zi, np.inf).min(axis=3)  # (4, n, K): the object's nearest edge reading
+    no_mask = np.array([masks[fi] is None for fi in view.tolist()])
+    edge = np.where(no_mask[None, :, None], np.asarray(z_near, np.float32)[None, :, None], edge)
+    near = (zo > 0) & (zo < edge[..., None] - margin)  # False for NaN (no reading) too
+    if height_of is not None and near.any():
+        idx = np.nonzero(near)
+        above = height_of(c_out[idx], r_out[idx], zo[idx], view[idx[1]]) > FLOOR_CUT + 0.03
+        near[tuple(i[~above] for i in idx)] = False
+    reach = np.isfinite(edge)
+    hits = np.count_nonzero(near.any(axis=3) & reach, axis=2)
+    occluded = hits >= np.maximum(share * np.count_nonzero(reach, axis=2), 1)  # (4, n)
+    border = np.stack([x1 <= EDGE_PX, x2 >= w - EDGE_PX, y1 <= EDGE_PX, y2 >= h - EDGE_PX])
+    out = {side: border[i] | occluded[i] for i, side in enumerate(CUT_SIDES)}
+    out["bottom_occluded"] = ~border[3] & occluded[3]
+    return out
 
 
 def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> list[np.ndarray]:
@@ -170,7 +177,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     P (N, 3) points grouped by detection (detection i owns ``P[start[i]:start[i + 1]]``), cam
     (n, 3) camera centre of each detection's view, prior (n, 3) category size prior (NaN rows
     where unknown), cuts: (n,) bool arrays ``left, right, top, bottom, bottom_occluded`` (see
-    ``Cuts``), group (n,) optional labels (the category) of rows that share a size: where
+    ``find_cuts``), group (n,) optional labels (the category) of rows that share a size: where
     ``MIN_WHOLE`` of a group are seen whole, their median footprint replaces the prior for the
     group's partly hidden rows (a classroom's desks are alike, and unlike the default table).
     Returns (n, ...) arrays: center (3), size (3), yaw, n_points, visible (4, 2) footprint of the
@@ -290,31 +297,41 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     return out
 
 
-def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, steps: int = 30, d0: float = 0.02,
-             max_points: int = 200) -> np.ndarray:
+def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12, fine: int = 7,
+             d0: float = 0.02, max_points: int = 120) -> np.ndarray:
     """(n,) yaw in [0, pi/2) of the rectangle that best fits each row's kept points (n, M).
 
-    The closeness criterion of L-shape fitting (Zhang et al., IV 2017): over ``steps`` angles,
-    the one whose rectangle has the points nearest its edges, each point scoring
-    1 / max(distance to the nearest edge, ``d0``). A minimum-area rectangle turns diagonal when
-    a box shows a long face and a short one; this does not. At most ``max_points`` per row.
+    The closeness criterion of L-shape fitting (Zhang et al., IV 2017): the angle whose
+    rectangle has the points nearest its edges, each point scoring 1 / max(distance to the
+    nearest edge, ``d0``); searched over ``coarse`` angles, then ``fine`` ones around the best.
+    A minimum-area rectangle turns diagonal when a box shows a long face and a short one; this
+    does not. At most ``max_points`` points per row.
     """
     n, M = dx.shape
-    sub = slice(None, None, max(1, M // max_points))
-    x, y, k = dx[:, sub], dy[:, sub], keep[:, sub]
-    best, yaw = np.full(n, -np.inf), np.zeros(n)
-    for t in np.arange(steps) * (np.pi / 2 / steps):
-        c, s = math.cos(t), math.sin(t)
-        d = None
-        for a in (x * c + y * s, y * c - x * s):
-            a_max = np.where(k, a, -np.inf).max(axis=1, keepdims=True)
-            a_min = np.where(k, a, np.inf).min(axis=1, keepdims=True)
-            e = np.minimum(a_max - a, a - a_min)
-            d = e if d is None else np.minimum(d, e)
-        score = np.where(k, 1.0 / np.maximum(d, d0), 0.0).sum(axis=1)
-        better = score > best
-        best[better], yaw[better] = score[better], t
-    return yaw
+    # max_points spread evenly over each row's own points (rows are padded to the longest)
+    count = np.maximum(np.count_nonzero(np.isfinite(dx), axis=1), 1)
+    m = min(max_points, M)
+    cols = ((np.arange(m) + 0.5) * count[:, None] / m).astype(int)
+    rows = np.arange(n)[:, None]
+    x, y, k = (a[rows, cols][:, None, :] for a in (dx, dy, keep))  # (n, 1, m)
+    step = np.pi / 2 / coarse
+    t = np.broadcast_to(np.arange(coarse) * step, (n, coarse))
+    best = t[np.arange(n), np.argmax(_closeness(x, y, k, t, d0), axis=1)]
+    t = best[:, None] + (np.arange(fine) - fine // 2) * (step / (fine - 1) * 2)
+    best = t[np.arange(n), np.argmax(_closeness(x, y, k, t, d0), axis=1)]
+    return best % (np.pi / 2)
+
+
+def _closeness(x, y, k, t: np.ndarray, d0: float) -> np.ndarray:
+    """(n, a) closeness score of the points x, y (n, 1, m) kept where k, for angles t (n, a)."""
+    c, s = np.cos(t).astype(np.float32)[:, :, None], np.sin(t).astype(np.float32)[:, :, None]
+    d = None
+    for a in (x * c + y * s, y * c - x * s):  # (n, a, m): the points along each rectangle axis
+        a_max = np.where(k, a, -np.inf).max(axis=2, keepdims=True)
+        a_min = np.where(k, a, np.inf).min(axis=2, keepdims=True)
+        e = np.minimum(a_max - a, a - a_min)
+        d = e if d is None else np.minimum(d, e)
+    return np.where(k, 1.0 / np.maximum(d, d0), 0.0).sum(axis=2)
 
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:

@@ -186,15 +186,12 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
     """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
     n = len(table)
     start = np.searchsorted(px["det"], np.arange(n + 1))
-    cut_rows = []
-    for g, (fi, j, box, _, _) in enumerate(table):
-        z = px["z"][start[g]:start[g + 1]]
-        k = len(z) // 10
-        mask = None if masks[fi] is None else masks[fi][j]
-        cut_rows.append(find_cuts(depths[fi], box, float(np.partition(z, k)[k]), _height_fn(cams, fi), mask))
-    cuts = {f: np.array([getattr(c, f) for c in cut_rows], bool)
-            for f in ("left", "right", "top", "bottom", "bottom_occluded")}
-    fis = np.array([t[0] for t in table], int)
+    fis = np.array([t[0] for t in table], int).reshape(-1)
+    z = px["z"]
+    z_near = np.array([np.partition(z[a:b], (b - a) // 10)[(b - a) // 10] for a, b in
+                       zip(start[:-1].tolist(), start[1:].tolist(), strict=True)], np.float32)
+    cuts = find_cuts(depths, masks, np.array([t[2] for t in table], float).reshape(-1, 4), fis,
+                     np.array([t[1] for t in table], int).reshape(-1), z_near, _height_fn(cams))
     priors = np.array([_prior_or_nan(t[3]) for t in table], float).reshape(-1, 3)
     cats = np.array([t[3] for t in table], object).reshape(-1)
     est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator,
@@ -243,13 +240,13 @@ def _prior_or_nan(category: str) -> np.ndarray:
     return np.full(3, np.nan) if p is None else p
 
 
-def _height_fn(cams: Cameras, fi: int):
-    """Map height of pixels (u, v) with z-depth z in view fi (the pinhole model's third row)."""
-    fx, fy, cx, cy = cams.K[fi]
-    R, t = cams.T_map_cam[fi, 2, :3], cams.T_map_cam[fi, 2, 3]
+def _height_fn(cams: Cameras):
+    """Map heights of pixels (u, v) with z-depth z in views ``view`` (the pinhole model's third row)."""
+    K, R, t = cams.K, cams.T_map_cam[:, 2, :3], cams.T_map_cam[:, 2, 3]
 
-    def height(u, v, z):
-        return R[0] * (u + 0.5 - cx) / fx * z + R[1] * (v + 0.5 - cy) / fy * z + R[2] * z + t
+    def height(u, v, z, view):
+        fx, fy, cx, cy = K[view].T
+        return (R[view, 0] * (u + 0.5 - cx) / fx + R[view, 1] * (v + 0.5 - cy) / fy + R[view, 2]) * z + t[view]
     return height
 
 
