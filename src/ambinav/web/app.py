@@ -191,9 +191,10 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
     @app.get("/api/views/{sweep}/{index}.jpg", summary="One view with the objects marked; candidates highlighted")
     def view_image(sweep: str, index: int, highlight: str = Query("", max_length=4000),
                    width: int = Query(640, ge=64, le=2048),
-                   shown: int | None = Query(None, ge=32, le=4096, description="CSS pixels it is shown at: tags stay readable")):
+                   shown: int | None = Query(None, ge=32, le=4096, description="CSS pixels it is shown at: tags stay readable"),
+                   every: bool = Query(False, alias="all", description="Draw every object, the highlighted ones emphasised")):
         ids = [h for h in highlight.split(",") if h][:200]
-        img = con.marked_view(sweep, index, ids, width=width, shown=shown)
+        img = con.marked_view(sweep, index, ids, width=width, shown=shown, only=not every)
         ok, buf = cv2.imencode(".jpg", cv2.cvtColor(img, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, 85])
         return Response(buf.tobytes(), media_type="image/jpeg")
 

@@ -433,9 +433,9 @@ class Console:
         return out
 
     def marked_view(self, sweep_id: str, index: int, highlight: list[str], width: int | None = None,
-                    shown: int | None = None) -> np.ndarray:
+                    shown: int | None = None, only: bool = True) -> np.ndarray:
         """The view (H, W, 3) RGB, scaled down to ``width``, with the map's boxes; with
-        ``highlight``, only those objects, emphasised. ``shown``: the width it is displayed at,
+        ``highlight``, those objects emphasised (and with ``only`` the only ones drawn). ``shown``: the width it is displayed at,
         so the id tags come out about 11 px high on the screen."""
         from ambinav.web.pipeline import mark_view
 
@@ -444,7 +444,7 @@ class Console:
         if not (0 <= index < len(sweep.views)):
             raise NotFoundError(f"sweep {sweep_id} has no view {index}.")
         # with candidates, only they are drawn: the operator sees at once where they are
-        return mark_view(rec.omap, sweep, index, highlight, only_highlight=True, width=width, shown=shown)
+        return mark_view(rec.omap, sweep, index, highlight, only_highlight=only, width=width, shown=shown)
 
     # -- state ---------------------------------------------------------------------------------
 

@@ -270,7 +270,8 @@ async function loadViews() {
 async function openViewer(v) {
   const hl = S.candidates.join(",");
   try {
-    const img = await loadImage(`/api/views/${encodeURIComponent(v.sweep)}/${v.view}.jpg?width=1280` + (hl ? `&highlight=${encodeURIComponent(hl)}` : ""));
+    const shown = Math.min(window.innerWidth * 0.94, 1280);
+    const img = await loadImage(`/api/views/${encodeURIComponent(v.sweep)}/${v.view}.jpg?width=1280&all=1&shown=${Math.round(shown)}` + (hl ? `&highlight=${encodeURIComponent(hl)}` : ""));
     $("viewer-img").src = img.src;
     $("viewer-cap").textContent = `${v.sweep} view ${v.view + 1}: ${v.objects.join(", ") || "no objects"}`;
     $("viewer").hidden = false;
