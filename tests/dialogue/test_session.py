@@ -96,3 +96,18 @@ def test_chat_command(tmp_path):
     assert "robot asks:" in r.output and "mission:" in r.output
     t = json.loads(save.read_text())
     assert len(t["turns"]) == 3 and t["target"] in ("c8", "c9")
+
+
+def test_no_wait_looks_beyond_the_candidates(rooms):
+    s = DialogueSession(rooms["meeting-room-1"])
+    assert s.turn("Go to the black chair").candidates == ["c1", "c3", "c4", "c6", "c7", "c8"]
+    assert s.turn("no wait, the red one").candidates == ["c2", "c5"]
+    res = s.turn("the blue one")  # no leading 'no': a turn that leaves nothing keeps the set
+    assert res.candidates == ["c2", "c5"] and "None of the candidates is 'the blue one'" in res.reply
+
+
+def test_it_is_the_object_just_found(rooms):
+    s = DialogueSession(rooms["meeting-room-1"])
+    s.turn("Go to the white chair")
+    res = s.turn("no, the black one next to it")
+    assert "refers to" not in res.reply and "c9" not in res.candidates

@@ -112,3 +112,16 @@ def test_slips_are_read_as_the_word_meant_and_said(room, text, want):
 def test_unknown_words_are_not_forced_into_known_ones(room):
     res = DialogueSession(room).turn("go to the red chair and frobnicate")
     assert res.not_understood == ["frobnicate"]
+
+
+def test_by_is_relative_when_nothing_is_right_by_it():
+    omap = ObjectMap.from_dict({"objects": [
+        {"id": "w1", "category": "window", "center": [0.0, 3.0, 1.2], "size": [0.1, 1.2, 1.2]},
+        {"id": "w2", "category": "window", "center": [6.0, 3.0, 1.2], "size": [0.1, 1.2, 1.2]},
+        {"id": "s1", "category": "sofa", "center": [4.4, 3.0, 0.4], "size": [0.9, 2.0, 0.8]}]})
+    s = DialogueSession(omap)
+    assert s.turn("Go to the window").candidates == ["w1", "w2"]
+    assert s.turn("the one by the sofa").candidates == ["w2"]  # 1.1 m away, the other 4 m
+    s = DialogueSession(omap)
+    s.turn("Go to the window")
+    assert s.turn("not the one by the sofa").candidates == ["w1"]

@@ -267,7 +267,18 @@ class Evaluator:
         fn = rel.PREDICATES.get(name)
         if fn is None:
             return None
-        return fn(self.ix, S, A)
+        got = fn(self.ix, S, A)
+        if name == "near" and not got.any() and len(S) > 1:
+            got = self._relatively_near(S, A)
+        return got
+
+    def _relatively_near(self, S: np.ndarray, A: np.ndarray) -> np.ndarray:
+        """'The one by the sofa' when none is right by it: the one clearly closer, within twice NEAR."""
+        d = rel.distance(self.ix, S, A)
+        srt = np.sort(d)
+        if srt[0] <= 2 * rel.NEAR and srt[1] >= max(srt[0] + 0.5, 1.5 * srt[0]):
+            return d <= srt[0] + 1e-9
+        return np.zeros(len(S), bool)
 
     def anchor_set(self, c: Constraint) -> tuple[np.ndarray | None, bool]:
         """Objects the constraint's (first) anchor names; (None, False) when unusable (noted)."""

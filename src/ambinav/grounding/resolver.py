@@ -21,7 +21,7 @@ from ambinav.grounding.index import MapIndex
 from ambinav.grounding.refgen import clarifying_question
 from ambinav.language import lexicon as lx
 from ambinav.language.mission import split_mission
-from ambinav.language.refexp import parse
+from ambinav.language.refexp import NP, parse
 from ambinav.language.vocab import Vocabulary, is_mostly_foreign, normalize
 from ambinav.mapping.objectmap import ObjectMap
 
@@ -86,6 +86,8 @@ class MapResolver:
         q = parse(body, voc)
         np_ = q.np
         prev_anchor = getattr(ctx.resolutions[-1], "last_anchor", None) if ctx.resolutions else None
+        if prev_anchor is None and len(keep) == 1:
+            prev_anchor = NP(ids=list(keep))  # "no, the black one next to it": it = the one just found
         _bind_pronouns(np_, prev_anchor)
         listing = [c.get("ids") or [c["id"]] for c in ctx.resolutions[-1].choices] if ctx.resolutions else []
         ev = Evaluator(ix, listing)
@@ -148,8 +150,12 @@ class MapResolver:
                              + (f"all {len(pool)} candidates." if len(pool) > 1 else "the one candidate."))
             else:
                 kept = cur_idx
-                notes.append(f"None of the candidates is {said}, so I kept "
-                             f"{'them' if len(cur_idx) > 1 else 'it'}.")
+                wider = self._widen(ix, ev, np_, cur_idx) if q.leading_no else np.zeros(0, int)
+                if len(wider):  # "no wait, the red one": the user changed their mind, not the set
+                    kept = wider
+                else:
+                    notes.append(f"None of the candidates is {said}, so I kept "
+                                 f"{'them' if len(cur_idx) > 1 else 'it'}.")
             got = kept
         got = np.array(sorted(set(got.tolist()), key=lambda i: ix.ids[i]), int)
         if q.corrected:
@@ -164,6 +170,13 @@ class MapResolver:
         res.not_understood = list(q.unknown)
         res.confidence = q.confidence * (0.8 if ev.notes else 1.0) * (0.9 if q.corrected else 1.0)
         return res
+
+    def _widen(self, ix: MapIndex, ev: Evaluator, np_, cur_idx: np.ndarray) -> np.ndarray:
+        """What the turn describes among all objects of the candidates' kinds outside the candidates."""
+        cats = np_.categories or sorted(set(ix.cat[cur_idx].tolist()))
+        pool = ix.where(cats)
+        pool = pool[~np.isin(pool, cur_idx)]
+        return Evaluator(ix, ev.listing).apply(np_.constraints, pool, np_) if len(pool) else pool
 
     # -- replies -------------------------------------------------------------------------------
     def _reply(self, ix: MapIndex, voc: Vocabulary, ev: Evaluator, S: np.ndarray, notes: list[str],
@@ -244,9 +257,16 @@ def _sentence(s: str) -> str:
     return (s[0].upper() + s[1:] + ("" if s.endswith(".") else ".")) if s else s
 
 
+_LEADING = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well", "then", "actually", "so",
+            "please", "and", ","}
+
+
 def _constraint_text(text: str) -> str:
-    t = normalize(text).replace(" , ", " ").strip()
-    return f"'{t[:60]}'"
+    """The description as said, without the 'no, wait,' in front of it."""
+    words = normalize(text).split()
+    while len(words) > 1 and words[0] in _LEADING:
+        words.pop(0)
+    return f"'{' '.join(w for w in words if w != ',')[:60]}'"
 
 
 @register_resolver("map")
