@@ -35,6 +35,9 @@ from ambinav.sim.world import build_world
 DEFAULT_HFOV = math.radians(70.0)
 DEFAULT_MOUNT = CameraMount(height=1.1, pitch=0.15)  # ~8.6° down: chairs near the robot stay in view
 
+CULL_MARGIN = 0.3  # m; geoms this close to the view's edge are still drawn (shadows, rounding)
+HIDDEN_GROUP = 5  # a geom group MjvOption does not draw
+
 # MuJoCo's optical frame looks along -z with y up; ours looks along +z with y down.
 _FLIP = np.diag([1.0, -1.0, -1.0])
 
@@ -75,6 +78,14 @@ class Simulator:
         extent = m.stat.extent
         self._near = np.float32(m.vis.map.znear * extent)
         self._far = np.float32(m.vis.map.zfar * extent)
+        # Geoms outside the view are hidden before each draw (see _cull); the world is static, so
+        # their bounding spheres are fixed. Planes (rbound 0) are never hidden.
+        self._groups = m.geom_group.copy()
+        self._centers = self.world.data.geom_xpos.copy()
+        self._radii = m.geom_rbound.copy()
+        # Side planes of the view frustum in the optical frame, (2, 3) unit normals pointing out.
+        tl, tr = K.cx / K.fx, (K.width - K.cx) / K.fx
+        self._side_normals = np.array([[-1.0, 0.0, -tl], [1.0, 0.0, -tr]]) / np.sqrt(1 + np.array([[tl], [tr]]) ** 2)
 
     def close(self) -> None:
         if getattr(self, "_gl", None) is not None:
@@ -96,11 +107,24 @@ class Simulator:
 
     def _place_camera(self, pose: Pose2D) -> None:
         T = T_map_cam_from(pose, self.mount)
-        d = self.world.data
+        m, d = self.world.model, self.world.data
         d.cam_xpos[self.cam] = T[:3, 3]
         d.cam_xmat[self.cam] = (T[:3, :3] @ _FLIP).ravel()
-        mujoco.mjv_updateScene(self.world.model, d, self._opt, None, self._camera,
-                               mujoco.mjtCatBit.mjCAT_ALL, self._scn)
+        m.geom_group[self._cull(T)] = HIDDEN_GROUP
+        try:
+            mujoco.mjv_updateScene(m, d, self._opt, None, self._camera, mujoco.mjtCatBit.mjCAT_ALL, self._scn)
+        finally:
+            m.geom_group[:] = self._groups  # the LiDAR and the next view see every geom again
+
+    def _cull(self, T_map_cam: np.ndarray) -> np.ndarray:
+        """(ngeom,) bool: geoms wholly behind the camera or beyond the left or right edge of the
+        view (by more than CULL_MARGIN). The software rasteriser pays for every triangle it is
+        given, in the shadow map too; most of a large room lies outside a 70-degree view.
+        The key light shines straight down, so a hidden geom's shadow falls outside the view too."""
+        q = (self._centers - T_map_cam[:3, 3]) @ T_map_cam[:3, :3]  # (ngeom, 3) optical frame
+        reach = self._radii + CULL_MARGIN
+        out = (q[:, 2] < -reach) | ((q @ self._side_normals.T) > reach[:, None]).any(axis=1)
+        return out & (self._radii > 0)
 
     def _metric_depth(self, buf: np.ndarray) -> np.ndarray:
         """Reversed-Z depth buffer values -> z-depth in metres (the inverse of the perspective

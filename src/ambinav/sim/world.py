@@ -151,6 +151,37 @@ def _ceiling_lights(poly: np.ndarray, H: float) -> list[str]:
             f'pos="{_f([x, y, H - 0.005])}" size="0.3 0.6 0.006"/>' for x, y in pts]
 
 
+# Lighting. MuJoCo shades a surface as rgb * (sum of ambient + sum of diffuse * cos) with no tone
+# mapping, so these sums decide how bright a palette colour comes out: a face towards the camera
+# gets ~0.95 (the colour as named: a white chair near white, Lab L > 80), a top face ~1.1 (white
+# clips at white), the floor under a table ~0.7. The headlight stands in for the light bounced off
+# walls and ceiling, which lets a camera see the side of a thing that no lamp faces; the key light
+# is the ceiling panels, straight down, casting the soft shadows under tables and chairs; the fill
+# lights the faces it misses. Three lights in all: each costs per pixel in the software rasteriser.
+HEADLIGHT = {"ambient": 0.50, "diffuse": 0.45, "specular": 0.02}
+KEY = {"diffuse": 0.45, "specular": 0.08}
+FILL = {"dir": (0.3, -0.25, -0.8), "diffuse": 0.15}
+
+
+def _headlight() -> str:
+    h = HEADLIGHT
+    return (f'<headlight ambient="{_f([h["ambient"]] * 3)}" diffuse="{_f([h["diffuse"]] * 3)}" '
+            f'specular="{_f([h["specular"]] * 3)}"/>')
+
+
+def _room_lights(ctr: np.ndarray, H: float) -> str:
+    """The key light (straight down, casting shadows) and the fill light, as MJCF.
+
+    A directional light's shadow map is an orthographic view from its ``pos`` looking along
+    ``dir``: only what lies beyond the plane through ``pos`` casts shadows. So the key light
+    hangs just under the ceiling and looks straight down; above it, or tilted, the ceiling
+    itself would shadow the whole room."""
+    return (f'<light name="key" directional="true" castshadow="true" pos="{ctr[0]:.3f} {ctr[1]:.3f} {H - 0.05:.3f}" '
+            f'dir="0 0 -1" diffuse="{_f([KEY["diffuse"]] * 3)}" specular="{_f([KEY["specular"]] * 3)}"/>\n'
+            f'  <light name="fill" directional="true" castshadow="false" pos="{ctr[0]:.3f} {ctr[1]:.3f} {H - 0.05:.3f}" '
+            f'dir="{_f(FILL["dir"])}" diffuse="{_f([FILL["diffuse"]] * 3)}" specular="0 0 0"/>')
+
+
 def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: float = 55.0) -> tuple[str, dict[str, bytes]]:
     """The MJCF text and its texture assets for a scene."""
     poly = _ccw(np.asarray(scene.room.polygon, float))
@@ -187,7 +218,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
  <visual>
   <global offwidth="{max(width, 64)}" offheight="{max(height, 64)}" fovy="{fovy_deg:.6f}"/>
   <quality shadowsize="1024" offsamples="2" numslices="12" numstacks="6" numquads="1"/>
-  <headlight ambient="0.42 0.42 0.42" diffuse="0.25 0.25 0.25" specular="0.02 0.02 0.02"/>
+  {_headlight()}
   <map znear="{0.02 / extent:.6f}" zfar="{60.0 / extent:.6f}" shadowclip="1.2" shadowscale="0.8"/>
  </visual>
  <asset>
@@ -202,8 +233,7 @@ def world_xml(scene: SceneSpec, width: int = 640, height: int = 480, fovy_deg: f
   {decal_mats}
  </asset>
  <worldbody>
-  <light name="sun" directional="true" castshadow="true" pos="{ctr[0] + 1:.3f} {ctr[1] - 2:.3f} {H + 5:.3f}" dir="-0.15 0.3 -1" diffuse="0.45 0.45 0.43" specular="0.1 0.1 0.1"/>
-  <light name="fill" directional="true" castshadow="false" pos="{ctr[0]:.3f} {ctr[1]:.3f} {H:.3f}" dir="0.3 -0.2 -1" diffuse="0.15 0.15 0.16" specular="0 0 0"/>
+  {_room_lights(ctr, H)}
   <camera name="eye" pos="{ctr[0]:.3f} {ctr[1]:.3f} 1.1" fovy="{fovy_deg:.6f}"/>
   <geom name="floor" type="plane" material="floor" contype="0" conaffinity="0" group="{GROUP_FLOOR}" pos="{ctr[0]:.4f} {ctr[1]:.4f} 0" size="{half[0]:.4f} {half[1]:.4f} 0.1"/>
   <geom name="ceiling" type="box" material="ceiling" contype="0" conaffinity="0" group="{GROUP_FLOOR}" pos="{ctr[0]:.4f} {ctr[1]:.4f} {H + 0.05:.4f}" size="{half[0]:.4f} {half[1]:.4f} 0.05"/>
