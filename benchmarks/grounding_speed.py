@@ -11,6 +11,7 @@ candidates) reported apart, and the slowest turn kind by its median. The map's o
 preparation (arrays, pairwise gaps, vocabulary, the date parser's first load) is paid by a
 warm-up turn and reported as ``ms_cold_first_turn``. ``--against REV`` runs the same
 benchmark on the source of an older commit (``git archive``) in a subprocess and prints both.
+Wall-clock figures include the time other processes take the CPU away; ``cpu_ms_*`` do not.
 """
 
 from __future__ import annotations
@@ -80,15 +81,16 @@ def measure(n_objects: int, repeat: int) -> dict:
     t0 = time.perf_counter()
     DialogueSession(omap).turn("at 3 pm go to the chair")  # imports, map preparation, the date parser
     cold = 1000 * (time.perf_counter() - t0)
-    first, later = [], []
+    first, later, cpu = [], [], []
     kinds: dict[tuple[int, int], list[float]] = {}
     for _ in range(repeat):
         for k, d in enumerate(DIALOGUES):
             s = DialogueSession(omap)
             for j, text in enumerate(d):
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 s.turn(text)
                 ms = 1000 * (time.perf_counter() - t0)
+                cpu.append(1000 * (time.process_time() - c0))
                 (first if j == 0 else later).append(ms)
                 kinds.setdefault((k, j), []).append(ms)
     every = first + later
@@ -102,6 +104,9 @@ def measure(n_objects: int, repeat: int) -> dict:
             "ms_later_turn_median": round(statistics.median(later), 3),
             "ms_slowest_kind_median": round(statistics.median(kinds[slow]), 3),
             "slowest_kind": DIALOGUES[slow[0]][slow[1]],
+            # CPU time of this process: what the turn costs when the machine is shared
+            "cpu_ms_per_turn_median": round(statistics.median(cpu), 3),
+            "cpu_ms_per_turn_p95": round(float(np.percentile(cpu, 95)), 3),
             "ms_cold_first_turn": round(cold, 1)}
 
 

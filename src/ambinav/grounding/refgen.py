@@ -60,20 +60,38 @@ def properties(ev: Evaluator, r: int, S: np.ndarray, marks: list[str]) -> list[C
             out.append(Constraint("adj", (dim, int(cls[0])), text=_ADJ_WORDS[(dim, int(cls[0]))]))
     for st in sorted(ix.styles[r]):
         out.append(Constraint("style", st, text=st))
-    gaps = {}
-    for lm in marks:
-        A = ix.where([lm])
-        g = ix.gap(np.array([r]), A)
-        if len(A) and g.min() <= 0.8:
-            gaps[lm] = float(g.min())
+    if r not in S:
+        S = np.array([r])
+    k = int(np.flatnonzero(S == r)[0])
+    table = _landmark_table(ev, S, marks)
+    gaps = {lm: float(g[k]) for lm, (g, _) in table.items() if g[k] <= 0.8}
     for lm in sorted(gaps, key=gaps.get):
         out.append(Constraint("rel", "near", anchors=[NP(categories=[lm], noun=lm)], text="by"))
     if not np.isnan(ix.front[r]):  # Level-1 or a dataset knows which way it faces
-        for lm in marks:
-            A = ix.where([lm])
-            if len(A) and rel.facing(ix, np.array([r]), A)[0]:
+        for lm, (_, facing) in table.items():
+            if facing[k]:
                 out.append(Constraint("rel", "facing", anchors=[NP(categories=[lm], noun=lm)], text="facing"))
     return out
+
+
+def _landmark_table(ev: Evaluator, S: np.ndarray, marks: list[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per landmark category: the gap from each of S to its nearest one, and whether each faces one.
+
+    Computed once per candidate set and reused for every candidate's description.
+    """
+    ix = ev.ix
+    cache = ev.__dict__.setdefault("_landmarks", {})
+    key = (S.tobytes(), tuple(marks))
+    if key not in cache:
+        fronts = not np.isnan(ix.front[S]).all()
+        table = {}
+        for lm in marks:
+            A = ix.where([lm])
+            if len(A):
+                table[lm] = (ix.gap(S, A).min(axis=1),
+                             rel.facing(ix, S, A) if fronts else np.zeros(len(S), bool))
+        cache[key] = table
+    return cache[key]
 
 
 def _filter(ev: Evaluator, c: Constraint, S: np.ndarray) -> np.ndarray:
@@ -210,7 +228,8 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
     if len(set(cats.tolist())) > 1:
         options.append([(f"a {c}" if c[0] not in "aeiou" else f"an {c}", S[cats == c])
                         for c in sorted(set(cats.tolist()))])
-    for col in (ix.color[S], ix.color_name[S]):  # by colour family, then by shade as stored
+    shades = ix.color_name[S]
+    for col in (ix.color[S],) + ((shades,) if (shades != ix.color[S]).any() else ()):  # family, then shade
         if (col != "").any() and len(set(col.tolist()) - {""}) > 1:
             options.append([(render([Constraint("color", color_family(c), text=c)], None, cats, "a"), S[col == c])
                             for c in sorted(set(col.tolist()) - {""})])
@@ -220,10 +239,10 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
             options.append([(render([Constraint("adj", (dim, d), text=_ADJ_WORDS[(dim, d)])], None, cats, "a"),
                              S[cls == d]) for d in (1, -1)])
     marks = landmarks(ev, S)
+    table = _landmark_table(ev, S, marks)
     lm_groups = []
-    for lm in marks:
-        A = ix.where([lm])
-        inside = S[ix.gap(S, A).min(axis=1) <= 0.8] if len(A) else S[:0]
+    for lm, (gap, _) in table.items():
+        inside = S[gap <= 0.8]
         if 0 < len(inside) < len(S):
             lm_groups.append((f"one by the {lm}", inside))
     if len(lm_groups) >= 2:
@@ -231,9 +250,8 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
         options.append(lm_groups[:MAX_LIST])
     if not np.isnan(ix.front[S]).all():  # which way they face, when the map knows
         groups = []
-        for lm in marks:
-            A = ix.where([lm])
-            facing = S[rel.facing(ix, S, A)] if len(A) else S[:0]
+        for lm, (_, faces) in table.items():
+            facing = S[faces]
             if 0 < len(facing) < len(S):
                 groups.append((f"one facing the {lm}", facing))
         if len(groups) >= 2:
