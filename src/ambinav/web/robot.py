@@ -144,6 +144,10 @@ def mission_executor(robot: Robot, cache):
     def run(mission, cancel):
         robot.mission = mission.id
         robot.target = (cache.omap(mission), mission.target)
-        return inner(mission, cancel)
+        out = inner(mission, cancel)
+        if robot.notes and robot.goal is not None:  # the goal was chosen again: record the one driven to
+            out.goal = robot.goal
+            out.extra = {**(out.extra or {}), "goal_retried": list(robot.notes)}
+        return out
 
     return run
