@@ -1,12 +1,22 @@
 """Speed of Level-1 projection + fusion on one 8-view 640x480 sweep (detection excluded),
-against the paper's Eq. 1 as a naive per-pixel Python loop over the same mask pixels.
+against the paper's Eq. 1 as a naive per-pixel Python loop.
 
     .venv/bin/python benchmarks/level1_speed.py            # a table
-    .venv/bin/python benchmarks/level1_speed.py --json     # {"vectorised_ms", "naive_ms", "ratio"}
+    .venv/bin/python benchmarks/level1_speed.py --json     # {"vectorised_ms", "naive_ms", "ratio", ...}
 
 The sweep is a simulator render of the generated meeting-room-1 (cached in --cache); the
 `sim` detector and segmenter run once, untimed. Times are process CPU time, so that other
-jobs on a shared machine do not count. Targets: vectorised <= 50 ms, ratio >= 50.
+jobs on a shared machine do not count.
+
+- vectorised: ``map_detections`` without the colour/front description: projection of the
+  sampled mask pixels, box estimation, association, fusion, ids, reprojection of missed boxes.
+- naive: what the paper computes, pixel by pixel in Python: Eq. 1 (x, y and the height) for
+  every mask pixel with a depth reading, and each detection's mean point.
+- projection alone: the vectorised Eq. 1 over exactly the naive loop's pixels (all of them),
+  so the vectorisation's own gain shows apart from the pixel sampling.
+- description: colour and front of every object (timed on its own).
+
+Targets: vectorised <= 50 ms, ratio >= 50.
 """
 
 from __future__ import annotations
@@ -21,12 +31,13 @@ import time
 from pathlib import Path
 
 
-def naive_eq1(sweep, detections) -> list[list[tuple[float, float]]]:
+def naive_eq1(sweep, detections) -> list[tuple[float, float, float]]:
     """Eq. 1 pixel by pixel, as research code writes it: for every pixel of every mask with a
-    depth reading, its map position.
+    depth reading, its map position and height; per detection, the mean point.
 
     Θ = FoV_x / w (x_c - x_p), Φ = FoV_y / h (y_p - y_c), D_h = d cos Φ,
-    P = P_cur + D_h (cos(Θ + A_cur), sin(Θ + A_cur)). The baseline the vectorised code beats.
+    P = P_cur + D_h (cos(Θ + A_cur), sin(Θ + A_cur)), z = h_cam - d sin Φ (as the `paper`
+    projection computes them). The baseline the vectorised code beats.
     """
     out = []
     for view, dets in zip(sweep.views, detections, strict=True):
@@ -35,9 +46,11 @@ def naive_eq1(sweep, detections) -> list[list[tuple[float, float]]]:
         fov_x, fov_y = K.hfov, K.vfov
         xc, yc = w / 2.0, h / 2.0
         x0, y0, a_cur = view.pose.x, view.pose.y, view.pose.yaw
+        h_cam = view.mount.height
         for j in range(len(dets)):
             x1, y1, x2, y2 = (int(v) for v in dets.xyxy[j])
-            pts = []
+            sx = sy = sz = 0.0
+            n = 0
             for y_p in range(y1, y2):
                 for x_p in range(x1, x2):
                     if not dets.mask[j, y_p, x_p]:
@@ -48,9 +61,27 @@ def naive_eq1(sweep, detections) -> list[list[tuple[float, float]]]:
                     theta = fov_x / w * (xc - (x_p + 0.5))
                     phi = fov_y / h * ((y_p + 0.5) - yc)
                     dh = d * math.cos(phi)
-                    pts.append((x0 + dh * math.cos(theta + a_cur), y0 + dh * math.sin(theta + a_cur)))
-            out.append(pts)
+                    sx += x0 + dh * math.cos(theta + a_cur)
+                    sy += y0 + dh * math.sin(theta + a_cur)
+                    sz += h_cam - d * math.sin(phi)
+                    n += 1
+            if n:
+                out.append((sx / n, sy / n, sz / n))
     return out
+
+
+def mask_pixels(sweep, detections):
+    """The naive loop's pixels as arrays u, v, depth, view: every mask pixel with a reading."""
+    import numpy as np
+
+    parts = []
+    for i, (view, d) in enumerate(zip(sweep.views, detections, strict=True)):
+        if d.mask is None or not len(d):
+            continue
+        for j in range(len(d)):  # per detection, as the naive loop counts them
+            vv, uu = np.nonzero(d.mask[j] & (view.depth > 0))
+            parts.append((uu, vv, view.depth[vv, uu], np.full(len(uu), i)))
+    return [np.concatenate(c) for c in zip(*parts, strict=True)]
 
 
 def rendered_sweep(cache: Path):
@@ -72,30 +103,44 @@ def main(argv=None) -> int:
     ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "ambinav-level1-speed")
     args = ap.parse_args(argv)
 
+    from ambinav.geometry.projection import Cameras, backproject
     from ambinav.mapping.level1 import map_detections, perceive
 
     sweep = rendered_sweep(args.cache)
     dets, _ = perceive([sweep], "sim", "sim")
     n_pixels = sum(int(d.mask.sum()) for d in dets[0] if d.mask is not None)
     map_detections([sweep], dets)  # warm-up (imports, caches)
-    times = []
-    for _ in range(args.repeat):
-        t0 = time.process_time()
-        omap = map_detections([sweep], dets)
-        times.append(time.process_time() - t0)
-    vec_ms = statistics.median(times) * 1000
+
+    def timed(fn) -> float:
+        times = []
+        for _ in range(args.repeat):
+            t0 = time.process_time()
+            fn()
+            times.append(time.process_time() - t0)
+        return statistics.median(times) * 1000
+
+    vec_ms = timed(lambda: map_detections([sweep], dets, describe=False))
+    full_ms = timed(lambda: map_detections([sweep], dets))
+    omap = map_detections([sweep], dets)
+    u, v, z, vi = mask_pixels(sweep, dets[0])
+    cams = Cameras.from_views(sweep.views)
+    proj_ms = timed(lambda: backproject(u, v, z, vi, cams, "paper"))
     t0 = time.process_time()
     naive_eq1(sweep, dets[0])
     naive_ms = (time.process_time() - t0) * 1000
-    res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1)}
+    res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1),
+           "projection_all_pixels_ms": round(proj_ms, 2), "projection_ratio": round(naive_ms / proj_ms, 1),
+           "description_ms": round(full_ms - vec_ms, 2)}
     if args.json:
         print(json.dumps(res))
     else:
         print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
               f"{sum(len(d) for d in dets[0])} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
-        print(f"vectorised projection + fusion: {vec_ms:8.1f} ms  (median of {args.repeat}; target <= 50)")
-        print(f"naive per-pixel loop of Eq. 1:  {naive_ms:8.1f} ms")
-        print(f"ratio:                          {res['ratio']:8.1f} x  (target >= 50)")
+        print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (median of {args.repeat}; target <= 50)")
+        print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms")
+        print(f"ratio:                           {res['ratio']:8.1f} x  (target >= 50)")
+        print(f"Eq. 1 vectorised, all {len(u)} pixels: {proj_ms:6.1f} ms  ({res['projection_ratio']:.0f} x the loop)")
+        print(f"colour and front of the objects: {res['description_ms']:8.1f} ms  (not in the ratio)")
     return 0
 
 

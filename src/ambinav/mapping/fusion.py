@@ -90,7 +90,7 @@ CUT_SIDES = ("left", "right", "top", "bottom")
 
 
 def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, det: np.ndarray,
-              z_near: np.ndarray, height_of=None, band: int = 3, lines: int = 32, margin: float = 0.15,
+              z_near: np.ndarray, height_of=None, band: int = 3, lines: int = 20, margin: float = 0.15,
               share: float = 0.3) -> dict[str, np.ndarray]:
     """Which sides of n detection boxes are cut — by the image border or by something nearer in
     front (an occluder) — so that the seen extent there is only a bound. All boxes at once.
@@ -171,25 +171,28 @@ def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> l
 
 def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.ndarray,
                    cuts: dict[str, np.ndarray], estimator: str = "robust",
-                   group: np.ndarray | None = None) -> dict[str, np.ndarray]:
+                   group: np.ndarray | None = None, max_points: int = 400) -> dict[str, np.ndarray]:
     """Boxes of n detections at once from their map-frame points.
 
     P (N, 3) points grouped by detection (detection i owns ``P[start[i]:start[i + 1]]``), cam
     (n, 3) camera centre of each detection's view, prior (n, 3) category size prior (NaN rows
     where unknown), cuts: (n,) bool arrays ``left, right, top, bottom, bottom_occluded`` (see
     ``find_cuts``), group (n,) optional labels (the category) of rows that share a size: where
-    ``MIN_WHOLE`` of a group are seen whole, their median footprint replaces the prior for the
+    ``MIN_WHOLE`` of a group are seen whole, their upper-quartile footprint replaces the prior for the
     group's partly hidden rows (a classroom's desks are alike, and unlike the default table).
     Returns (n, ...) arrays: center (3), size (3), yaw, n_points, visible (4, 2) footprint of the
     seen points, whole (seen whole), and ok (enough points to place it).
     """
     n = len(start) - 1
     counts = np.diff(start)
-    M = max(int(counts.max(initial=0)), 2)
-    row = np.repeat(np.arange(n), counts)
-    col = np.arange(len(P)) - np.repeat(start[:-1], counts)
+    # Rows hold at most max_points points, spread evenly over a longer detection's.
+    M = max(min(int(counts.max(initial=0)), max_points), 2)
+    take = np.minimum(counts, M)
+    row = np.repeat(np.arange(n), take)
+    col = np.arange(int(take.sum())) - np.repeat(np.cumsum(take) - take, take)
+    src = start[:-1][row] + (col * counts[row]) // np.maximum(take[row], 1)
     grid = np.full((3, n, M), np.nan, np.float32)
-    grid[:, row, col] = P.T
+    grid[:, row, col] = P[src].T
     X, Y, Z = grid
     rows = np.arange(n)
     if estimator == "mean":

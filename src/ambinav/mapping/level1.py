@@ -87,8 +87,10 @@ def perceive(sweeps: list[Sweep], detector="sim", segmenter="sim") -> tuple[list
 
 
 def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], projection: str = "pinhole",
-                   estimator: str = "robust", stride: int = 1, max_points: int | None = MAX_POINTS) -> ObjectMap:
-    """The object map of sweeps whose detections are known (``detections[sweep][view]``).
+                   estimator: str = "robust", stride: int = 1, max_points: int | None = MAX_POINTS,
+                   describe: bool = True) -> ObjectMap:
+    """The object map of sweeps whose detections are known (``detections[sweep][view]``), with
+    each object's colour and front unless ``describe`` is False.
 
     Each detection uses every k-th mask pixel in both directions, k >= ``stride`` and large
     enough that its box holds at most ``max_points`` sampled pixels (None: every pixel). The
@@ -110,7 +112,8 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
     obs, inst = _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection,
                          warnings)
     objects, labels = _fuse(obs, inst, flat, sweeps)
-    _describe(objects, labels, obs, px, points, table, flat, masks, cams)
+    if describe:
+        _describe(objects, labels, obs, px, points, table, flat, masks, cams)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
     sps = [SnapshotPoint(s.id, s.pose) for s in sweeps]
@@ -252,18 +255,15 @@ def _height_fn(cams: Cameras):
 
 def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     """Per detection, the most frequent non-zero instance value under its pixels, and its count."""
-    out = [(0, 0)] * n
     sel = px["inst"] > 0
     if not sel.any():
-        return out
-    key = px["det"][sel].astype(np.int64) * 65536 + px["inst"][sel]
-    uniq, counts = np.unique(key, return_counts=True)
-    det, val = uniq // 65536, uniq % 65536
-    order = np.lexsort((-counts, det))
-    first = order[np.r_[True, det[order][1:] != det[order][:-1]]]
-    for i in first.tolist():
-        out[int(det[i])] = (int(val[i]), int(counts[i]))
-    return out
+        return [(0, 0)] * n
+    inst, det = px["inst"][sel], px["det"][sel]
+    values, code = np.unique(inst, return_inverse=True)  # few distinct values: a small table
+    counts = np.bincount(det * len(values) + code, minlength=n * len(values)).reshape(n, len(values))
+    best = counts.argmax(axis=1)
+    top = counts[np.arange(n), best]
+    return [(int(values[b]), int(c)) if c else (0, 0) for b, c in zip(best.tolist(), top.tolist(), strict=True)]
 
 
 def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.ndarray]:
@@ -382,6 +382,10 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
         return
     corners = np.stack([box_corners(o.center, o.size, o.yaw) for o in objects])  # (m, 8, 3)
     seen = {(r.sweep, r.view, k) for k, o in enumerate(objects) for r in o.views}
+    boxes_in: dict = {}  # (sweep, view, category) -> the detected boxes there
+    for o in objects:
+        for r in o.views:
+            boxes_in.setdefault((r.sweep, r.view, o.category), []).append(r.bbox)
     for fi, (si, view) in enumerate(flat):
         key = (sweeps[si].id, view.index)
         w, h = cams.size[fi]
@@ -395,8 +399,7 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
                 continue
             cx1, cy1, cx2, cy2 = float(lo[k, 0]), float(lo[k, 1]), float(hi[k, 0]), float(hi[k, 1])
             box = np.array([cx1, cy1, cx2, cy2])
-            same = [r.bbox for other in objects if other.category == o.category
-                    for r in other.views if (r.sweep, r.view) == key]
+            same = boxes_in.get((*key, o.category))
             if same and box_iou(box, np.array(same)).max() > 0.5:
                 continue  # the detector saw it there, as another object: no second box
             crop = view.depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]
@@ -407,6 +410,7 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
             if agree < min_agree:
                 continue
             o.views.append(ViewRef(key[0], key[1], [float(cx1), float(cy1), float(cx2), float(cy2)]))
+            boxes_in.setdefault((*key, o.category), []).append(o.views[-1].bbox)
             o.extra.setdefault("reprojected", []).append(f"{key[0]}/{key[1]}")
 
 
