@@ -111,3 +111,12 @@ def test_it_is_the_object_just_found(rooms):
     s.turn("Go to the white chair")
     res = s.turn("no, the black one next to it")
     assert "refers to" not in res.reply and "c9" not in res.candidates
+
+
+def test_a_row_of_look_alikes_is_asked_by_place(rooms):
+    s = DialogueSession(rooms["cafeteria"])
+    assert s.turn("Go to the stool next to the counter closest to you").candidates == ["B1"]
+    res = s.turn("the other one")
+    assert len(res.candidates) == 5 and "the second from the left" in res.question
+    assert [c["id"] for c in res.choices] == ["B6", "B5", "B3", "B2"]
+    assert s.turn(res.choices[1]["label"]).candidates == ["B5"]

@@ -205,7 +205,8 @@ def clarifying_question(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> tuple[
     if not groups:
         return ("Which one do you mean? You can say where it is, like 'the second from the left', "
                 "or its label."), []
-    choices = [{"id": None, "ids": sorted(ix.ids[i] for i in g), "label": label} for label, g in groups]
+    choices = [{"id": ix.ids[g[0]] if len(g) == 1 else None, "ids": sorted(ix.ids[i] for i in g), "label": label}
+               for label, g in groups]
     noun = _cat_phrase(ix.cat[S])
     many = lx.plural(noun) if noun != "one" else "of them"
     return (f"There are {len(S)} {many}. Do you mean {_join_or([c['label'] for c in choices])}?",
@@ -267,4 +268,21 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
         cost = (sum(len(g) ** 2 for _, g in opt) + rest ** 2) / len(S)
         if cost < best_cost and all(_resolves_to(ev, label, S, g.tolist(), voc) for label, g in opt):
             best, best_cost = opt, cost
+    if not best:  # a row of look-alikes: by place in the row, as the robot sees it
+        opt = _row_positions(ev, S)
+        if opt and all(_resolves_to(ev, label, S, g.tolist(), voc) for label, g in opt):
+            best = opt
     return best
+
+
+def _row_positions(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
+    """'the one on the left', 'the second from the left', ... for up to 8 candidates apart in bearing."""
+    b = ev.ix.bearing(S)
+    if b is None or len(S) > 8:
+        return []
+    order = S[np.argsort(-b, kind="stable")]
+    if np.min(np.abs(np.diff(np.sort(b)))) <= 0.035:
+        return []
+    labels = ["the one on the left", "the second from the left", "the second from the right", "the one on the right"]
+    picks = [order[0], order[1], order[-2], order[-1]] if len(S) >= 4 else list(order)
+    return [(label, np.array([i])) for label, i in zip(labels, picks, strict=False)]
