@@ -237,8 +237,9 @@ def test_exposed_console_needs_the_token_for_reads(fresh_data, serve):
     assert s.client.get("/api/state", headers=s.auth).status_code == 200
 
 
-def test_ros2_backend_through_rosbridge(rendered_room, tmp_path, serve):
-    """A mission goes to the robot as a Nav2 NavigateToPose goal over rosbridge."""
+@pytest.mark.parametrize("backend", ["ros2", "ros1"])
+def test_ros_backends_through_rosbridge(rendered_room, tmp_path, serve, backend):
+    """A mission goes to the robot as a Nav2 NavigateToPose (ros2) or move_base (ros1) goal over rosbridge."""
     import importlib.util
     from pathlib import Path
 
@@ -251,11 +252,11 @@ def test_ros2_backend_through_rosbridge(rendered_room, tmp_path, serve):
 
     omap = build_object_map([load_sweep(rendered_room / "render" / "p1")])
     omap.save(tmp_path / "objects.json")
-    with fake.FakeRosbridge(nav2="succeed") as bridge:
-        s = serve(ConsoleConfig(data=tmp_path / "ros", backend="ros2", rosbridge=f"ws://127.0.0.1:{bridge.port}",
+    with fake.FakeRosbridge(nav2="succeed", move_base="succeed") as bridge:
+        s = serve(ConsoleConfig(data=tmp_path / "ros", backend=backend, rosbridge=f"ws://127.0.0.1:{bridge.port}",
                                 map_path=tmp_path / "objects.json", grid=rendered_room / "render" / "map.yaml"))
         st = s.wait_ready()
-        assert st["backend"] == "ros2"
+        assert st["backend"] == backend
         target = next(o.id for o in omap.objects if o.category == "chair")
         m = s.client.post("/api/missions", json={"target": target}, headers=s.auth).json()
         done = s.wait_mission(m["id"])

@@ -85,6 +85,11 @@ def test_talk_answer_and_watch_the_mission(browser, served, token):
     assert row.get_attribute("data-status") == "succeeded"
     expect(page.locator("[data-testid=robot-status]")).to_contain_text("idle")
     page.screenshot(path=str(ARTIFACTS / "console-mission.png"), full_page=True)
+    # a reload shows the same dialogue (kept by the server, named in the tab's session)
+    said = page.locator(".msg.user").count()
+    page.reload()
+    expect(page.locator(".msg.user")).to_have_count(said, timeout=10000)
+    expect(page.locator("[data-testid=candidate].chip.target")).to_have_attribute("data-id", tid)
     assert not errors, errors
 
 

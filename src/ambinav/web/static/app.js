@@ -514,7 +514,14 @@ async function refreshState() {
       rs.appendChild(el("span", "dot"));
       rs.appendChild(document.createTextNode(st.ready ? "robot pose unknown" : "starting up…"));
     }
+    if (!S.busy) $("send").disabled = !st.ready;  // nothing to talk about before the first map
     if (st.map && st.map.id !== S.mapId) {
+      if (S.mapId !== null && S.dialogue) {  // a new sweep: the old candidates name old ids
+        S.dialogue = null; S.candidates = []; S.target = null;
+        sessionStorage.removeItem("ambinav-dialogue");
+        showChoices([]);
+        $("log").appendChild(el("div", "hint", `The robot has a new map (${st.map.objects} objects); ask again.`));
+      }
       await loadMap();
       await loadViews();
       if (!S.dialogue) await restoreDialogue();
