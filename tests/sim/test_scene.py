@@ -141,3 +141,18 @@ def test_things_may_stand_on_a_chair_seat():
     scene = SceneSpec.model_validate(spec)
     seat = object_box(scene, "b")[0][2] - 0.2
     assert seat == pytest.approx(0.755 * CATEGORIES["chair"].style_sizes["high"][2])
+
+
+@pytest.mark.parametrize("style", ["three-seat", "armchair"])
+def test_things_may_stand_on_a_sofa_seat_but_not_off_it(style):
+    spec = {"room": {"polygon": [[0, 0], [5, 0], [5, 5], [0, 5]]},
+            "objects": [{"id": "s", "category": "sofa", "style": style, "position": [2, 2]},
+                        {"id": "b", "category": "backpack", "position": [2, 2.15], "on": "s"},
+                        {"id": "u", "category": "book", "position": [2, 1.8], "on": "s"}]}
+    scene = SceneSpec.model_validate(spec)
+    sofa = scene.object("s")
+    bottom = object_box(scene, "b")[0][2] - scene.object("b").size[2] / 2
+    assert bottom == pytest.approx(0.51 * sofa.size[2])  # on the cushion, inside the sofa's box
+    spec["objects"][1]["position"] = [2, 2 + sofa.size[1] / 2]
+    with pytest.raises(InputError, match="'b': its footprint hangs off 's'"):
+        SceneSpec.model_validate(spec)
