@@ -89,7 +89,7 @@ def _landmark_table(ev: Evaluator, S: np.ndarray, marks: list[str]) -> dict[str,
             A = ix.where([lm])
             if len(A):
                 table[lm] = (ix.gap(S, A).min(axis=1),
-                             rel.facing(ix, S, A) if fronts else np.zeros(len(S), bool))
+                             rel.facing(ix, S, A, strict=True) if fronts else np.zeros(len(S), bool))
         cache[key] = table
     return cache[key]
 
@@ -158,8 +158,12 @@ def _position_phrase(ev: Evaluator, r: int, R: np.ndarray) -> str | None:
                 return "in the middle"
             return f"{lx.ordinal_name(k + 1)} from the left"
         d = ix.viewer_dist(R)
-        if d is not None and np.sort(d)[1] - np.sort(d)[0] > 0.1 and d[np.flatnonzero(R == r)[0]] == d.min():
-            return "closest to you"
+        if d is not None:
+            srt, mine = np.sort(d), d[np.flatnonzero(R == r)[0]]
+            if srt[1] - srt[0] > 0.1 and mine == srt[0]:
+                return "closest to you"
+            if srt[-1] - srt[-2] > 0.1 and mine == srt[-1]:
+                return "farthest from you"
     return None
 
 

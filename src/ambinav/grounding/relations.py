@@ -199,7 +199,9 @@ def right_of(ix: MapIndex, P, A):
     return _side(ix, P, A, -1.0)
 
 
-def facing(ix: MapIndex, P, A, away: bool = False):
+def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
+    """P turned towards (or away from) some anchor: within 50 degrees, or with ``strict`` (for what
+    the robot says itself) pointing at the anchor as it spans P's view, give or take 15 degrees."""
     f = ix.front[P]
     known = ~np.isnan(f)
     if not known.any():
@@ -207,7 +209,11 @@ def facing(ix: MapIndex, P, A, away: bool = False):
     d = ix.xy[A][None] - ix.xy[P][:, None]  # (p, a, 2)
     ang = np.arctan2(d[..., 1], d[..., 0]) - np.nan_to_num(f)[:, None]
     c = np.cos(ang)
-    ok = (c < -np.cos(np.radians(50))) if away else (c > np.cos(np.radians(50)))
+    tol = np.full(c.shape, np.radians(50))
+    if strict:
+        span = np.arctan2(ix.half[A].max(axis=1)[None], np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-6))
+        tol = np.minimum(span + np.radians(15), tol)
+    ok = (c < -np.cos(tol)) if away else (c > np.cos(tol))
     ok &= known[:, None]
     ok[P[:, None] == A[None]] = False
     return ok.any(axis=1)
