@@ -294,3 +294,32 @@ def test_a_correction_moves_the_mission(served):
     m2 = c.get(f"/api/missions/{out2['mission']}").json()
     assert m2["target"] == other and m2["status"] == "scheduled"
     c.delete(f"/api/missions/{m2['id']}", headers=served.auth)
+
+
+def test_watch_and_stop_an_active_mission(fresh_data, serve):
+    """At real-time speed the robot's progress shows while it drives, and Stop ends it there."""
+    s = serve(ConsoleConfig(data=fresh_data, perception="sim", width=320, height=240, speed=1))
+    st = s.wait_ready()
+    x, y = st["robot"]["pose"][:2]
+    objs = s.client.get("/api/map").json()["objects"]
+    far = max((o for o in objs if o["category"] in ("chair", "table", "sofa", "cabinet")),
+              key=lambda o: math.hypot(o["center"][0] - x, o["center"][1] - y))
+    m = s.client.post("/api/missions", json={"target": far["id"]}, headers=s.auth).json()
+    s.wait_mission(m["id"], status=("active",), timeout=10)
+    seen = []
+    for _ in range(60):
+        robot = s.client.get("/api/state").json()["robot"]
+        if robot["remaining"] is not None and len(robot["driven"]) >= 2:
+            seen.append(robot["remaining"])
+        if len(set(seen)) >= 2:
+            break
+        time.sleep(0.1)
+    assert len(set(seen)) >= 2 and seen[-1] < seen[0]  # it gets closer, and the page can show it
+    r = s.client.delete(f"/api/missions/{m['id']}", headers=s.auth)
+    assert r.status_code == 200
+    done = s.wait_mission(m["id"], timeout=10)
+    assert done["status"] == "cancelled" and "cancel" in done["reason"]
+    robot = s.client.get("/api/state").json()["robot"]
+    assert not robot["moving"]
+    gx, gy, _ = done["goal"]
+    assert math.hypot(robot["pose"][0] - gx, robot["pose"][1] - gy) > 0.2  # it stopped on the way
