@@ -164,6 +164,9 @@ def _position_phrase(ev: Evaluator, r: int, R: np.ndarray) -> str | None:
                 return "closest to you"
             if srt[-1] - srt[-2] > 0.1 and mine == srt[-1]:
                 return "farthest from you"
+            k = int(np.searchsorted(srt, mine))
+            if np.min(np.diff(srt)) > 0.1 and 0 < k < len(srt) - 1:
+                return f"{lx.ordinal_name(k + 1)} closest to you"  # a column of look-alikes
     return None
 
 
