@@ -12,7 +12,7 @@ import pytest
 
 from ambinav.geometry.camera import CameraIntrinsics, CameraMount, Pose2D, T_map_cam_from
 from ambinav.mapping.sweep import load_sweep, view_yaws
-from ambinav.sim.noise import DepthNoise, add_depth_noise
+from ambinav.sim.noise import DepthNoise, RGBNoise, add_depth_noise, add_rgb_noise
 from ambinav.sim.render import DEFAULT_HFOV, Simulator
 from ambinav.sim.scene import SceneSpec, object_box
 
@@ -187,3 +187,19 @@ def test_noise_is_switchable(tmp_path, room):
     on = np.load(tmp_path / "on/p1/depth_0.npy")
     assert not np.array_equal(off, on)
     assert np.array_equal(on, np.load(tmp_path / "on2/p1/depth_0.npy"))  # seeded: same scene, same bytes
+    rgb_off, rgb_on = (cv2.imread(str(tmp_path / d / "p1/rgb_0.png")) for d in ("off", "on"))
+    assert 0.5 < np.abs(rgb_on.astype(int) - rgb_off).mean() < 3.0  # mild grain
+    assert np.array_equal(rgb_on, cv2.imread(str(tmp_path / "on2/p1/rgb_0.png")))
+
+
+def test_rgb_noise_grows_with_the_signal_and_keeps_saturation():
+    levels = np.array([0, 20, 128, 230, 255], np.uint8)
+    flat = np.broadcast_to(levels[:, None, None], (5, 4000, 3)).copy()  # five flat patches
+    noisy = add_rgb_noise(flat, np.random.default_rng(0)).astype(np.float64)
+    m = RGBNoise()
+    sd = noisy[1:4].reshape(3, -1).std(axis=1)
+    assert sd == pytest.approx(np.sqrt(m.shot * levels[1:4] + m.read), rel=0.05)
+    assert np.abs(noisy[1:4].reshape(3, -1).mean(axis=1) - levels[1:4]).max() < 0.1  # unbiased
+    assert (noisy[4] == 255).all() and noisy[0].min() == 0 and noisy[0].max() <= 5
+    again = add_rgb_noise(flat, np.random.default_rng(0))
+    assert np.array_equal(again, noisy.astype(np.uint8))

@@ -19,7 +19,7 @@ sim_app = typer.Typer(no_args_is_help=True, help="Simulated rooms: generate scen
 def render_cmd(
     scene: Path = typer.Argument(..., help="scene.json (DESIGN.md scene spec)."),
     out: Path = typer.Option(..., "--out", help="Output directory: one sweep directory per snapshot point, maps, contact sheets."),
-    noise: bool = typer.Option(True, "--noise/--no-noise", help="Depth noise model (on by default)."),
+    noise: bool = typer.Option(True, "--noise/--no-noise", help="Depth and RGB sensor noise models (on by default)."),
     omega: int = typer.Option(8, "--omega", help="Views per snapshot point, every 360°/omega from the robot's heading."),
     width: int = typer.Option(640, "--width", help="Image width in pixels."),
     height: int = typer.Option(480, "--height", help="Image height in pixels."),

@@ -1,10 +1,17 @@
-"""A structured-light / ToF depth noise model for simulated depth images.
+"""Sensor noise for simulated RGB-D views: a structured-light / ToF depth model and a colour
+camera's shot and read noise.
 
     noisy = add_depth_noise(depth, np.random.default_rng(0))
+    grainy = add_rgb_noise(rgb, np.random.default_rng(1))
 
-Axial noise grows with the square of the distance (Nguyen, Izadi and Lovell, 2012:
+Depth: axial noise grows with the square of the distance (Nguyen, Izadi and Lovell, 2012:
 sigma(z) = 1.2 mm + 1.9 mm (z - 0.4 m)^2), readings vanish at depth discontinuities (mixed
 pixels and shadowed projector patterns) and outside the sensor's range.
+
+RGB: the Poissonian-Gaussian model of a camera sensor (Foi et al., 2008), variance a * v + b
+in 8-bit levels v: photon shot noise grows with the signal, read noise sets a floor;
+saturated pixels stay saturated. Mild by default (about 2 levels at mid-grey), like a
+well-lit indoor RGB-D camera.
 """
 
 from __future__ import annotations
@@ -40,3 +47,17 @@ def add_depth_noise(depth: np.ndarray, rng: np.random.Generator, model: DepthNoi
     drop |= ~valid | (z < model.min_range) | (z > model.max_range)
     d[drop] = 0.0
     return d
+
+
+@dataclass(frozen=True)
+class RGBNoise:
+    shot: float = 0.025  # variance per 8-bit level of signal (photon shot noise)
+    read: float = 1.0  # variance in levels^2 at zero signal (read noise)
+
+
+def add_rgb_noise(rgb: np.ndarray, rng: np.random.Generator, model: RGBNoise = RGBNoise()) -> np.ndarray:
+    """Noisy copy of a clean (H, W, 3) uint8 image, each channel independently."""
+    sigma = np.sqrt(model.shot * np.arange(256, dtype=np.float32) + model.read)
+    sigma[255] = 0.0  # a saturated photosite reads full scale whatever the noise
+    noisy = rgb + rng.standard_normal(rgb.shape, dtype=np.float32) * sigma[rgb]
+    return np.clip(np.rint(noisy), 0, 255).astype(np.uint8)

@@ -28,7 +28,7 @@ from ambinav.geometry.camera import CameraIntrinsics, CameraMount, Pose2D, T_map
 from ambinav.mapping.sweep import Sweep, View, save_sweep, view_yaws
 from ambinav.sim.contact import contact_sheet
 from ambinav.sim.lidar import ground_truth_map, lidar_map
-from ambinav.sim.noise import add_depth_noise
+from ambinav.sim.noise import add_depth_noise, add_rgb_noise
 from ambinav.sim.scene import SceneSpec, as_scene, load_scene
 from ambinav.sim.world import build_world
 
@@ -181,6 +181,7 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
 
     ``intrinsics`` (any pinhole K) overrides ``width``, ``height`` and ``hfov`` (radians).
 
+    ``noise`` switches the depth and RGB sensor noise (``ambinav.sim.noise``) together.
     ``progress(done, total, label)`` is called after each view. Noise is seeded by the scene's
     seed and the point id, so the same scene renders the same bytes."""
     if isinstance(scene, str | Path):
@@ -212,6 +213,8 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
     with Simulator(scene, K, mount) as sim:
         for pi, point in enumerate(scene.snapshot_points):
             rng = np.random.default_rng([scene.seed or 0, zlib.crc32(point.id.encode())])
+            # its own stream, so the depth noise of a scene does not change with the RGB model
+            rgb_rng = np.random.default_rng([scene.seed or 0, zlib.crc32(point.id.encode()), 1])
             x, y, yaw = point.pose
             views = []
             for i, vyaw in enumerate(view_yaws(yaw, omega)):
@@ -219,6 +222,7 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
                 rgb, depth, inst = sim.view(pose)
                 if noise:
                     depth = add_depth_noise(depth, rng)
+                    rgb = add_rgb_noise(rgb, rgb_rng)
                 views.append(View(i, rgb, depth, K, pose, mount, inst))
                 if progress:
                     progress(pi * omega + i + 1, total, point.id)
