@@ -254,9 +254,11 @@ def test_ros_backends_through_rosbridge(rendered_room, tmp_path, serve, backend)
     omap.save(tmp_path / "objects.json")
     with fake.FakeRosbridge(nav2="succeed", move_base="succeed") as bridge:
         s = serve(ConsoleConfig(data=tmp_path / "ros", backend=backend, rosbridge=f"ws://127.0.0.1:{bridge.port}",
-                                map_path=tmp_path / "objects.json", grid=rendered_room / "render" / "map.yaml"))
+                                map_path=tmp_path / "objects.json", grid=rendered_room / "render" / "map.yaml",
+                                sweeps=[rendered_room / "render" / "p1"]))
         st = s.wait_ready()
-        assert st["backend"] == backend
+        assert st["backend"] == backend and not st["sweeps"]
+        assert len(s.client.get("/api/views").json()) == 8  # the robot's sweep, for the marked views
         target = next(o.id for o in omap.objects if o.category == "chair")
         m = s.client.post("/api/missions", json={"target": target}, headers=s.auth).json()
         done = s.wait_mission(m["id"])

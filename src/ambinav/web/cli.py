@@ -61,6 +61,7 @@ def serve(
     scene: Path = typer.Option(None, "--scene", help="sim: scene.json to use (default: the built-in meeting room)."),
     map_path: Path = typer.Option(None, "--map", help="objects.json to start from (a robot's map)."),
     grid: Path = typer.Option(None, "--grid", help="map.yaml occupancy map that goes with --map."),
+    sweeps: list[Path] = typer.Option([], "--sweeps", help="With --map: a sweep directory it was made from (repeat), for the views."),
     perception: str = typer.Option("ssd", "--perception", help="sim backend: ssd (sim fallback where it must) or sim."),
     speed: float = typer.Option(1.0, "--speed", help="sim backend: how many times faster than real time the robot drives."),
 ) -> None:
@@ -72,7 +73,7 @@ def serve(
 
     token, generated = make_token()
     cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
-                        grid=grid, perception=perception, speed=speed, host=host)
+                        grid=grid, sweeps=list(sweeps), perception=perception, speed=speed, host=host)
     app = create_app(cfg, token)
     shown = "localhost" if host in ("127.0.0.1", "::1", "localhost") else host
     url = f"http://{shown}:{port}/"

@@ -64,6 +64,7 @@ class ConsoleConfig:
     rosbridge: str = "ws://127.0.0.1:9090"
     scene: Path | None = None
     map_path: Path | None = None
+    sweeps: list[Path] = field(default_factory=list)  # with --map: the sweep directories it was made from
     grid: Path | None = None
     perception: str = "ssd"
     speed: float = 1.0  # sim: times real time
@@ -151,16 +152,7 @@ class Console:
         cfg = self.cfg
         rec = self.store.latest_map()
         if cfg.map_path is not None:
-            omap = ObjectMap.load(cfg.map_path)
-            from ambinav.mapping.occupancy import OccupancyGrid
-
-            OccupancyGrid.load(cfg.grid)  # a clear error now rather than at the first mission
-            if rec is None or self.store.find_map(omap) != rec.id:
-                sweeps = {s: str(Path(s)) for s in omap.extra.get("sweeps", []) if Path(s).is_dir()}
-                mid = self.store.add_map(omap, label=f"loaded from {cfg.map_path.name}", grid=cfg.grid.resolve(),
-                                         scene=cfg.scene.resolve() if cfg.scene else None,
-                                         sweeps={_sweep_id(p): p for p in sweeps}, notes=[f"Loaded from {cfg.map_path}."])
-                rec = self.store.get_map(mid)
+            rec = self._load_given_map(rec)
         elif rec is None:
             rec = self._map_new_room(job)
         with self.lock:
@@ -171,6 +163,30 @@ class Console:
         self._runner = threading.Thread(target=self._run_missions, daemon=True, name="missions")
         self._runner.start()
         job.message = f"ready: map {rec.id} with {len(rec.omap.objects)} objects"
+
+    def _load_given_map(self, latest: MapRecord | None) -> MapRecord:
+        """--map/--grid (and --sweeps, else the map's own "sweeps"): stored unless the latest
+        stored map is the same."""
+        from ambinav.mapping.occupancy import OccupancyGrid
+        from ambinav.mapping.sweep import load_sweep
+
+        cfg = self.cfg
+        omap = ObjectMap.load(cfg.map_path)
+        OccupancyGrid.load(cfg.grid)  # a clear error now rather than at the first mission
+        if latest is not None and self.store.find_map(omap) == latest.id:
+            return latest
+        dirs = list(cfg.sweeps) or [cfg.map_path.parent / str(s) for s in omap.extra.get("sweeps", [])]
+        sweeps = {}
+        for d in dirs:
+            sweep = load_sweep(d)  # names the directory and what is wrong with it
+            sweeps[sweep.id] = str(Path(d).resolve())
+        known = {r.sweep for o in omap.objects for r in o.views}
+        notes = [f"Loaded from {cfg.map_path}."]
+        if not sweeps and known:
+            notes.append("No sweep directories given (--sweeps), so the camera views cannot be shown.")
+        mid = self.store.add_map(omap, label=f"loaded from {cfg.map_path.name}", grid=cfg.grid.resolve(),
+                                 scene=cfg.scene.resolve() if cfg.scene else None, sweeps=sweeps, notes=notes)
+        return self.store.get_map(mid)
 
     def _map_new_room(self, job: Job) -> MapRecord:
         """sim: generate (or read) the scene, render it, map it; store the map."""
@@ -376,7 +392,7 @@ class Console:
         rec = self._need_map()
         if self.robot is None or self.robot.moving:
             raise ConflictError("the robot is driving; take the sweep when it stands still.")
-        if any(j.state == "running" for j in self.jobs.values()):
+        if any(j.state == "running" for j in list(self.jobs.values())):
             raise ConflictError("a sweep or mapping is already running; wait for it to finish.")
         job = self._new_job("sweep")
         threading.Thread(target=self._run_job, args=(job, lambda j: self._sweep(j, rec)), daemon=True).start()
@@ -482,8 +498,9 @@ class Console:
 
     def state(self) -> dict:
         rec = self.map
-        running = [j.to_dict() for j in self.jobs.values() if j.state == "running"]
-        last = max(self.jobs.values(), key=lambda j: j.started).to_dict() if self.jobs else None
+        jobs = list(self.jobs.values())  # a job thread may add one meanwhile
+        running = [j.to_dict() for j in jobs if j.state == "running"]
+        last = max(jobs, key=lambda j: j.started).to_dict() if jobs else None
         return {"backend": self.cfg.backend, "ready": self.robot is not None and rec is not None,
                 "sweeps": self.cfg.backend == "sim",
                 "map": None if rec is None else {"id": rec.id, "label": rec.label, "objects": len(rec.omap.objects)},
@@ -520,10 +537,6 @@ class Console:
 
 def _progress(job: Job, fraction: float, message: str) -> None:
     job.progress, job.message = min(max(fraction, 0.0), 1.0), message
-
-
-def _sweep_id(path: str) -> str:
-    return Path(path).name
 
 
 def _action(action: str | None) -> str:

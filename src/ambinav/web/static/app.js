@@ -245,6 +245,10 @@ function renderViews() {
       loadImage(url).then((img) => { if (v.url === url) v.img.src = img.src; }).catch(() => {});
     }
   });
+  if (!S.views.length && !box.querySelector(".hint")) {
+    box.appendChild(el("div", "hint", "No camera views with this map. Start the console with the sweep "
+      + "directories the map was made from (--sweeps DIR), or take a new sweep."));
+  }
   $("views-sub").textContent = S.views.length
     ? (cands.size ? `${withCand} of ${S.views.length} views show a candidate` : `${S.views.length} views`) : "";
 }
