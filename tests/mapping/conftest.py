@@ -101,3 +101,38 @@ def synth():
 @pytest.fixture(scope="session")
 def meeting_sweep():
     return make_sweep(MEETING)
+
+
+# A small furnished room rendered by the simulator (MuJoCo, depth noise on), for what the
+# analytic boxes cannot show: chairs with backrests, a sofa, colours under the simulator's light.
+ROOM = {
+    "name": "l1-test-room", "seed": 3,
+    "room": {"polygon": [[0, 0], [7, 0], [7, 5.5], [0, 5.5]], "height": 2.8},
+    "objects": [
+        {"id": "chair-1", "category": "chair", "position": [5.0, 2.7], "yaw": 3.1416, "color": "red", "style": "office"},
+        {"id": "chair-2", "category": "chair", "position": [3.6, 4.3], "yaw": -1.5708, "color": "blue", "style": "four-leg"},
+        {"id": "chair-3", "category": "chair", "position": [2.0, 2.9], "yaw": 0.0, "color": "green", "style": "office"},
+        {"id": "chair-4", "category": "chair", "position": [3.4, 1.1], "yaw": 1.5708, "color": "orange", "style": "four-leg"},
+        {"id": "chair-5", "category": "chair", "position": [5.2, 1.3], "yaw": 2.36, "color": "black", "style": "office"},
+        {"id": "sofa-1", "category": "sofa", "position": [0.9, 4.3], "yaw": -0.7854, "color": "gray", "style": "armchair"},
+        {"id": "cabinet-1", "category": "cabinet", "position": [6.76, 4.2], "yaw": 3.1416, "color": "white"},
+        {"id": "whiteboard-1", "category": "whiteboard", "position": [3.5, 5.47], "yaw": -1.5708},
+        {"id": "table-1", "category": "table", "position": [1.2, 1.0], "size": [0.62, 0.46, 0.72], "color": "wood"},
+        {"id": "table-2", "category": "table", "position": [2.0, 1.0], "size": [0.62, 0.46, 0.72], "color": "wood"},
+        {"id": "table-3", "category": "table", "position": [5.9, 4.6], "size": [0.62, 0.46, 0.72], "color": "wood"},
+    ],
+    "snapshot_points": [{"id": "p1", "pose": [3.5, 2.7, 0.0]}],
+}
+
+
+@pytest.fixture(scope="session")
+def rendered_room(tmp_path_factory):
+    """(scene spec, [Sweep]) of ``ROOM`` rendered at 320x240, 8 views, depth noise on."""
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.render import render_scene
+    from ambinav.sim.scene import SceneSpec
+
+    out = tmp_path_factory.mktemp("l1room")
+    scene = SceneSpec.model_validate(ROOM)
+    dirs = render_scene(scene, out, width=320, height=240)
+    return scene, [load_sweep(d) for d in dirs]

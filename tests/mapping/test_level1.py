@@ -166,3 +166,44 @@ def test_yaw_of_an_elongated_object_follows_its_long_side(synth):
     box = synth.Box("table-1", (6.0, 3.4), (1.6, 0.8, 0.75), math.radians(30))
     obj = build_object_map([synth.make_sweep([box], width=240, height=180)]).objects[0]
     assert abs(((obj.yaw - math.radians(30)) + math.pi / 2) % math.pi - math.pi / 2) < math.radians(8)
+
+
+def test_paper_projection_fuses_each_object_once_across_snapshot_points(synth):
+    boxes, make = synth.MEETING, synth.make_sweep
+    a = make(boxes, pose=(4.0, 3.2, 0.0), sweep_id="p1", noise=0.003, seed=1, pitch=0.15)
+    b = make(boxes, pose=(3.0, 2.5, 0.5), sweep_id="p2", noise=0.003, seed=2, pitch=0.15)
+    omap = build_object_map([a, b], projection="paper")
+    # Eq. 1 ignores the pitch: every view misplaces an object differently, yet one object each.
+    assert sorted(o.extra["scene_id"] for o in omap.objects) == sorted(synth.truth)
+
+
+def test_occluding_contours_cut_a_side_and_farther_neighbours_do_not():
+    from ambinav.mapping.fusion import find_cuts
+
+    depth = np.full((60, 80), 5.0, np.float32)
+    mask = np.zeros((2, 60, 80), bool)
+    depth[20:40, 30:50] = 3.0  # the object
+    mask[0, 20:40, 30:50] = True
+    depth[15:45, 20:30] = 2.0  # nearer, just left of it: hides its left part
+    depth[20:40, 50:60] = 4.0  # farther, right of it: hides nothing
+    depth[40:44, 30:50] = np.nan  # no readings below it
+    cuts = find_cuts([depth], [mask], np.array([[30, 20, 50, 40]]), np.array([0]), np.array([0]),
+                     np.array([3.0]))
+    assert cuts["left"][0] and not cuts["right"][0] and not cuts["top"][0] and not cuts["bottom"][0]
+    # A box at the image border is cut there; one with nothing valid around it nowhere else.
+    cuts = find_cuts([depth], [mask], np.array([[0, 20, 20, 40], [30, 20, 50, 40]]), np.array([0, 0]),
+                     np.array([1, 1]), np.array([3.0, 3.0]))
+    assert cuts["left"][0] and not cuts["right"][1]
+
+
+def test_small_desks_are_sized_from_their_points_not_the_table_prior(synth):
+    # A classroom's desks: far smaller than the category's 1.6 x 0.8 m table.
+    desks = [synth.Box(f"table-{i}", (5.2, 1.2 + 1.0 * i), (0.62, 0.46, 0.72), 0.0, color=(150, 110, 60))
+             for i in range(4)] + [synth.Box("table-9", (6.2, 4.0), (0.62, 0.46, 0.72), 0.3, color=(150, 110, 60))]
+    sweep = synth.make_sweep(desks, width=320, height=240)
+    omap = build_object_map([sweep])
+    truth = {b.scene_id: b for b in desks}
+    assert sorted(o.extra["scene_id"] for o in omap.objects) == sorted(truth)
+    for o in omap.objects:
+        assert max(o.size[:2]) < 0.8  # never the 1.6 x 0.8 table prior
+        assert np.hypot(*(o.xy - truth[o.extra["scene_id"]].center)) < 0.12

@@ -1,0 +1,70 @@
+import math
+
+import numpy as np
+import pytest
+
+from ambinav.mapping.colornames import BASIC, color_name, name_pixels, words
+from ambinav.mapping.facing import FRONT_FROM
+from ambinav.mapping.level1 import build_object_map, map_detections, perceive
+from ambinav.sim.scene import object_box
+
+
+@pytest.fixture(scope="module")
+def room_map(rendered_room):
+    scene, sweeps = rendered_room
+    return scene, build_object_map(sweeps)
+
+
+def test_rendered_room_objects_placed_with_colours_and_fronts(room_map):
+    scene, omap = room_map
+    truth = {o.id: o for o in scene.objects}
+    assert sorted(o.extra["scene_id"] for o in omap.objects) == sorted(truth)
+    err = [np.hypot(*(o.xy - object_box(scene, o.extra["scene_id"])[0][:2])) for o in omap.objects]
+    assert np.mean(err) < 0.10
+    named = [(o.color, BASIC[truth[o.extra["scene_id"]].color]) for o in omap.objects
+             if truth[o.extra["scene_id"]].color]
+    assert sum(a == b for a, b in named) >= 0.8 * len(named)
+    faced = [o for o in omap.objects if o.category in FRONT_FROM]
+    assert {o.category for o in faced} == {"chair", "sofa", "cabinet", "whiteboard"}
+    within = [abs(math.remainder(o.front - truth[o.extra["scene_id"]].yaw, 2 * math.pi)) <= math.pi / 4
+              for o in faced if o.front is not None]
+    assert len(within) == len(faced) and sum(within) >= 0.8 * len(faced)
+    assert all(o.front is None for o in omap.objects if o.category == "table")
+
+
+def test_a_front_turns_the_box_so_its_own_x_axis_is_the_front(room_map):
+    _, omap = room_map
+    board = next(o for o in omap.objects if o.category == "whiteboard")
+    assert board.size[0] < 0.15 < board.size[1]  # thin along its front, as in scene specs
+    assert abs(math.remainder(board.front - board.yaw, math.pi)) < 1e-6
+    assert abs(math.remainder(board.front - (-math.pi / 2), 2 * math.pi)) < math.radians(10)  # off the wall
+
+
+def test_small_desks_are_sized_from_their_points_not_the_table_prior(room_map):
+    _, omap = room_map
+    desks = [o for o in omap.objects if o.category == "table"]
+    assert len(desks) == 3
+    for d in desks:
+        assert max(d.size[:2]) < 0.8 and min(d.size[:2]) < 0.6  # the prior is 1.6 x 0.8
+
+
+def test_describe_false_leaves_colour_and_front_unset(rendered_room):
+    _, sweeps = rendered_room
+    omap = map_detections(sweeps, perceive(sweeps)[0], describe=False)
+    assert all(o.color is None and o.front is None for o in omap.objects)
+
+
+@pytest.mark.parametrize("rgb, word", [((190, 30, 30), "red"), ((35, 75, 190), "blue"), ((40, 140, 50), "green"),
+                                       ((240, 240, 235), "white"), ((20, 20, 22), "black"),
+                                       ((128, 128, 130), "gray"), ((170, 120, 75), "brown"),
+                                       ((235, 200, 40), "yellow"), ((235, 115, 20), "orange")])
+def test_pixels_are_named_in_basic_colour_words(rgb, word):
+    assert words()[int(name_pixels(np.array([rgb], np.uint8))[0])] == word
+    assert color_name(np.tile(np.array(rgb, np.uint8), (40, 1))) == word
+
+
+def test_too_few_or_too_mixed_pixels_get_no_colour():
+    assert color_name(np.zeros((3, 3), np.uint8)) is None
+    mixed = np.array([(190, 30, 30), (35, 75, 190), (40, 140, 50), (240, 240, 235)] * 10, np.uint8)
+    assert color_name(mixed) is None  # each word names a quarter, less than MIN_SHARE
+    assert color_name(np.zeros((0, 3), np.uint8)) is None
