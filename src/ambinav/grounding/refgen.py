@@ -103,15 +103,15 @@ def _filter(ev: Evaluator, c: Constraint, S: np.ndarray) -> np.ndarray:
 
 
 def render(props: list[Constraint], selector: str | None, cats: np.ndarray, article: str = "the") -> str:
-    """'the black one by the door', 'the high sofa on the left'."""
+    """'the black one by the door', 'the high sofa on the left', 'the one on the left facing the tv'."""
     noun = next((c.value for c in props if c.kind == "cat"), None) or "one"
     colors = [c for c in props if c.kind == "color"]
     # a shade says its family too: "the navy one", not "the blue navy one"
     adjs = [c.text for c in props if c.kind in ("adj", "style") or colors and c is colors[-1]]
     rels = [f"{c.text or 'by'} the {c.anchors[0].noun}" for c in props if c.kind == "rel"]
-    words = [article] + adjs + [noun] + rels
-    if selector:
-        words.append(selector)
+    # the place in the row right after the noun, so it cannot attach to a landmark ("the bottle second
+    # from the left"); "and" between relations keeps each on the target
+    words = [article] + adjs + [noun] + ([selector] if selector else []) + ([" and ".join(rels)] if rels else [])
     text = " ".join(words)
     if article == "a" and text.startswith("a ") and text[2] in "aeiou":
         text = "an " + text[2:]
