@@ -74,3 +74,11 @@ def test_comparatives_and_far_left():
 def test_shades_are_one_colour_word():
     toks = [(t.kind, t.text, t.value) for t in VOC.tokenize("the light blue chair")]
     assert toks[1] == ("color", "light blue", "blue")
+
+
+def test_reduced_relative_clause_turns_the_relation_round():
+    np_ = parse("the table the red laptop is on", VOC).np
+    c = np_.constraints[0]
+    assert np_.categories == ["table"] and not [k for k in np_.constraints if k.kind == "color"]
+    assert c.value == "supports" and c.anchors[0].categories == ["laptop"]
+    assert c.anchors[0].constraints[0].value == "red"

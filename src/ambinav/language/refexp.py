@@ -18,6 +18,9 @@ from ambinav.language.vocab import Token, Vocabulary
 _WEAK_PREPOSITIONS = {"at", "on", "in", "over", "around", "along", "with", "by", "before", "from",
                       "upon", "onto", "against"}
 _SELECTING_RELS = {"closest", "farthest"}
+_DETERMINERS = {"the", "a", "an", "this", "that"}
+_INVERSE = {"on": "supports", "near": "near", "under": "above", "above": "below", "below": "above",
+            "supports": "on", "in": "supports"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
 
@@ -131,9 +134,9 @@ class _Parser:
         if self.neg:
             c.negated, self.neg = True, None
         np = np or self.cur()
-        if np.has_head:
+        if np.has_head and not (c.kind in ("color", "adj", "style") and self.prev_word in _DETERMINERS):
             np.constraints.append(c)
-        else:
+        else:  # no noun yet, or a new phrase begins ("the table the green bottle is on")
             self.pending.append(c)
 
     def flush(self, np: NP) -> None:
@@ -173,6 +176,7 @@ class _Parser:
         if self.fronted is not None and not target.has_head:
             target.one = True
         _rewrite_with(target)
+        _reduced_relative(target)
         _one_means_head(target, target)
         return q
 
@@ -449,6 +453,20 @@ class _Parser:
         if not np.has_head:
             np.one, np.plural = True, bool(t.value)
             self.flush(np)
+
+
+def _reduced_relative(np: NP) -> None:
+    """'the table the green bottle is on': the second noun's dangling relation, turned round, is the
+    target's ('the table that supports the green bottle')."""
+    for c in np.constraints:
+        if c.kind != "rel" or c.value != "near" or c.text or not c.anchors:
+            continue
+        a = c.anchors[0]
+        last = a.constraints[-1] if a.constraints else None
+        if last is not None and last.kind == "rel" and last.value in _INVERSE and \
+                (not last.anchors or not last.anchors[0].has_head):
+            a.constraints.pop()
+            c.value, c.text = _INVERSE[last.value], last.text
 
 
 def _one_means_head(np: NP, target: NP) -> None:
