@@ -299,10 +299,15 @@ class Console:
                     extra={"dialogue": dialogue} if dialogue else {})
         return self.sched.add(m, validate=check_mission(self._cache))
 
-    def missions(self) -> list[dict]:
+    def missions(self, finished: int | None = None) -> list[dict]:
+        """Missions in queue order; of the finished ones only the last ``finished`` (None: all)."""
         out = []
         live = self.robot.to_dict() if self.robot else {}
-        for m in self.sched.list():
+        ms = self.sched.list()
+        if finished is not None:
+            done = [m for m in ms if m.status.terminal]
+            ms = [m for m in ms if not m.status.terminal] + done[max(0, len(done) - finished):]
+        for m in ms:
             d = m.to_dict()
             d.pop("map", None)
             d.pop("grid", None)
@@ -506,7 +511,7 @@ class Console:
                 "map": None if rec is None else {"id": rec.id, "label": rec.label, "objects": len(rec.omap.objects)},
                 "robot": None if self.robot is None else self.robot.to_dict(),
                 "job": running[0] if running else last,
-                "missions": self.missions()}
+                "missions": self.missions(finished=30)}  # polled often: the queue and the latest
 
     # -- internals -----------------------------------------------------------------------------
 

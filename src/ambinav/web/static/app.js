@@ -419,6 +419,8 @@ function reportMissions(list) {
 
 function renderMissions(list) {
   reportMissions(list);
+  const ended = (m) => ["succeeded", "failed", "cancelled"].includes(m.status);
+  list = list.filter((m) => !ended(m)).concat(list.filter(ended).reverse());  // queue, then newest first
   const body = $("missions");
   body.replaceChildren();
   const fmt = (t) => t ? new Date(t).toLocaleTimeString([], { hour: "2-digit", minute: "2-digit" }) : "now";
