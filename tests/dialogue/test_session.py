@@ -120,3 +120,10 @@ def test_a_row_of_look_alikes_is_asked_by_place(rooms):
     assert len(res.candidates) == 5 and "the second from the left" in res.question
     assert [c["id"] for c in res.choices] == ["B6", "B5", "B3", "B2"]
     assert s.turn(res.choices[1]["label"]).candidates == ["B5"]
+
+
+def test_same_but_another_colour_restates_the_description(rooms):
+    s = DialogueSession(rooms["meeting-room-1"])
+    assert s.turn("Go to the white chair").candidates == ["c9"]
+    assert s.turn("same but red").candidates == ["c2", "c5"]
+    assert s.turn("the same but black and high").candidates == ["c8"]

@@ -11,7 +11,9 @@ a turn would leave nothing, and ask one question while more than one candidate r
 
 from __future__ import annotations
 
+import re
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -85,6 +87,9 @@ class MapResolver:
             mission, body = split_mission(stripped, voc)
         q = parse(body, voc)
         np_ = q.np
+        restated = None if first else _restate(body, np_, getattr(ctx.resolutions[-1], "last_np", None))
+        if restated is not None:
+            np_ = restated
         prev_anchor = getattr(ctx.resolutions[-1], "last_anchor", None) if ctx.resolutions else None
         if prev_anchor is None and len(keep) == 1:
             prev_anchor = NP(ids=list(keep))  # "no, the black one next to it": it = the one just found
@@ -126,6 +131,8 @@ class MapResolver:
             said = np_.missing or np_.place
             return self._unchanged(ix, keep, f"There is no {said} here; {self._inventory(ix)}",
                                    [said], mission=mission)
+        elif restated is not None and np_.categories:
+            pool = ix.where(np_.categories)  # "same but red": the earlier description, changed, anew
         elif np_.categories:
             in_cur = cur_idx[np.isin(ix.cat[cur_idx], np_.categories)] if len(cur_idx) else cur_idx
             if len(in_cur):
@@ -165,6 +172,8 @@ class MapResolver:
         res = self._reply(ix, voc, ev, got, notes, ctx)
         res.mission = mission
         res.last_anchor = _last_anchor(np_) or prev_anchor
+        res.last_np = np_ if np_.categories else getattr(ctx.resolutions[-1], "last_np", None) \
+            if ctx.resolutions else None
         if ev.before_selection is not None and len(ev.before_selection) > len(got):
             res.alternatives = [ix.ids[i] for i in ev.before_selection]
         res.not_understood = list(q.unknown)
@@ -229,6 +238,23 @@ def _viewpoint_sweep(ctx: DialogueContext) -> str | None:
         if vp is not None and abs(sp.pose.x - vp.x) < 1e-3 and abs(sp.pose.y - vp.y) < 1e-3:
             return sp.id
     return None
+
+
+_SAME = re.compile(r"\b(same|similar|like that|like it|like before|like the last)\b.*\b(but|only|except)\b")
+
+
+def _restate(text: str, np_: NP, prev: NP | None) -> NP | None:
+    """'Same but red' after 'the white chair by the door': the red chair by the door, or None."""
+    if prev is None or not _SAME.search(normalize(text)):
+        return None
+    new = [c for c in np_.constraints if c.kind in ("color", "adj", "style")]
+    if not new:
+        return None
+    def replaced(c) -> bool:
+        return any(c.kind == n.kind and (c.kind != "adj" or c.value[0] == n.value[0]) for n in new)
+    kept = [c for c in prev.constraints if not replaced(c)]
+    return replace(prev, constraints=kept + new, categories=np_.categories or prev.categories,
+                   noun=np_.noun if np_.categories else prev.noun)
 
 
 def _anchors(np_) -> list:
