@@ -96,3 +96,10 @@ def test_stored_shades_win_over_their_family():
     assert DialogueSession(omap).turn("the navy chair").candidates == ["a"]
     assert DialogueSession(omap).turn("the gray chair").candidates == ["e"]
     assert DialogueSession(omap).turn("the grey or silver chair").candidates  # never empty-handed
+
+
+def test_in_front_of_means_the_first_row():
+    d = {"objects": [{"id": "m1", "category": "monitor", "center": [2, 0.3, 1.0], "size": [0.5, 0.1, 0.4],
+                      "front": math.pi / 2, "yaw": 0.0},
+                     _chair("near", 2.0, 1.0), _chair("far", 2.1, 2.6), _chair("side", 4.5, 1.0)]}
+    assert DialogueSession(ObjectMap.from_dict(d)).turn("the chair in front of the monitor").candidates == ["near"]

@@ -18,6 +18,7 @@ NEAR = 0.8  # m of free space between footprints that still counts as "next to"
 FAR = 2.5
 TOUCH = 0.15  # m: how far a supported object's bottom may sit from its support's top
 FRONT_REACH = 3.0  # m: "in front of the whiteboard" stops somewhere
+FIRST_ROW = 1.0  # m: things in front of an anchor this much farther than the nearest are behind those
 
 
 class Unsupported(Exception):
@@ -168,7 +169,12 @@ def _depth_rel(ix: MapIndex, P, A, sign: float):
 
 
 def front_of(ix: MapIndex, P, A):
-    return _depth_rel(ix, P, A, +1.0)
+    """In front of A; of several at different depths, the first row ("the stool in front of the monitor")."""
+    out = _depth_rel(ix, P, A, +1.0)
+    if out.sum() > 1:
+        d = distance(ix, P, A)
+        out &= d <= d[out].min() + FIRST_ROW
+    return out
 
 
 def behind(ix: MapIndex, P, A):
