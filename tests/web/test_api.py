@@ -140,6 +140,10 @@ def test_dialogue_queues_a_mission_that_drives_there(served):
     assert len(robot["planned"]) >= 2 and len(robot["driven"]) >= 2
     d = served.client.get(f"/api/dialogues/{did}").json()
     assert d["target"] == out["target"] and d["mission"] == out["mission"] and len(d["turns"]) >= 2
+    # again to where it stands: no motion at all (an infinite clearance), still valid JSON
+    again = served.client.post("/api/missions", json={"target": out["target"]}, headers=served.auth).json()
+    assert served.wait_mission(again["id"])["status"] == "succeeded"
+    assert served.client.get("/api/state").status_code == 200
 
 
 def test_missions_queue_and_cancel(served):

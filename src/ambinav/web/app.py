@@ -13,6 +13,7 @@ the page's files come from a fixed table. Errors are ``{"error": "one sentence"}
 
 from __future__ import annotations
 
+import math
 import secrets
 from contextlib import asynccontextmanager
 from importlib import resources
@@ -39,6 +40,25 @@ SECURITY_HEADERS = {
     "Content-Security-Policy": "default-src 'self'; img-src 'self' blob: data:; object-src 'none'; "
                                "base-uri 'none'; frame-ancestors 'none'",
 }
+
+
+class FiniteJSON(JSONResponse):
+    """JSON with NaN and infinities as null (a navigator may report an infinite clearance)."""
+
+    def render(self, content) -> bytes:
+        import json
+
+        return json.dumps(_finite(content), ensure_ascii=False, allow_nan=False, separators=(",", ":")).encode()
+
+
+def _finite(x):
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_finite(v) for v in x]
+    return x
 
 
 class Turn(BaseModel):
@@ -113,6 +133,7 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
         con.stop()
 
     app = FastAPI(title="ambinav console", version="1", lifespan=lifespan, docs_url=None, redoc_url=None,
+                  default_response_class=FiniteJSON,
                   description="Talk to the robot, watch its map and views, queue and cancel missions. "
                               "POST and DELETE need 'Authorization: Bearer TOKEN'.")
     app.state.console = con
