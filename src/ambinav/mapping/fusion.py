@@ -339,10 +339,16 @@ def _closeness(x, y, k, t: np.ndarray, d0: float) -> np.ndarray:
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
     """(4, 2) corners of a box's footprint, counter-clockwise, in the map frame."""
-    sx, sy = size[0] / 2.0, size[1] / 2.0
-    local = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]])
-    c, s = math.cos(yaw), math.sin(yaw)
-    return local @ np.array([[c, s], [-s, c]]) + np.asarray(center)[:2]
+    return footprints(np.asarray(center)[None], np.asarray(size)[None], np.array([yaw]))[0]
+
+
+def footprints(center: np.ndarray, size: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+    """(n, 4, 2) footprint corners of n boxes: center (n, 2+), size (n, 2+), yaw (n,)."""
+    half = np.asarray(size, float)[:, :2] / 2.0
+    local = half[:, None, :] * np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]], float)  # (n, 4, 2)
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    x, y = local[..., 0], local[..., 1]
+    return np.stack([c * x - s * y, s * x + c * y], axis=-1) + np.asarray(center, float)[:, None, :2]
 
 
 def box_corners(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
@@ -378,7 +384,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     heads: list[int] = []  # the first (most trusted) member of each cluster
     members: list[set] = []
     grown = obs.size[:, :2] + 2 * obs.tol[:, None]
-    fps = [footprint(obs.center[i], grown[i], obs.yaw[i]) for i in range(n)]
+    fps = footprints(obs.center, grown, obs.yaw).astype(np.float32)
     # Pairs that could be one object at all: same category, footprints' circles touch.
     dist = np.linalg.norm(obs.center[:, None, :2] - obs.center[None, :, :2], axis=2)
     gap = dist - obs.tol[:, None] - obs.tol[None, :]

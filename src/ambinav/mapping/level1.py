@@ -14,6 +14,11 @@ projected into that view so the marks agree across views; such views are listed 
 ``extra["reprojected"]`` as ``"<sweep>/<view>"``. ``extra["scene_id"]`` names the scene object
 whose instance pixels dominate the object's masks (simulator sweeps only; for evaluation — a
 resolver must never read it).
+
+Each object also gets a ``color`` word (``ambinav.mapping.colornames``) and, for categories
+with a front (chairs, sofas, whiteboards, cabinets...), its ``front`` yaw
+(``ambinav.mapping.facing``); then the box is turned so that its own x axis is the front, as in
+scene specs.
 """
 
 from __future__ import annotations
@@ -190,9 +195,10 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
     n = len(table)
     start = np.searchsorted(px["det"], np.arange(n + 1))
     fis = np.array([t[0] for t in table], int).reshape(-1)
-    z = px["z"]
-    z_near = np.array([np.partition(z[a:b], (b - a) // 10)[(b - a) // 10] for a, b in
-                       zip(start[:-1].tolist(), start[1:].tolist(), strict=True)], np.float32)
+    z, z_near = px["z"], np.zeros(n, np.float32)
+    for g in np.flatnonzero([masks[f] is None for f in fis]).tolist():  # boxes without a mask
+        a, b = start[g], start[g + 1]
+        z_near[g] = np.partition(z[a:b], (b - a) // 10)[(b - a) // 10]
     cuts = find_cuts(depths, masks, np.array([t[2] for t in table], float).reshape(-1, 4), fis,
                      np.array([t[1] for t in table], int).reshape(-1), z_near, _height_fn(cams))
     priors = np.array([_prior_or_nan(t[3]) for t in table], float).reshape(-1, 3)
