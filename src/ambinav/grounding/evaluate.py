@@ -22,6 +22,7 @@ from ambinav.language.refexp import NP, Constraint
 TIE_M = 0.1  # m: distances this close count as equally close
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
 TIE_REL = 0.05  # relative: sizes this close count as equal
+MAX_DEPTH = 12  # nested anchors deeper than people speak
 
 
 class Evaluator:
@@ -35,6 +36,7 @@ class Evaluator:
         self.before_selection: np.ndarray | None = None
         self.fixed = False  # True: trailing superlatives stay where the parser attached them
         self.fixed_colors = False  # True: a colour means exactly that colour (for checking descriptions)
+        self._depth = 0
 
     def note(self, msg: str) -> None:
         if msg not in self.notes:
@@ -63,10 +65,15 @@ class Evaluator:
 
     def select(self, np_: NP, pool: np.ndarray | None) -> np.ndarray:
         """Objects of ``pool`` (all when None) that the NP describes: index array, may be empty."""
-        out = self.base(np_, pool)
-        if out is None:
+        if self._depth > MAX_DEPTH:  # a phrase that refers to itself ("it" bound in a loop)
+            self.note("I lost track of what 'it' refers to")
             return np.zeros(0, int)
-        return self.apply(np_.constraints, out, np_)
+        self._depth += 1
+        try:
+            out = self.base(np_, pool)
+            return np.zeros(0, int) if out is None else self.apply(np_.constraints, out, np_)
+        finally:
+            self._depth -= 1
 
     def apply(self, constraints: list[Constraint], S: np.ndarray, np_: NP | None = None) -> np.ndarray:
         """Filters in the order said, then selections in the order said."""

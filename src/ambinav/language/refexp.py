@@ -442,6 +442,8 @@ class _Parser:
     def on_pron(self, t: Token, i: int) -> None:
         np = self.cur()
         if np is self.anchor and not np.has_head:
+            if self.last_anchor is not None and _contains(self.last_anchor, np):
+                return  # "which table is the laptop on? go there": 'there' is not the laptop itself
             np.pronoun, np.ref = True, self.last_anchor
             self.set_head(np, t)
         elif not np.has_head and np is self.head:
@@ -453,6 +455,11 @@ class _Parser:
         if not np.has_head:
             np.one, np.plural = True, bool(t.value)
             self.flush(np)
+
+
+def _contains(np: NP, part: NP) -> bool:
+    """True when ``part`` is ``np`` or one of its anchors, at any depth."""
+    return np is part or any(_contains(a, part) for c in np.constraints for a in c.anchors)
 
 
 def _reduced_relative(np: NP) -> None:
