@@ -60,7 +60,7 @@ def test_serve_prints_a_token_and_never_logs_it(rendered_room, tmp_path):
 
 def test_serve_refuses_bad_options_in_one_line(tmp_path):
     for args, words in ((["--backend", "ros3"], "--backend"), (["--backend", "ros2"], "--map"),
-                        (["--speed", "-1"], "--speed")):
+                        (["--speed", "-1"], "--speed"), (["--port", "70000"], "--port")):
         p = subprocess.run([sys.executable, "-m", "ambinav.cli", "serve", "--data", str(tmp_path), *args],
                            capture_output=True, text=True, timeout=60)
         assert p.returncode == 2, p.stderr

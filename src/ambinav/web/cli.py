@@ -68,9 +68,12 @@ def serve(
     """The operator console and the robot's JSON API (OpenAPI at /openapi.json)."""
     import uvicorn
 
+    from ambinav.errors import InputError
     from ambinav.web.app import create_app
     from ambinav.web.console import ConsoleConfig, is_loopback, make_token
 
+    if not 1 <= port <= 65535:
+        raise InputError(f"--port {port}: choose a TCP port between 1 and 65535.")
     token, generated = make_token()
     cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
                         grid=grid, sweeps=list(sweeps), perception=perception, speed=speed, host=host)
