@@ -442,9 +442,10 @@ class _Parser:
     def on_pron(self, t: Token, i: int) -> None:
         np = self.cur()
         if np is self.anchor and not np.has_head:
-            if self.last_anchor is not None and _contains(self.last_anchor, np):
-                return  # "which table is the laptop on? go there": 'there' is not the laptop itself
-            np.pronoun, np.ref = True, self.last_anchor
+            # "the table with the laptop on it", "which table is the laptop on? go there": 'it' is
+            # not the phrase it sits in; what it is, the sentence's structure says (see below)
+            loop = self.last_anchor is not None and _contains(self.last_anchor, np)
+            np.pronoun, np.ref = True, None if loop else self.last_anchor
             self.set_head(np, t)
         elif not np.has_head and np is self.head:
             np.pronoun = True
@@ -470,8 +471,9 @@ def _reduced_relative(np: NP) -> None:
             continue
         a = c.anchors[0]
         last = a.constraints[-1] if a.constraints else None
-        if last is not None and last.kind == "rel" and last.value in _INVERSE and \
-                (not last.anchors or not last.anchors[0].has_head):
+        dangling = not last.anchors or not last.anchors[0].has_head or \
+            (last.anchors[0].pronoun and last.anchors[0].ref is None) if last is not None else False
+        if last is not None and last.kind == "rel" and last.value in _INVERSE and dangling:
             a.constraints.pop()
             c.value, c.text = _INVERSE[last.value], last.text
 
