@@ -36,7 +36,7 @@ def test_a_front_turns_the_box_so_its_own_x_axis_is_the_front(room_map):
     _, omap = room_map
     board = next(o for o in omap.objects if o.category == "whiteboard")
     assert board.size[0] < 0.15 < board.size[1]  # thin along its front, as in scene specs
-    assert abs(math.remainder(board.front - board.yaw, math.pi)) < 1e-6
+    assert board.yaw == board.front
     assert abs(math.remainder(board.front - (-math.pi / 2), 2 * math.pi)) < math.radians(10)  # off the wall
 
 

@@ -29,7 +29,6 @@ from collections import Counter
 import numpy as np
 
 from ambinav.errors import InputError
-from ambinav.geometry.camera import wrap_angle
 from ambinav.geometry.projection import Cameras, backproject, project_points
 from ambinav.mapping.fusion import (
     FLOOR_CUT,
@@ -297,13 +296,9 @@ def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.nd
 
 def _describe(objects: list[MapObject], labels, obs: Observations, px, points, table, flat, masks,
               cams: Cameras) -> None:
-    """Colour and front of each object (``objects[k]`` is cluster k) from its detections' points.
-
-    The pixels used are those whose points lie in the object's box (grown by ``BOX_MARGIN``);
-    for the colour also at least ``ERODE`` pixels inside the mask each way (edges mix in the
-    background), scaled by their view's exposure gain.
-    """
-    from ambinav.mapping.colornames import NO_COLOR, exposure_gain, name_pixels, vote
+    """Colour and front of each object (``objects[k]`` is cluster k) from its detections' points:
+    those lying in the object's box, grown by ``BOX_MARGIN``."""
+    from ambinav.mapping.colornames import NO_COLOR
     from ambinav.mapping.facing import fronts
 
     m = len(objects)
@@ -312,23 +307,40 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
     det_obj = np.full(len(table), -1)
     det_obj[obs.row] = labels
     owner = det_obj[px["det"]]
-    centers = np.array([o.center for o in objects])
-    sizes = np.array([o.size for o in objects])
-    yaws = np.array([o.yaw for o in objects], float)
-    inside = owner >= 0
-    o = np.where(inside, owner, 0)
-    d = points[:, :2] - centers[o, :2]
-    c, s = np.cos(yaws[o]), np.sin(yaws[o])
-    local = np.abs(np.c_[c * d[:, 0] + s * d[:, 1], c * d[:, 1] - s * d[:, 0]])
-    half = sizes[o] / 2 + BOX_MARGIN
-    inside &= (local[:, 0] <= half[:, 0]) & (local[:, 1] <= half[:, 1]) & (points[:, 2] > FLOOR_CUT) \
-        & (np.abs(points[:, 2] - centers[o, 2]) <= half[:, 2])
-    # Colour: eroded mask pixels, view by view (each view's masks are one stack).
+    centers = np.array([ob.center for ob in objects])
+    sizes = np.array([ob.size for ob in objects])
+    yaws = np.array([ob.yaw for ob in objects], float)
+    k = np.maximum(owner, 0)
+    d = points[:, :2] - centers[k, :2]
+    c, s = np.cos(yaws[k]), np.sin(yaws[k])
+    half = sizes[k] / 2 + BOX_MARGIN
+    inside = ((owner >= 0) & (np.abs(c * d[:, 0] + s * d[:, 1]) <= half[:, 0])
+              & (np.abs(c * d[:, 1] - s * d[:, 0]) <= half[:, 1]) & (points[:, 2] > FLOOR_CUT)
+              & (np.abs(points[:, 2] - centers[k, 2]) <= half[:, 2]))
+    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks)
+    viewers = np.array([cams.centers[obs.view[labels == i], :2].mean(axis=0) for i in range(m)])
+    front = fronts([ob.category for ob in objects], centers, sizes, yaws, points[inside], owner[inside],
+                   viewers)
+    for i, ob in enumerate(objects):
+        ob.color = None if ob.category in NO_COLOR else words[i]
+        if np.isfinite(front[i]):
+            if abs(math.remainder(front[i] - ob.yaw, math.pi)) > math.pi / 4:
+                ob.size = ob.size[[1, 0, 2]]  # a quarter turn: the box's own x axis is its front
+            ob.front = ob.yaw = float(front[i])  # as in scene specs
+            ob.footprint = footprint(ob.center, ob.size, ob.yaw)
+
+
+def _colors(owner, m: int, px, table, flat, masks) -> list[str | None]:
+    """The colour word of each of m objects from the pixels ``owner`` (n,) assigns them (-1:
+    none), those at least ``ERODE`` pixels inside their mask each way (edges mix in the
+    background), scaled by their view's exposure gain."""
+    from ambinav.mapping.colornames import exposure_gain, name_pixels, vote
+
     det_j = np.array([t[1] for t in table], int).reshape(-1)
     keep = np.zeros(len(owner), bool)
     rgb = np.zeros((len(owner), 3), np.uint8)
-    for fi, (_, view) in enumerate(flat):
-        sel = np.flatnonzero(inside & (px["view"] == fi))
+    for fi, (_, view) in enumerate(flat):  # one view's masks are one stack
+        sel = np.flatnonzero((owner >= 0) & (px["view"] == fi))
         if not len(sel):
             continue
         u, v = px["u"][sel], px["v"][sel]
@@ -340,20 +352,7 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
                 ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
         keep[sel] = ok
         rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
-    words = vote(owner[keep], name_pixels(rgb[keep]), m)
-    viewers = np.full((m, 2), np.nan)
-    for k in range(m):
-        viewers[k] = cams.centers[obs.view[labels == k], :2].mean(axis=0)
-    front = fronts([o.category for o in objects], centers, sizes, yaws, points[inside], owner[inside], viewers)
-    for k, obj in enumerate(objects):
-        obj.color = None if obj.category in NO_COLOR else words[k]
-        if np.isfinite(front[k]):
-            obj.front = float(front[k])
-            if abs(math.remainder(obj.front - obj.yaw, math.pi)) > math.pi / 4:
-                # The box's own x axis is its front (as in scene specs): turn it a quarter.
-                obj.size = obj.size[[1, 0, 2]]
-            obj.yaw = float(wrap_angle(2 * obj.front) / 2)
-            obj.footprint = footprint(obj.center, obj.size, obj.yaw)
+    return vote(owner[keep], name_pixels(rgb[keep]), m)
 
 
 def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
