@@ -8,6 +8,10 @@ the mean of the object's points).
 
 Targets: sim perception <= 0.10 m; ssd + depth <= 0.25 m on the objects SSD finds (chair,
 table). Renders are cached in --cache.
+
+With the `sim pinhole` run it also scores the objects' descriptions against the scene: the
+share of colour words right (the scene's colour folded to its basic word, windows left out)
+and the share of fronts within 45 degrees of the scene yaw (objects with a front).
 """
 
 from __future__ import annotations
@@ -41,6 +45,28 @@ def render(space: str, cache: Path, width: int, height: int) -> tuple[Path, Path
     return scene, root / "render"
 
 
+def describe_score(omap, scene_path: Path) -> dict:
+    """Shares of colour words and fronts (within 45 degrees) that agree with the scene."""
+    import math
+
+    from ambinav.mapping.colornames import BASIC, NO_COLOR
+    from ambinav.mapping.facing import FRONT_FROM
+    from ambinav.sim.scene import load_scene
+
+    truth = {o.id: o for o in load_scene(scene_path).objects}
+    colors, fronts = [], []
+    for o in omap.objects:
+        t = truth.get(o.extra.get("scene_id"))
+        if t is None:
+            continue
+        if t.color and t.category not in NO_COLOR:
+            colors.append(o.color == BASIC.get(t.color, t.color))
+        if t.category in FRONT_FROM:
+            fronts.append(o.front is not None and abs(math.remainder(o.front - t.yaw, 2 * math.pi)) <= math.pi / 4)
+    return {"color": sum(colors) / max(len(colors), 1), "n_color": len(colors),
+            "front": sum(fronts) / max(len(fronts), 1), "n_front": len(fronts)}
+
+
 def main(argv=None) -> int:
     from ambinav.mapping.cli import find_sweep_dirs
     from ambinav.mapping.error import level1_error, load_truth
@@ -72,11 +98,17 @@ def main(argv=None) -> int:
             omap = map_detections(sweeps, cache[det, seg], projection=proj, estimator=est)
             res = level1_error(omap, truth, cats)
             results[space][name] = {k: res[k] for k in ("mean", "std", "min", "max", "found", "n")}
+            if name == "sim pinhole":
+                results[space]["describe"] = describe_score(omap, scene)
             if not args.json:
                 r = results[space][name]
                 mean = "-" if r["mean"] is None else f"{r['mean']:.3f}"
                 print(f"{space:16s} {name:20s} mean {mean:>6s} m  std {r['std'] or 0:.3f}  "
                       f"max {r['max'] or 0:.3f}  found {r['n']}/{res['scene_objects']}", flush=True)
+                if name == "sim pinhole":
+                    dsc = results[space]["describe"]
+                    print(f"{space:16s} {'colour, front':20s} colour {dsc['color']:.3f} of {dsc['n_color']}  "
+                          f"front within 45 deg {dsc['front']:.3f} of {dsc['n_front']}", flush=True)
     if args.json:
         print(json.dumps(results))
     return 0
