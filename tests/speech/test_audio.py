@@ -89,14 +89,35 @@ def test_ten_minute_file_is_refused_before_decoding(tmp_path):
     assert "600 s" in msg and f"{MAX_SECONDS:.0f} s" in msg
 
 
-def test_webm_needs_a_decoder_or_says_so():
-    pytest.importorskip("soundfile")
-    try:
-        import av  # noqa: F401
-        pytest.skip("PyAV is installed; the WebM path decodes instead")
-    except ImportError:
-        pass
-    with pytest.raises(SpeechError, match="WebM"):
+def _webm(samples: np.ndarray) -> bytes:
+    """WebM/Opus at 48 kHz, as Chrome's MediaRecorder sends it (encoded with PyAV)."""
+    import av
+    from scipy.signal import resample_poly
+
+    buf = io.BytesIO()
+    with av.open(buf, "w", format="webm") as box:
+        st = box.add_stream("libopus", rate=48000)
+        st.layout = "mono"
+        frame = av.AudioFrame.from_ndarray(resample_poly(samples, 3, 1).astype(np.float32).reshape(1, -1),
+                                           format="flt", layout="mono")
+        frame.sample_rate = 48000
+        for packet in [*st.encode(frame), *st.encode(None)]:
+            box.mux(packet)
+    return buf.getvalue()
+
+
+@needs_espeak
+def test_webm_opus_from_the_browser(spoken):
+    pytest.importorskip("av")
+    a = decode_audio(spoken("go to the red chair"))
+    b = decode_audio(_webm(a.samples))
+    assert b.rate == 16000 and abs(b.seconds - a.seconds) < 0.05
+    check_speech(b)
+
+
+def test_broken_webm():
+    pytest.importorskip("av")
+    with pytest.raises(SpeechError, match="I did not catch that: .*WebM"):
         decode_audio(b"\x1a\x45\xdf\xa3" + b"\x00" * 100)
 
 

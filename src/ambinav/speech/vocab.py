@@ -29,7 +29,15 @@ ACTIONS = [("go to", 8), ("please go to", 3), ("take me to", 2), ("navigate to",
            ("go over to", 1), ("bring me", 2), ("get me", 1), ("fetch", 1), ("check", 1),
            ("look at", 1), ("clean", 1), ("wipe", 1), ("open", 1), ("close", 1), ("turn on", 1),
            ("turn off", 1), ("show me", 1), ("come to", 1), ("approach", 1), ("visit", 1),
-           ("i want you to go to", 1), ("can you go to", 1), ("could you go to", 1), ("take", 1)]
+           ("i want you to go to", 1), ("can you go to", 1), ("could you go to", 1), ("take", 1),
+           ("walk to", 0.5), ("get to", 0.5), ("reach", 0.5), ("locate", 0.5), ("look for", 1),
+           ("search for", 0.5), ("where is", 1), ("point to", 0.5), ("grab", 0.5), ("carry", 0.5),
+           ("move", 0.5), ("put", 0.5), ("deliver", 0.5), ("hand me", 0.5), ("give me", 0.5),
+           ("tidy", 0.5), ("dust", 0.3), ("vacuum", 0.3), ("wash", 0.3), ("shut", 0.5),
+           ("switch on", 0.5), ("switch off", 0.5), ("inspect", 0.5), ("examine", 0.3),
+           ("have a look at", 0.5), ("take a look at", 0.5), ("lead me to", 0.3), ("guide me to", 0.3)]
+# "switch the lamp off": a verb whose particle follows the object
+SPLIT_ACTIONS = [("turn", "on"), ("turn", "off"), ("switch", "on"), ("switch", "off")]
 OPENERS = [("", 20), ("please", 3), ("hmm", 1), ("okay", 1), ("ok", 1), ("robot", 1), ("hey robot", 1),
            ("now", 1), ("well", 1), ("so", 1), ("and", 1), ("no", 1), ("yes", 1), ("actually", 1),
            ("sorry", 1), ("oh", 1)]
@@ -183,7 +191,11 @@ class _Sampler:
         parts = [self.pick(OPENERS)]
         if self.p(0.08):
             parts.append(self.time())
-        parts += [self.pick(ACTIONS), self.np()]
+        if self.p(0.05):
+            verb, particle = self.rng.choice(SPLIT_ACTIONS)
+            parts += [verb, self.np(), particle]
+        else:
+            parts += [self.pick(ACTIONS), self.np()]
         if self.p(0.55):
             parts.append(self.qualifier())
         if self.p(0.06):
