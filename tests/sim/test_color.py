@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 
 from ambinav.geometry.camera import CameraIntrinsics, Pose2D
-from ambinav.mapping.colors import _NAMES, name_pixels, pick_name
+from ambinav.mapping.colornames import BASIC, color_name
 from ambinav.mapping.sweep import view_yaws
 from ambinav.sim.render import DEFAULT_HFOV, Simulator
 from ambinav.sim.scene import CATEGORIES, SceneSpec, color_rgb
 
 PALETTE = sorted({c for cat in CATEGORIES.values() for c in cat.colors})
-BASIC = [c for c in PALETTE if c in _NAMES]  # the colour terms the Level-1 namer uses
+WORDS = [c for c in PALETTE if BASIC.get(c) == c]  # the basic colour terms the map stores
 K = CameraIntrinsics.from_fov(240, 180, DEFAULT_HFOV)
 CENTER = (4.0, 4.0)
 
@@ -72,7 +72,7 @@ def test_white_is_near_white_and_black_near_black(seen):
     assert np.median(_lab(seen["black"])[:, 0]) <= 15
 
 
-@pytest.mark.parametrize("color", BASIC)
+@pytest.mark.parametrize("color", WORDS)
 def test_level1_colour_words_name_the_raw_render(seen, color):
     # No white balance: the render alone must carry the word ("the white chair").
-    assert pick_name(name_pixels(seen[color])) == color
+    assert color_name(seen[color]) == color
