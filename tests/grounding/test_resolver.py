@@ -125,3 +125,9 @@ def test_by_is_relative_when_nothing_is_right_by_it():
     s = DialogueSession(omap)
     s.turn("Go to the window")
     assert s.turn("not the one by the sofa").candidates == ["w1"]
+
+
+def test_an_unreadable_time_is_said_and_a_spoken_label_is_an_id(room):
+    res = DialogueSession(room).turn("at 25 pm go to the red chair")
+    assert "could not read the time 'at 25 pm'" in res.reply and res.mission.time is None
+    assert DialogueSession(room).turn("go to chair 5 at 3 pm").candidates == ["c5"]  # c5 is the only chair ...5

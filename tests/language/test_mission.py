@@ -68,3 +68,12 @@ def test_the_request_clause_names_the_object():
     m = parse_mission("I'm thirsty for some water, please bring me the bottle", now=NOW)
     assert (m.action, m.category) == ("bring", "bottle")
     assert parse_mission("Go to the chair, the one by the window", now=NOW).category == "chair"
+
+
+@pytest.mark.parametrize("text, time", [
+    ("go to chair 5 at 3 pm", "2026-12-12T15:00"),  # the 5 is a label, not May
+    ("tomorrow at 99 go to the chair", None), ("in 99999999999 hours go to the sofa", None),
+    ("at 25 pm go to the chair", None), ("on monday tuesday at 5 pm clean the table", "2026-12-15T17:00"),
+])
+def test_odd_times_never_crash(text, time):
+    assert parse_mission(text, now=NOW).time == time

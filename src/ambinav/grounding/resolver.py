@@ -22,7 +22,7 @@ from ambinav.grounding.evaluate import Evaluator
 from ambinav.grounding.index import MapIndex
 from ambinav.grounding.refgen import clarifying_question
 from ambinav.language import lexicon as lx
-from ambinav.language.mission import split_mission
+from ambinav.language.mission import split_mission, unread_time
 from ambinav.language.refexp import NP, parse
 from ambinav.language.vocab import Vocabulary, is_mostly_foreign, normalize
 from ambinav.mapping.objectmap import ObjectMap
@@ -85,6 +85,7 @@ class MapResolver:
         body = stripped
         if first:
             mission, body = split_mission(stripped, voc)
+            bad_time = unread_time(stripped) if mission.time is None else None
         q = parse(body, voc)
         np_ = q.np
         restated = None if first else _restate(body, np_, getattr(ctx.resolutions[-1], "last_np", None))
@@ -165,6 +166,8 @@ class MapResolver:
                                  f"{'them' if len(cur_idx) > 1 else 'it'}.")
             got = kept
         got = np.array(sorted(set(got.tolist()), key=lambda i: ix.ids[i]), int)
+        if first and bad_time:
+            notes.append(f"I could not read the time '{bad_time}', so the mission is for now.")
         if q.corrected:
             notes.insert(0, "I read " + ", ".join(f"'{a}' as '{b}'" for a, b in q.corrected[:4]) + ".")
         if q.unknown:

@@ -106,6 +106,14 @@ _TIME_WORDS = set(
 _TIME_EDGE = {"at", "in", "on", "by", "and", "to", "a", "an", "this", "next", "from", "past"}
 
 
+def unread_time(text: str) -> str | None:
+    """A time said with numbers that ``find_time`` could not read ("at 25 pm"), for the reply."""
+    for span in time_spans(text):
+        if re.search(r"\d", span):
+            return span
+    return None
+
+
 def time_spans(text: str) -> list[str]:
     """Runs of time words that hold a strong cue, as said ("at 3 pm", "in ten minutes")."""
     spans, run = [], []
@@ -120,11 +128,19 @@ def time_spans(text: str) -> list[str]:
                 run.pop()
             while len(run) > 1 and run[0].group().lower() in _TIME_EDGE - {"at", "in", "on", "by", "this", "next"}:
                 run.pop(0)
+            # "chair 5 at 3 pm": a bare number before a preposition is a label, not a date
+            while len(run) > 1 and _is_number(run[0].group()) and run[1].group().lower() in ("at", "in", "on", "by"):
+                run.pop(0)
             span = text[run[0].start():run[-1].end()].rstrip(".,;:!?") if run else ""
             if span and _TIME_CUE.search(span):
                 spans.append(span)
             run = []
     return spans
+
+
+def _is_number(word: str) -> bool:
+    w = word.lower().rstrip(".,;:!?")
+    return w.isdigit() or (lx.number_word(w) or (0, ""))[1] == "cardinal"
 
 
 def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | None, str]:
@@ -139,13 +155,28 @@ def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | 
     spans = time_spans(text)
     # dateparser reads only the time words: parsing a span is a few times cheaper than searching a sentence
     for span in spans:
-        when = dateparser.parse(_spelled_out(span), languages=["en"], settings=settings)
+        try:
+            when = dateparser.parse(_spelled_out(span), languages=["en"], settings=settings)
+        except (ValueError, OverflowError):  # "in 99999999999 hours"
+            when = None
+        if when is None:  # "on monday tuesday at 5 pm": the longest tail dateparser reads
+            for tail in _tails(span):
+                try:
+                    when = dateparser.parse(_spelled_out(tail), languages=["en"], settings=settings)
+                except (ValueError, OverflowError):
+                    when = None
+                if when is not None:
+                    span = tail
+                    break
         if when is not None:
             found.append((span, when))
     if not spans:  # a cue in words the span finder does not know: let dateparser search the sentence
         from dateparser.search import search_dates
 
-        found = search_dates(_spelled_out(text), languages=["en"], settings=settings) or []
+        try:
+            found = search_dates(_spelled_out(text), languages=["en"], settings=settings) or []
+        except (ValueError, OverflowError):
+            found = []
     for span, when in found:
         words = span.lower().split()
         # dateparser reads "to", "on", "second", "may" as dates; keep only spans with a real cue
@@ -162,9 +193,20 @@ def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | 
             when = when.replace(hour=_PERIODS[m.group(1)], minute=0)
         if re.fullmatch(r"(tomorrow|today)\s+at\s+(\d{1,2})", span.lower().strip()):
             h = int(span.split()[-1])
-            when = when.replace(hour=h if h >= 7 else h + 12, minute=0)
+            if h > 23:
+                continue  # "tomorrow at 99" is no time
+            when = when.replace(hour=h if h >= 7 or h == 0 else h + 12, minute=0)
         return when, span
     return None, ""
+
+
+def _tails(span: str, most: int = 2) -> list[str]:
+    """Shorter spans from the later time words on ('tuesday at 5 pm', 'at 5 pm'), longest first."""
+    words = span.split()
+    starts = [k for k in range(1, len(words)) if words[k].lower() in ("at", "in", "on", "by", "tomorrow", "today")
+              or words[k - 1].lower() in ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday",
+                                          "sunday", "noon", "tomorrow", "today")]
+    return [" ".join(words[k:]) for k in starts[:most]]
 
 
 def _spelled_out(text: str) -> str:

@@ -42,6 +42,7 @@ class Vocabulary:
     ids: dict[str, str] = field(default_factory=dict)  # normalised id -> id
     styles: dict[str, str] = field(default_factory=dict)  # said word -> attribute value
     desk_is_table: bool = True
+    id_categories: dict[str, str] = field(default_factory=dict)  # id -> category, for "chair 5" = c5
 
     @classmethod
     def from_map(cls, omap: ObjectMap, desk_is_table: bool = True) -> Vocabulary:
@@ -61,7 +62,8 @@ class Vocabulary:
             words = c.split()
             for w in words[:-1]:
                 styles.setdefault(w, w)
-        return cls(cats, {_norm_id(o.id): o.id for o in omap.objects}, styles, desk_is_table)
+        return cls(cats, {_norm_id(o.id): o.id for o in omap.objects}, styles, desk_is_table,
+                   {o.id: o.category for o in omap.objects})
 
     def category_for(self, noun: str) -> list[str]:
         """Map categories a said (singular) noun names: itself, categories ending in it, synonyms."""
@@ -225,6 +227,12 @@ def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
             key = _norm_id(t.text + nxt.text)
             if key in voc.ids:
                 out.append(Token("id", f"{t.text} {nxt.text}", voc.ids[key]))
+                i += 2
+                continue
+            same_kind = [oid for oid in _suffix_ids(voc, nxt.text)
+                         if t.kind == "cat" and voc.id_categories.get(oid) in t.value[0]]
+            if len(same_kind) == 1:  # "chair 5" for the chair labelled c5
+                out.append(Token("id", f"{t.text} {nxt.text}", same_kind[0]))
                 i += 2
                 continue
             if t.kind in ("cat", "noun", "unknown") or t.text in ("number", "no", "id", "label", "labeled",
