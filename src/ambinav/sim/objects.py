@@ -171,7 +171,8 @@ def sofa(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
 
 def table(sx, sy, sz, c: RGB, o: SceneObject) -> list[Part]:
     t = 0.03
-    legc = _legs_color(shade(c, 0.75), o.color or "")
+    # white tables have white powder-coated frames: grey legs would outweigh a thin top in view
+    legc = shade(c, 0.95) if o.color == "white" else _legs_color(shade(c, 0.75), o.color or "")
     if o.style == "round":
         r = min(sx, sy) / 2
         return [cyl((0, 0, sz - t / 2), r, t / 2, c),
