@@ -83,6 +83,7 @@ def measure(n_objects: int, repeat: int) -> dict:
     cold = 1000 * (time.perf_counter() - t0)
     first, later, cpu = [], [], []
     kinds: dict[tuple[int, int], list[float]] = {}
+    kinds_cpu: dict[tuple[int, int], list[float]] = {}
     for _ in range(repeat):
         for k, d in enumerate(DIALOGUES):
             s = DialogueSession(omap)
@@ -93,8 +94,10 @@ def measure(n_objects: int, repeat: int) -> dict:
                 cpu.append(1000 * (time.process_time() - c0))
                 (first if j == 0 else later).append(ms)
                 kinds.setdefault((k, j), []).append(ms)
+                kinds_cpu.setdefault((k, j), []).append(cpu[-1])
     every = first + later
     slow = max(kinds, key=lambda kj: statistics.median(kinds[kj]))
+    slow_cpu = max(kinds_cpu, key=lambda kj: statistics.median(kinds_cpu[kj]))
     return {"objects": len(omap.objects), "turns": len(every),
             "ms_per_turn_median": round(statistics.median(every), 3),
             "ms_per_turn_mean": round(statistics.fmean(every), 3),
@@ -107,6 +110,8 @@ def measure(n_objects: int, repeat: int) -> dict:
             # CPU time of this process: what the turn costs when the machine is shared
             "cpu_ms_per_turn_median": round(statistics.median(cpu), 3),
             "cpu_ms_per_turn_p95": round(float(np.percentile(cpu, 95)), 3),
+            "cpu_ms_slowest_kind_median": round(statistics.median(kinds_cpu[slow_cpu]), 3),
+            "cpu_slowest_kind": DIALOGUES[slow_cpu[0]][slow_cpu[1]],
             "ms_cold_first_turn": round(cold, 1)}
 
 
