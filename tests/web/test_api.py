@@ -276,7 +276,8 @@ def test_config_errors_are_sentences():
     from ambinav.errors import InputError
 
     for kwargs, words in (({"backend": "ros3"}, "--backend"), ({"speed": 0}, "--speed"),
-                          ({"backend": "ros2"}, "--map"), ({"perception": "yolo"}, "--perception")):
+                          ({"backend": "ros2"}, "--map"), ({"perception": "yolo"}, "--perception"),
+                          ({"resolver": "oracle"}, "--resolver")):
         with pytest.raises(InputError, match=words):
             ConsoleConfig(**kwargs)
 

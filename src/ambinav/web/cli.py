@@ -63,6 +63,7 @@ def serve(
     grid: Path = typer.Option(None, "--grid", help="map.yaml occupancy map that goes with --map."),
     sweeps: list[Path] = typer.Option([], "--sweeps", help="With --map: a sweep directory it was made from (repeat), for the views."),
     perception: str = typer.Option("ssd", "--perception", help="sim backend: ssd (sim fallback where it must) or sim."),
+    resolver: str = typer.Option("map", "--resolver", help="map (offline), vlm:MODEL or hybrid:MODEL (see 'Using a real VLM')."),
     speed: float = typer.Option(1.0, "--speed", help="sim backend: how many times faster than real time the robot drives."),
 ) -> None:
     """The operator console and the robot's JSON API (OpenAPI at /openapi.json)."""
@@ -76,7 +77,7 @@ def serve(
         raise InputError(f"--port {port}: choose a TCP port between 1 and 65535.")
     token, generated = make_token()
     cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
-                        grid=grid, sweeps=list(sweeps), perception=perception, speed=speed, host=host)
+                        grid=grid, sweeps=list(sweeps), perception=perception, resolver=resolver, speed=speed, host=host)
     app = create_app(cfg, token)
     shown = "localhost" if host in ("127.0.0.1", "::1", "localhost") else host
     url = f"http://{shown}:{port}/"

@@ -67,6 +67,7 @@ class ConsoleConfig:
     sweeps: list[Path] = field(default_factory=list)  # with --map: the sweep directories it was made from
     grid: Path | None = None
     perception: str = "ssd"
+    resolver: str = "map"  # map, vlm:MODEL, hybrid:MODEL (ambinav.dialogue)
     speed: float = 1.0  # sim: times real time
     host: str = "127.0.0.1"
     space: str = "meeting-room-1"
@@ -83,6 +84,12 @@ class ConsoleConfig:
             raise InputError(f"--perception {self.perception!r}: choose ssd or sim.")
         if not (math.isfinite(self.speed) and 0 < self.speed <= 1000):
             raise InputError(f"--speed must be a number between 0 and 1000, got {self.speed}.")
+        import ambinav.dialogue.backends  # noqa: F401  (registers the resolvers)
+        from ambinav.dialogue.base import RESOLVERS
+
+        if self.resolver.partition(":")[0] not in RESOLVERS:
+            raise InputError(f"--resolver {self.resolver!r}: choose one of {', '.join(sorted(RESOLVERS))} "
+                             "(vlm and hybrid take a model string after a colon).")
         if (self.map_path is None) != (self.grid is None):
             raise InputError("--map and --grid go together: the object map and its occupancy map.")
         if self.backend != "sim" and self.map_path is None:
@@ -123,6 +130,7 @@ class Console:
         self.robot: Robot | None = None
         self.jobs: dict[str, Job] = {}
         self._sessions: dict[str, object] = {}
+        self._resolvers: dict[int, object] = {}  # per map version: a VLM resolver shows that map's sweeps
         self._sweeps: dict[tuple[int, str], object] = {}
         self._cache = MapCache(None, None)  # object maps and costmaps by file, for every map version
         self._stop = threading.Event()
@@ -157,6 +165,7 @@ class Console:
             rec = self._map_new_room(job)
         with self.lock:
             self._set_map(rec)
+        self.resolver(rec)  # an unusable --resolver is a start-up error, not a failure at the first turn
         job.message, job.progress = "connecting to the robot", 0.97
         self.robot = Robot(self._navigator(rec), costmap=self.costmap,
                            on_stop=lambda pose: self.store.put("robot_pose", pose.as_list()))
@@ -328,11 +337,21 @@ class Console:
             self._sessions[did] = self._session(rec)
         return did
 
+    def resolver(self, rec: MapRecord):
+        """The configured resolver for a map version (made once; bad names fail at start-up)."""
+        from ambinav.dialogue.base import make_resolver
+
+        if rec.id not in self._resolvers:
+            name = self.cfg.resolver
+            kwargs = {} if name.partition(":")[0] == "map" else {"sweeps": list(rec.sweeps.values())}
+            self._resolvers[rec.id] = make_resolver(name, **kwargs)
+        return self._resolvers[rec.id]
+
     def _session(self, rec: MapRecord):
         from ambinav.dialogue.session import DialogueSession
 
         # "left" and "right" as seen in the map's first sweep: the views the operator looks at
-        return DialogueSession(rec.omap, "map", viewpoint=rec.omap.viewpoint())
+        return DialogueSession(rec.omap, self.resolver(rec), viewpoint=rec.omap.viewpoint())
 
     def dialogue(self, did: str) -> dict:
         d = self.store.get_dialogue(did)
