@@ -300,13 +300,13 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     return out
 
 
-def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12, fine: int = 7,
-             d0: float = 0.02, max_points: int = 120) -> np.ndarray:
+def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 18, d0: float = 0.02,
+             max_points: int = 120) -> np.ndarray:
     """(n,) yaw in [0, pi/2) of the rectangle that best fits each row's kept points (n, M).
 
     The closeness criterion of L-shape fitting (Zhang et al., IV 2017): the angle whose
     rectangle has the points nearest its edges, each point scoring 1 / max(distance to the
-    nearest edge, ``d0``); searched over ``coarse`` angles, then ``fine`` ones around the best.
+    nearest edge, ``d0``); searched over ``coarse`` angles, the best refined by a parabola.
     A minimum-area rectangle turns diagonal when a box shows a long face and a short one; this
     does not. At most ``max_points`` points per row.
     """
@@ -319,10 +319,15 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     x, y, k = (a[rows, cols][:, None, :] for a in (dx, dy, keep))  # (n, 1, m)
     step = np.pi / 2 / coarse
     t = np.broadcast_to(np.arange(coarse) * step, (n, coarse))
-    best = t[np.arange(n), np.argmax(_closeness(x, y, k, t, d0), axis=1)]
-    t = best[:, None] + (np.arange(fine) - fine // 2) * (step / (fine - 1) * 2)
-    best = t[np.arange(n), np.argmax(_closeness(x, y, k, t, d0), axis=1)]
-    return best % (np.pi / 2)
+    score = _closeness(x, y, k, t, d0)
+    i = np.argmax(score, axis=1)
+    rows = np.arange(n)
+    # The peak of the parabola through the best angle and its two neighbours (the angles wrap).
+    lo, mid, hi = score[rows, (i - 1) % coarse], score[rows, i], score[rows, (i + 1) % coarse]
+    curve = lo - 2 * mid + hi
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shift = np.where(curve < 0, 0.5 * (lo - hi) / curve, 0.0)
+    return (i + np.clip(shift, -0.5, 0.5)) * step % (np.pi / 2)
 
 
 def _closeness(x, y, k, t: np.ndarray, d0: float) -> np.ndarray:
