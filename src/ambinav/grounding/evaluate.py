@@ -107,8 +107,8 @@ class Evaluator:
             high = self._reading(moved, S, np_)
             if len(high) and (len(low) == 0 or len(high) <= len(low)):
                 if len(low) and not np.array_equal(np.sort(low), np.sort(high)):
-                    self.note(f"I took {_said(t)} to describe the {np_.noun or 'one you want'}, "
-                              f"not {a.describe()}")
+                    self.note(f"I took {_said(t)} to describe the {np_.noun or 'one'} you want, "
+                              f"not {_phrase(a)}")
                 return self.attach(moved, S, np_)
         return constraints
 
@@ -301,6 +301,8 @@ class Evaluator:
             self.note(f"I did not catch what '{c.text} it' refers to")
             return None, False
         if a.place:
+            if c.value in ("in", "inside") and a.place in _THIS_SPACE:
+                return None, False  # "the biggest thing in the room": everything here is
             self.note(f"I cannot place objects relative to the {a.place}")
             return None, False
         if a.categories and len(a.categories) > 1 and a.categories[0] == a.noun:
@@ -476,6 +478,16 @@ class Evaluator:
         _, _, vt = np.linalg.svd(P, full_matrices=False)
         u = P @ vt[0]
         return (u <= u.min() + TIE_M) | (u >= u.max() - TIE_M)
+
+
+_THIS_SPACE = {"room", "here", "office", "classroom", "cafeteria", "meeting room", "kitchen", "lab", "hall",
+               "living room"}
+
+
+def _phrase(a: NP) -> str:
+    """'the red chair': an anchor with its colour and size words."""
+    words = [c.text for c in a.constraints if c.kind in ("color", "adj", "style") and not c.negated]
+    return " ".join(["the", *words, a.noun]) if a.noun and not a.ids else a.describe()
 
 
 def _pick(S: np.ndarray, score: np.ndarray, count: int, tol: float) -> np.ndarray:

@@ -286,6 +286,7 @@ kept lying stands sits lies set positioned one, also, which, that, to, is, seems
 looks looked appear appears appeared needs, should, must, also, so, really, definitely certainly
 probably maybe perhaps possibly hopefully surely obviously clearly literally basically
 wait oops whoops sorry, excuse pardon hang mistake my bad immediately directly
+mind heading headed sit sitting wanna gonna gotta lemme kindly quickly slowly carefully
 clean wipe open close shut switch turn check inspect examine tidy bring fetch deliver give hand
 """.split())
 CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other": "other",
