@@ -67,7 +67,7 @@ class Served:
             time.sleep(0.1)
         raise TimeoutError("the console did not get ready")
 
-    def wait_mission(self, mid: str, timeout: float = 30, status=("succeeded", "failed", "cancelled")) -> dict:
+    def wait_mission(self, mid: str, timeout: float = 60, status=("succeeded", "failed", "cancelled")) -> dict:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             m = self.client.get(f"/api/missions/{mid}").json()

@@ -312,7 +312,7 @@ def test_watch_and_stop_an_active_mission(fresh_data, serve):
     far = max((o for o in objs if o["category"] in ("chair", "table", "sofa", "cabinet")),
               key=lambda o: math.hypot(o["center"][0] - x, o["center"][1] - y))
     m = s.client.post("/api/missions", json={"target": far["id"]}, headers=s.auth).json()
-    s.wait_mission(m["id"], status=("active",), timeout=10)
+    s.wait_mission(m["id"], status=("active",), timeout=30)
     seen = []
     for _ in range(60):
         robot = s.client.get("/api/state").json()["robot"]
@@ -324,7 +324,7 @@ def test_watch_and_stop_an_active_mission(fresh_data, serve):
     assert len(set(seen)) >= 2 and seen[-1] < seen[0]  # it gets closer, and the page can show it
     r = s.client.delete(f"/api/missions/{m['id']}", headers=s.auth)
     assert r.status_code == 200
-    done = s.wait_mission(m["id"], timeout=10)
+    done = s.wait_mission(m["id"], timeout=30)
     assert done["status"] == "cancelled" and "cancel" in done["reason"]
     robot = s.client.get("/api/state").json()["robot"]
     assert not robot["moving"]

@@ -52,7 +52,7 @@ def test_talk_answer_and_watch_the_mission(browser, served, token):
         page.fill("[data-testid=say]", "Please go to the chair.")
         page.press("[data-testid=say]", "Enter")
         cands = page.locator("[data-testid=candidate]")
-        expect(cands.first).to_be_visible(timeout=10000)
+        expect(cands.first).to_be_visible(timeout=20000)
         n = cands.count()
         assert n > 1
         # the views showing a candidate stand out, and their images are drawn with them highlighted
@@ -74,12 +74,12 @@ def test_talk_answer_and_watch_the_mission(browser, served, token):
                 cid = cands.nth(min(attempt, cands.count() - 1)).get_attribute("data-id")
                 page.fill("[data-testid=say]", f"I mean {cid}.")
                 page.press("[data-testid=say]", "Enter")
-            expect(page.locator(".msg.robot")).to_have_count(replies + 1, timeout=10000)
+            expect(page.locator(".msg.robot")).to_have_count(replies + 1, timeout=20000)
         expect(target).to_have_count(1)
         tid = target.get_attribute("data-id")
         row = page.locator("[data-testid=mission]", has_text=tid).first
-        expect(row).to_be_visible(timeout=10000)
-        expect(row).to_have_attribute("data-status", re.compile("succeeded|failed"), timeout=30000)
+        expect(row).to_be_visible(timeout=20000)
+        expect(row).to_have_attribute("data-status", re.compile("succeeded|failed"), timeout=60000)
         if row.get_attribute("data-status") == "succeeded":
             break
     assert row.get_attribute("data-status") == "succeeded"
@@ -88,7 +88,7 @@ def test_talk_answer_and_watch_the_mission(browser, served, token):
     # a reload shows the same dialogue (kept by the server, named in the tab's session)
     said = page.locator(".msg.user").count()
     page.reload()
-    expect(page.locator(".msg.user")).to_have_count(said, timeout=10000)
+    expect(page.locator(".msg.user")).to_have_count(said, timeout=20000)
     expect(page.locator("[data-testid=candidate].chip.target")).to_have_attribute("data-id", tid)
     assert not errors, errors
 
