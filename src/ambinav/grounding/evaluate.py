@@ -305,10 +305,15 @@ class Evaluator:
                 return None, False  # "the biggest thing in the room": everything here is
             self.note(f"I cannot place objects relative to the {a.place}")
             return None, False
+        A = np.zeros(0, int)
         if a.categories and len(a.categories) > 1 and a.categories[0] == a.noun:
-            # an anchor named exactly ("the table") means that category, not "coffee table" too
-            a = NP(**{**a.__dict__, "categories": [a.noun]})
-        A = self.select(a, None)
+            # an anchor named exactly ("the table") means that category, not "coffee table" too -
+            # unless only the wider kind fits ("the desk with the blue chair": an office chair)
+            exact = Evaluator(self.ix, self.listing)
+            exact.fixed_colors = True  # a colour that only the wider kind has must not be stretched here
+            A = exact.select(replace(a, categories=[a.noun]), None)
+        if len(A) == 0:
+            A = self.select(a, None)
         if len(A) == 0:
             if not a.missing and not a.bad_ids:
                 self.note(f"I found no {a.describe()[4:] if a.describe().startswith('the ') else a.describe()}"

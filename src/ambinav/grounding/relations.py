@@ -95,7 +95,9 @@ def inside(ix: MapIndex, P, A):
 def _under_matrix(ix: MapIndex, P, A):
     """(p, a) True where P[i] is under A[j]: below its bottom, or - a table's or bench's box
     reaches the floor on its legs - within its footprint and well below its top surface."""
-    inside = _inside(ix, P, A, 0.1)
+    # a window or a whiteboard is a thin slab on the wall: "under the window" reaches into the room
+    thin = (ix.half[A].min(axis=1) < 0.1) & ix.has_size[A]
+    inside = _inside(ix, P, A, 0.1) | (_inside(ix, P, A, 0.8) & thin[None])
     below_box = (ix.top[P][:, None] <= ix.bottom[A][None] + 0.1) & (ix.center[P, 2][:, None] < ix.center[A, 2][None])
     below_top = (ix.top[P][:, None] <= ix.top[A][None] - 0.1) & (ix.bottom[P][:, None] < ix.bottom[A][None] + 0.1) \
         & (ix.size[A, 2][None] >= 0.4)

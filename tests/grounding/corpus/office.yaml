@@ -39,3 +39,8 @@ dialogues:
 - ["Go to the black chair => ch7 oc1 oc2 oc4", "the one not at a desk => ch7"]
 - ["Go to the desk farthest from you => desk4"]
 - ["Go to the second desk from the left => desk4"]
+# a noun that names the wider kind when only it fits; wall slabs reach into the room
+- ["go to the desk => desk1 desk2 desk3 desk4", "the one with the blue chair => desk3"]
+- ["go to the desk the blue office chair is at => desk3"]
+- ["the chair under the window => ch6 ch8", "the red one => ch8"]
+- ["would you mind heading over to the round table => rtable1"]
