@@ -436,9 +436,11 @@ function renderMissions(list) {
     tr.appendChild(st);
     const info = el("td");
     if (m.status === "active") {
-      info.appendChild(el("div", null, m.remaining != null ? `${m.remaining.toFixed(1)} m to go` : "driving…"));
+      info.appendChild(el("div", null, m.remaining != null ? `${m.remaining.toFixed(1)} m from the goal` : "driving…"));
       const bar = el("div", "mprog"); const fill = el("div");
-      fill.style.width = m.remaining != null && S.robot && S.robot.planned ? `${Math.max(5, 100 - 100 * m.remaining / Math.max(pathLen(S.robot.planned), 0.01))}%` : "10%";
+      const r = S.robot;  // the share of the planned path driven so far
+      const done = r && r.planned && r.driven ? pathLen(r.driven) / Math.max(pathLen(r.planned), 0.01) : 0.05;
+      fill.style.width = `${Math.round(100 * Math.min(0.98, Math.max(0.05, done)))}%`;
       bar.appendChild(fill); info.appendChild(bar);
     } else if (m.status === "scheduled" || m.status === "pending") {
       info.appendChild(el("div", null, m.time ? `at ${fmt(m.time)}` : "next"));
