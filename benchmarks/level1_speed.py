@@ -100,6 +100,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print one JSON line")
     ap.add_argument("--repeat", type=int, default=7, help="timed runs of the vectorised path (median)")
+    ap.add_argument("--naive-repeat", type=int, default=3, help="timed runs of the naive loop (median)")
     ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "ambinav-level1-speed")
     args = ap.parse_args(argv)
 
@@ -111,9 +112,9 @@ def main(argv=None) -> int:
     n_pixels = sum(int(d.mask.sum()) for d in dets[0] if d.mask is not None)
     map_detections([sweep], dets)  # warm-up (imports, caches)
 
-    def timed(fn) -> float:
+    def timed(fn, repeat=args.repeat) -> float:
         times = []
-        for _ in range(args.repeat):
+        for _ in range(repeat):
             t0 = time.process_time()
             fn()
             times.append(time.process_time() - t0)
@@ -125,9 +126,7 @@ def main(argv=None) -> int:
     u, v, z, vi = mask_pixels(sweep, dets[0])
     cams = Cameras.from_views(sweep.views)
     proj_ms = timed(lambda: backproject(u, v, z, vi, cams, "paper"))
-    t0 = time.process_time()
-    naive_eq1(sweep, dets[0])
-    naive_ms = (time.process_time() - t0) * 1000
+    naive_ms = timed(lambda: naive_eq1(sweep, dets[0]), args.naive_repeat)
     res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1),
            "projection_all_pixels_ms": round(proj_ms, 2), "projection_ratio": round(naive_ms / proj_ms, 1),
            "description_ms": round(full_ms - vec_ms, 2)}
@@ -137,7 +136,7 @@ def main(argv=None) -> int:
         print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
               f"{sum(len(d) for d in dets[0])} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
         print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (median of {args.repeat}; target <= 50)")
-        print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms")
+        print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms  (median of {args.naive_repeat})")
         print(f"ratio:                           {res['ratio']:8.1f} x  (target >= 50)")
         print(f"Eq. 1 vectorised, all {len(u)} pixels: {proj_ms:6.1f} ms  ({res['projection_ratio']:.0f} x the loop)")
         print(f"colour and front of the objects: {res['description_ms']:8.1f} ms  (not in the ratio)")

@@ -128,7 +128,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
     points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
     category, score); ``depths`` the depth image per flat view (None if skipped)."""
-    us, vs, zs, views, dets, insts = [], [], [], [], [], []
+    us, vs, zs, counts = [], [], [], []
     depths = [None] * len(flat)
     table = []
     for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
@@ -169,23 +169,27 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
                 warnings.append(f"{where}: {d.category[j]} detection {j} skipped: no valid depth "
                                 "in its mask.")
                 continue
-            g = len(table)
             table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
             us.append(cc * stride + c0s)
             vs.append(rr * stride + r0s)
             zs.append(zc[rr, cc])
-            views.append(np.full(len(rr), fi, np.int32))
-            dets.append(np.full(len(rr), g, np.int32))
-            if view.instances is not None:
-                insts.append(view.instances[r0s:r1:stride, c0s:c1:stride][rr, cc].astype(np.int64))
-            else:
-                insts.append(np.zeros(len(rr), np.int64))
+            counts.append(len(rr))
 
     def cat(parts, dtype):
         return np.concatenate(parts).astype(dtype, copy=False) if parts else np.zeros(0, dtype)
 
+    counts = np.array(counts, int)
+    fis = np.array([t[0] for t in table], int)
     px = {"u": cat(us, np.int32), "v": cat(vs, np.int32), "z": cat(zs, np.float32),
-          "view": cat(views, np.int32), "det": cat(dets, np.int32), "inst": cat(insts, np.int64)}
+          "view": np.repeat(fis, counts).astype(np.int32), "det": np.repeat(np.arange(len(table)), counts).astype(np.int32)}
+    px["inst"] = np.zeros(len(px["z"]), np.int64)
+    ends = np.cumsum(counts)
+    for fi in np.unique(fis).tolist():  # one view's points are contiguous
+        inst = flat[fi][1].instances
+        if inst is not None:
+            rows = np.flatnonzero(fis == fi)
+            a, b = ends[rows[0]] - counts[rows[0]], ends[rows[-1]]
+            px["inst"][a:b] = inst[px["v"][a:b], px["u"][a:b]]
     return px, table, depths
 
 
