@@ -428,6 +428,27 @@ def _holds(fp: np.ndarray, visible: np.ndarray, margin: float = 0.05) -> bool:
     return cv2.pointPolygonTest(fp.astype(np.float32), (float(c[0]), float(c[1])), True) >= -margin
 
 
+def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(center (m, 3), size (m, 3), yaw (m,), score (m,)) of m clusters: observations labelled
+    0..m-1 (``associate``). Per cluster as ``fuse_cluster``, the plain cases all at once."""
+    m = int(labels.max()) + 1 if len(labels) else 0
+    full = ~obs.truncated
+    count = np.bincount(labels, minlength=m)
+    has_full = np.bincount(labels, full, minlength=m) > 0
+    w = np.where(np.where(has_full[labels], full, True), obs.weight, 0.0)
+    wsum = np.maximum(np.bincount(labels, w, minlength=m), 1e-12)
+    center = np.stack([np.bincount(labels, w * obs.center[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
+    size = np.stack([np.bincount(labels, w * obs.size[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
+    order = np.lexsort((-w, labels))
+    first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]] if m else order
+    yaw = obs.yaw[first].astype(float)
+    score = np.full(m, -np.inf)
+    np.maximum.at(score, labels, obs.score)
+    for k in np.flatnonzero(~has_full & (count > 1)).tolist():  # cut in every view: the union
+        center[k], size[k], yaw[k], score[k] = fuse_cluster(obs, np.flatnonzero(labels == k))
+    return center, size, yaw, score
+
+
 def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
     """(center (3,), size (3,), yaw, score) of one cluster's observations ``idx``.
 

@@ -35,11 +35,11 @@ from ambinav.mapping.fusion import (
     MAX_RANGE,
     Observations,
     associate,
-    box_corners,
     estimate_boxes,
     find_cuts,
     footprint,
-    fuse_cluster,
+    footprints,
+    fuse_clusters,
     position_tolerance,
     size_prior,
 )
@@ -278,23 +278,23 @@ def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
 def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.ndarray]:
     """One object per cluster of observations (in cluster order) and each observation's cluster."""
     labels = associate(obs)
-    objects = []
-    for k in range(labels.max() + 1 if len(labels) else 0):
-        idx = np.flatnonzero(labels == k)
-        center, size, yaw, score = fuse_cluster(obs, idx)
-        views = []
-        votes: Counter = Counter()
-        for i in idx[np.lexsort((obs.det[idx], obs.view[idx]))]:
-            si, view = flat[obs.view[i]]
-            views.append(ViewRef(sweeps[si].id, view.index, [float(b) for b in obs.bbox[i]]))
-            value, count = inst[i]
-            scene_id = sweeps[si].instance_ids.get(value) if value else None
-            if scene_id is not None:
-                votes[scene_id] += count
-        extra = {"scene_id": votes.most_common(1)[0][0]} if votes else {}
-        objects.append(MapObject(
-            id="", category=str(obs.category[idx[0]]), center=center, size=size, yaw=yaw,
-            score=score, views=views, footprint=footprint(center, size, yaw), extra=extra))
+    centers, sizes, yaws, scores = fuse_clusters(obs, labels)
+    views: list[list[ViewRef]] = [[] for _ in range(len(centers))]
+    votes: list[Counter] = [Counter() for _ in range(len(centers))]
+    for i in np.lexsort((obs.det, obs.view, labels)).tolist():
+        si, view = flat[obs.view[i]]
+        k = labels[i]
+        views[k].append(ViewRef(sweeps[si].id, view.index, obs.bbox[i].tolist()))
+        value, count = inst[i]
+        scene_id = sweeps[si].instance_ids.get(value) if value else None
+        if scene_id is not None:
+            votes[k][scene_id] += count
+    first = {int(k): i for i, k in reversed(list(enumerate(labels.tolist())))}
+    fps = footprints(centers, sizes, yaws)
+    objects = [MapObject(id="", category=str(obs.category[first[k]]), center=centers[k], size=sizes[k],
+                         yaw=float(yaws[k]), score=float(scores[k]), views=views[k], footprint=fps[k],
+                         extra={"scene_id": votes[k].most_common(1)[0][0]} if votes[k] else {})
+               for k in range(len(centers))]
     return objects, labels
 
 
@@ -389,7 +389,12 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
     """
     if not objects:
         return
-    corners = np.stack([box_corners(o.center, o.size, o.yaw) for o in objects])  # (m, 8, 3)
+    fp = footprints(np.array([o.center for o in objects]), np.array([o.size for o in objects]),
+                    np.array([o.yaw for o in objects], float))  # (m, 4, 2)
+    z0 = np.array([o.center[2] - o.size[2] / 2 for o in objects])
+    z1 = np.array([o.center[2] + o.size[2] / 2 for o in objects])
+    corners = np.concatenate([np.dstack([fp, np.repeat(z0[:, None, None], 4, 1)]),
+                              np.dstack([fp, np.repeat(z1[:, None, None], 4, 1)])], axis=1)  # (m, 8, 3)
     seen = {(r.sweep, r.view, k) for k, o in enumerate(objects) for r in o.views}
     boxes_in: dict = {}  # (sweep, view, category) -> the detected boxes there
     for o in objects:
@@ -411,7 +416,8 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
             same = boxes_in.get((*key, o.category))
             if same and box_iou(box, np.array(same)).max() > 0.5:
                 continue  # the detector saw it there, as another object: no second box
-            crop = view.depth[int(cy1):int(math.ceil(cy2)), int(cx1):int(math.ceil(cx2))]
+            step = max(1, int(math.sqrt((cx2 - cx1) * (cy2 - cy1) / 2000)))  # a sample is enough
+            crop = view.depth[int(cy1):int(math.ceil(cy2)):step, int(cx1):int(math.ceil(cx2)):step]
             valid = crop[(crop > 0) & (crop < MAX_RANGE)]
             if len(valid) == 0:
                 continue
