@@ -131,3 +131,14 @@ def test_an_unreadable_time_is_said_and_a_spoken_label_is_an_id(room):
     res = DialogueSession(room).turn("at 25 pm go to the red chair")
     assert "could not read the time 'at 25 pm'" in res.reply and res.mission.time is None
     assert DialogueSession(room).turn("go to chair 5 at 3 pm").candidates == ["c5"]  # c5 is the only chair ...5
+
+
+def test_rows_without_a_front_count_from_the_viewer():
+    tables = [{"id": f"t{r}{c}", "category": "table", "center": [2.0 * c, 2.0 + 2.0 * r, 0.375],
+               "size": [1.0, 1.0, 0.75]} for r in range(3) for c in range(3)]
+    omap = ObjectMap.from_dict({"objects": tables, "snapshot_points": [{"id": "p1", "pose": [2.0, 0.0, 1.5708]}]})
+    assert DialogueSession(omap).turn("the table in the back row on the left").candidates == ["t20"]
+    assert DialogueSession(omap).turn("the middle table in the front row").candidates == ["t01"]
+    flat = ObjectMap.from_dict({"objects": tables[:3]})
+    res = DialogueSession(flat).turn("the table in the front row")
+    assert len(res.candidates) == 3 and "viewpoint" in res.reply

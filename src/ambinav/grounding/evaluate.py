@@ -23,6 +23,9 @@ TIE_M = 0.1  # m: distances this close count as equally close
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
 TIE_REL = 0.05  # relative: sizes this close count as equal
 MAX_DEPTH = 12  # nested anchors deeper than people speak
+ROW_GAP = 0.6  # m: a jump in depth from the front this large starts the next row
+FOCAL = ("whiteboard", "blackboard", "chalkboard", "board", "podium", "lectern", "stage", "screen",
+         "projector screen", "tv")  # what the front of a room faces
 
 
 class Evaluator:
@@ -441,6 +444,8 @@ class Evaluator:
         side = c.value
         if side in ("corner", "end"):
             return self._corner_or_end(side, S)
+        if str(side).startswith("row:"):
+            return self._row(side[4:], S)
         if centroid or ix.viewpoint is None and side == "middle":
             d = np.hypot(*(ix.xy[S] - ix.xy.mean(axis=0)).T) if centroid else \
                 np.hypot(*(ix.xy[S] - ix.xy[S].mean(axis=0)).T)
@@ -468,6 +473,43 @@ class Evaluator:
                 return v > (v.max() + v.min()) / 2
             return _pick(S, v, count, TIE_M)
         return None
+
+    def _row(self, which: str, S: np.ndarray):
+        """The k-th row from the front: S's depths cut where they jump by more than ROW_GAP.
+
+        The front is where a room faces (its whiteboard, podium or screen: a classroom's front
+        row is by the board, wherever the robot stands); in a room without one, the viewer.
+        """
+        ix = self.ix
+        focal = ix.where(FOCAL)
+        focal = focal[~np.isin(focal, S)]
+        if len(focal):
+            # toward the front, along the room's walls (rows run parallel to them)
+            u = ix.xy[focal].mean(axis=0) - ix.xy[S].mean(axis=0)
+            c = ix.room_corners()
+            a = c[1] - c[0]
+            a = a / max(float(np.hypot(*a)), 1e-9)
+            axes = np.array([a, -a, [-a[1], a[0]], [a[1], -a[0]]])
+            depth = -(ix.xy[S] @ axes[int(np.argmax(axes @ u))])
+        else:
+            f = ix.viewer_frame(S)
+            if f is None:
+                self.note("there is no viewpoint, so I do not know which row is the front one")
+                return None
+            depth = f[0]
+        order = np.argsort(depth, kind="stable")
+        row = np.zeros(len(S), int)
+        row[order] = np.concatenate([[0], np.cumsum(np.diff(depth[order]) > ROW_GAP)])
+        n_rows = int(row.max()) + 1
+        if n_rows < 2:
+            self.note("they stand in one row")
+            return None
+        k = (n_rows - 1) // 2 if which == "mid" else int(which)
+        k = k - 1 if k > 0 else n_rows + k if k < 0 else k
+        if not 0 <= k < n_rows:
+            self.note(f"there are only {n_rows} rows")
+            return None
+        return row == k
 
     def _corner_or_end(self, side, S):
         ix = self.ix

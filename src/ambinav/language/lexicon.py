@@ -258,6 +258,16 @@ POSITIONS = {
     "on the far right": "right", "at the far right": "right", "to the far right": "right",
     "far right": "right", "on the very right": "right", "furthest right": "right",
 }
+# Rows as the viewer sees them (a classroom's desks, a cafeteria's tables): "row:1" is the row
+# nearest the viewer, "row:-1" the farthest.
+_ROW_WORDS = {"front": 1, "first": 1, "nearest": 1, "closest": 1, "second": 2, "third": 3, "fourth": 4,
+              "fifth": 5, "sixth": 6, "back": -1, "last": -1, "rear": -1, "farthest": -1,
+              "furthest": -1, "second last": -2, "second to last": -2}
+for _w, _k in _ROW_WORDS.items():
+    for _pre in ("in the", "on the", "at the", "from the", "of the", ""):
+        POSITIONS[f"{_pre} {_w} row".strip()] = f"row:{_k}"
+POSITIONS.update({"in the middle row": "row:mid", "middle row": "row:mid", "in the center row": "row:mid"})
+
 # Words for the viewer (the robot, and the speaker standing by it).
 VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the robot", "where you are",
                 "where i am", "where i stand", "where you stand"}

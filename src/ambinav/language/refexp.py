@@ -42,6 +42,8 @@ class Constraint:
     @property
     def selects(self) -> bool:
         """True for constraints that pick among the candidates (superlatives, ordinals, positions)."""
+        if self.kind == "pos" and str(self.value).startswith("row:"):
+            return False  # a row narrows like a filter: "the third desk in the second row"
         return self.kind in ("super", "ord", "pos") or (self.kind == "rel" and self.value in _SELECTING_RELS)
 
 

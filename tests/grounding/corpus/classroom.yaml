@@ -33,3 +33,8 @@ dialogues:
 - ["Go to the desk by the trash can => d41"]
 - ["Go to the door => door1"]
 - ["Go to the chair => @chair", "not the blue ones => k15 k25 k35 k45 tchair", "not the orange ones => tchair"]
+# rows from the front of the room (the board's side), wherever the robot stands
+- ["go to the desk in the front row => d11 d12 d13 d14 d15", "the one in the middle => d13"]
+- ["the chair in the back row on the left => k41"]
+- ["go to the third desk in the second row => d23"]
+- ["Go to a desk in the last row => d41 d42 d43 d44 d45", "the second one from the right => d44"]
