@@ -464,7 +464,8 @@ class Evaluator:
                 return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)
         if side in ("front", "back"):
-            d = ix.viewer_dist(S)
+            d = self._room_depth(S)  # "the desk at the front": by the board, where a room has one
+            d = ix.viewer_dist(S) if d is None else d
             if d is None:
                 self.note("I do not know where you are")
                 return None
@@ -481,17 +482,8 @@ class Evaluator:
         row is by the board, wherever the robot stands); in a room without one, the viewer.
         """
         ix = self.ix
-        focal = ix.where(FOCAL)
-        focal = focal[~np.isin(focal, S)]
-        if len(focal):
-            # toward the front, along the room's walls (rows run parallel to them)
-            u = ix.xy[focal].mean(axis=0) - ix.xy[S].mean(axis=0)
-            c = ix.room_corners()
-            a = c[1] - c[0]
-            a = a / max(float(np.hypot(*a)), 1e-9)
-            axes = np.array([a, -a, [-a[1], a[0]], [a[1], -a[0]]])
-            depth = -(ix.xy[S] @ axes[int(np.argmax(axes @ u))])
-        else:
+        depth = self._room_depth(S)
+        if depth is None:
             f = ix.viewer_frame(S)
             if f is None:
                 self.note("there is no viewpoint, so I do not know which row is the front one")
@@ -510,6 +502,22 @@ class Evaluator:
             self.note(f"there are only {n_rows} rows")
             return None
         return row == k
+
+    def _room_depth(self, S: np.ndarray) -> np.ndarray | None:
+        """How far back from the room's front each of S stands (m, along the walls), or None when the
+        room has nothing a front faces (whiteboard, podium, screen) apart from S itself."""
+        ix = self.ix
+        focal = ix.where(FOCAL)
+        focal = focal[~np.isin(focal, S)]
+        if not len(focal):
+            return None
+        u = ix.xy[focal].mean(axis=0) - ix.xy[S].mean(axis=0)
+        c = ix.room_corners()
+        a = c[1] - c[0]
+        a = a / max(float(np.hypot(*a)), 1e-9)
+        axes = np.array([a, -a, [-a[1], a[0]], [a[1], -a[0]]])
+        along = ix.xy[S] @ axes[int(np.argmax(axes @ u))]
+        return along.max() - along
 
     def _corner_or_end(self, side, S):
         ix = self.ix
