@@ -464,8 +464,8 @@ class Evaluator:
                 return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)
         if side in ("front", "back"):
-            d = self._room_depth(S)  # "the desk at the front": by the board, where a room has one
-            d = ix.viewer_dist(S) if d is None else d
+            # "the one in front": nearest the speaker (rows, not this, count from a room's board)
+            d = ix.viewer_dist(S)
             if d is None:
                 self.note("I do not know where you are")
                 return None

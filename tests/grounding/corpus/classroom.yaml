@@ -38,5 +38,5 @@ dialogues:
 - ["the chair in the back row on the left => k41"]
 - ["go to the third desk in the second row => d23"]
 - ["Go to a desk in the last row => d41 d42 d43 d44 d45", "the second one from the right => d44"]
-- ["the desk at the front on the left => d11"]
-- ["go to the chair => @chair", "the one at the back on the right => k45"]
+- ["the desk in the front row on the left => d11"]
+- ["go to the chair => @chair", "the one at the back on the right => tchair"]
