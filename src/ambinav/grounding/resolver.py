@@ -175,8 +175,8 @@ class MapResolver:
         res = self._reply(ix, voc, ev, got, notes, ctx)
         res.mission = mission
         res.last_anchor = _last_anchor(np_) or prev_anchor
-        res.last_np = np_ if np_.categories else getattr(ctx.resolutions[-1], "last_np", None) \
-            if ctx.resolutions else None
+        earlier = getattr(ctx.resolutions[-1], "last_np", None) if ctx.resolutions else None
+        res.last_np = np_ if np_.categories else earlier  # what "same but red" restates
         if ev.before_selection is not None and len(ev.before_selection) > len(got):
             res.alternatives = [ix.ids[i] for i in ev.before_selection]
         res.not_understood = list(q.unknown)
@@ -253,9 +253,9 @@ def _restate(text: str, np_: NP, prev: NP | None) -> NP | None:
     new = [c for c in np_.constraints if c.kind in ("color", "adj", "style")]
     if not new:
         return None
-    def replaced(c) -> bool:
-        return any(c.kind == n.kind and (c.kind != "adj" or c.value[0] == n.value[0]) for n in new)
-    kept = [c for c in prev.constraints if not replaced(c)]
+    # a new colour replaces the old colour, a new height the old height; the rest stays
+    kept = [c for c in prev.constraints
+            if not any(c.kind == n.kind and (c.kind != "adj" or c.value[0] == n.value[0]) for n in new)]
     return replace(prev, constraints=kept + new, categories=np_.categories or prev.categories,
                    noun=np_.noun if np_.categories else prev.noun)
 
