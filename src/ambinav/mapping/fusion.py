@@ -300,7 +300,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     return out
 
 
-def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 18, d0: float = 0.05,
+def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12, d0: float = 0.05,
              max_points: int = 120) -> np.ndarray:
     """(n,) yaw in [0, pi/2) of the rectangle that best fits each row's kept points (n, M).
 
