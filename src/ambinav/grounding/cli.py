@@ -95,7 +95,10 @@ def ground(
     out.parent.mkdir(parents=True, exist_ok=True)
     n_target = 0
     with out.open("w", encoding="utf-8") as f:
-        for lineno, item in items:
+        show = sys.stderr.isatty()  # a VLM batch takes minutes: say how far it got
+        for k, (lineno, item) in enumerate(items, 1):
+            if show:
+                print(f"\r{k}/{len(items)} dialogues", end="", file=sys.stderr, flush=True)
             where = f"{queries}:{lineno}"
             if item.get("map") is not None:
                 p = (queries.parent / str(item["map"])).resolve()
@@ -113,7 +116,8 @@ def ground(
             turns = [session.turn(t).to_dict() for t in item["turns"]]
             n_target += session.target is not None
             f.write(json.dumps({"id": item["id"], "turns": turns, "target": session.target}) + "\n")
-    print(f"{len(items)} dialogues, {n_target} resolved to one object -> {out}", file=sys.stderr)
+    print(("\r" if show else "") + f"{len(items)} dialogues, {n_target} resolved to one object -> {out}",
+          file=sys.stderr)
 
 
 def read_batch(path: Path) -> list[tuple[int, dict]]:
