@@ -9,8 +9,8 @@ Position estimate of one detection (``estimator="robust"``, the default):
    ``CEILING_CUT`` are dropped.
 2. Outliers along the view ray: only the gap-free run of horizontal ranges that holds the
    median is kept (a mask leaking onto the wall behind or a neighbour jumps in range).
-3. Footprint: the yaw of the points' minimum-area rectangle and the points' trimmed (2-98 %)
-   extents along its two axes. Where the points do not show the whole extent (a cabinet seen
+3. Footprint: the yaw of the rectangle that fits the points best (the closeness criterion of
+   L-shape fitting, see ``_fit_yaw``) and the points' trimmed (2-98 %) extents along its axes. Where the points do not show the whole extent (a cabinet seen
    face-on shows no depth, a chair seen from behind only its back), a size prior fills it in,
    scaled down to a narrower silhouette seen whole across the ray. The prior is the room's own
    where enough objects of the category were seen whole from above (a classroom's small
@@ -62,7 +62,7 @@ class Observations:
     view (n,) index into the flat camera list; det (n,) detection index within its view;
     category (n,) str; score (n,); bbox (n, 4) pixels; center (n, 3), size (n, 3) along the
     object's own axes, yaw (n,) rad, all in the map frame; weight (n,) trust in the estimate;
-    truncated (n,) bool, box cut by the image's left or right border; n_points (n,) inliers;
+    truncated (n,) bool, cut on the left or right (image border or occluder); n_points (n,) inliers;
     visible (n, 4, 2) footprint of the seen points alone (a truncated view's reliable part);
     tol (n,) metres the estimate may be off (``position_tolerance``).
     """
