@@ -66,3 +66,10 @@ def test_ctrl_c_is_one_line(tmp_path):
         p.kill()
     assert p.returncode == 130
     assert err == "error: interrupted.\n"
+
+
+def test_a_file_in_the_way_of_an_output_folder(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    code, _, err = run(["sim", "generate", "--space", "office", "--out", str(blocker / "scene.json")], capsys)
+    assert code == 2 and err == f"error: {blocker}: exists and is not a directory.\n"

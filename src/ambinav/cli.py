@@ -68,6 +68,8 @@ def main(argv: list[str] | None = None) -> None:
         if e.errno not in _USER_ERRNOS or e.filename is None:
             raise
         reason = (e.strerror or "cannot be used").lower()
+        if e.errno == errno.EEXIST:  # mkdir(parents=True, exist_ok=True) met a file on the way
+            reason = "exists and is not a directory"
         _fail(f"{e.filename}: {_sentence(reason)}", 2)
     # not standalone, typer returns the exit code of typer.Exit and turns Ctrl-C into Exit(130)
     if code == 130:
