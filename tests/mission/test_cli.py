@@ -96,3 +96,41 @@ def test_robot_map_and_sweep_over_rosbridge(tmp_path, capsys):
         assert code == 0, err
     sweep = load_sweep(tmp_path / "p1")
     assert len(sweep.views) == 2 and sweep.views[0].mount.height == 1.1
+
+
+def test_missions_keep_absolute_paths_so_a_runner_elsewhere_finds_them(room, capsys, monkeypatch):
+    monkeypatch.chdir(room)
+    code, out, err = run(capsys, "mission", "add", "chair1", "--map", "objects.json", "--grid", "map.yaml",
+                         "--db", "m.db", "--json")
+    assert code == 0, err
+    m = json.loads(out)
+    assert m["map"] == str(room / "objects.json") and m["grid"] == str(room / "map.yaml")
+    monkeypatch.chdir(room.parent)
+    code, out, err = run(capsys, "mission", "run", "--db", str(room / "m.db"), "--scene", str(room / "scene.json"),
+                         "--until-idle", "--poll", "0.05")
+    assert code == 0 and "m1 succeeded chair1" in out, err
+
+
+@pytest.mark.parametrize("args, message", [
+    (["goal", "cabinet1", "--from", "x,y"], "error: --from needs x,y (numbers), got 'x,y'.\n"),
+    (["goal", "cabinet1", "--from", "3"], "error: --from needs x,y (numbers), got '3'.\n"),
+    (["goal", "cabinet1", "--from", "1,nan"], "error: --from needs x,y (numbers), got '1,nan'.\n"),
+    (["run", "--start", "a,b"], "error: --start needs x,y or x,y,yaw_deg (numbers), got 'a,b'.\n"),
+    (["add", "cabinet1", "--side", "nan"], "error: --side must be a finite angle in degrees, got nan.\n"),
+])
+def test_malformed_numbers_are_one_line(room, capsys, args, message):
+    files = {"goal": ["--map", str(room / "objects.json"), "--grid", str(room / "map.yaml")],
+             "add": ["--map", str(room / "objects.json"), "--grid", str(room / "map.yaml"), "--db", str(room / "m.db")],
+             "run": ["--scene", str(room / "scene.json"), "--db", str(room / "m.db"), "--until-idle"]}[args[0]]
+    code, _, err = run(capsys, "mission", *args, *files)
+    assert code == 2 and err == message
+
+
+@pytest.mark.parametrize("make, words", [
+    (lambda d: d, "is a directory"),
+    (lambda d: (d / "scene.json"), "not a mission database"),
+    (lambda d: d / "scene.json" / "m.db", "not a directory"),
+])
+def test_unusable_database_is_one_line(room, capsys, make, words):
+    code, _, err = run(capsys, "mission", "list", "--db", str(make(room)))
+    assert code == 2 and err.startswith("error: ") and err.count("\n") == 1 and words.lower() in err.lower()

@@ -45,8 +45,12 @@ def add_cmd(
     if action not in ACTIONS:
         raise InputError(f"unknown action {action!r}; choose one of: {', '.join(ACTIONS)}.")
     extra = {} if side is None else {"side": math.radians(side)}
+    if side is not None and not math.isfinite(side):
+        raise InputError(f"--side must be a finite angle in degrees, got {side}.")
+    # absolute paths: the runner may start in another directory
     m = Mission(target=target, action=action, time=parse_when(at), time_text=at, position=position,
-                priority=priority, max_attempts=max_attempts, map=str(map_), grid=str(grid), extra=extra)
+                priority=priority, max_attempts=max_attempts, map=str(map_.resolve()), grid=str(grid.resolve()),
+                extra=extra)
     sched = Scheduler(db)
     m = sched.add(m, validate=check_mission(MapCache(map_, grid)) if check else None)
     _print(m, as_json)
@@ -124,7 +128,7 @@ def run_cmd(
         map_ = map_ or (Path(first.map) if first and first.map else None)
         kw = {"scene": scene, "grid": grid, "omap": map_}
         if start:
-            vals = [float(v) for v in start.split(",")]
+            vals = _numbers(start, "--start", "x,y or x,y,yaw_deg", (2, 3))
             kw["start"] = Pose2D(vals[0], vals[1], math.radians(vals[2]) if len(vals) > 2 else 0.0)
     elif navigator in ("ros1", "ros2"):
         kw = {"host": host, "port": port}
@@ -163,7 +167,7 @@ def goal_cmd(
     cmap = build_costmap(OccupancyGrid.load(grid), omap)
     origin = None
     if start:
-        x, y = (float(v) for v in start.split(",")[:2])
+        x, y = _numbers(start, "--from", "x,y", (2,))
         origin = Pose2D(x, y)
     choice = choose_goal(omap, target, cmap, start=origin, side=None if side is None else math.radians(side))
     out = {"target": target, "goal": [round(v, 4) for v in choice.pose.as_list()], "side": choice.side,
@@ -173,6 +177,19 @@ def goal_cmd(
         out["path"] = [[round(float(a), 3), round(float(b), 3)] for a, b in path]
         out["length"] = round(path_length(path), 3)
     print(json.dumps(out))
+
+
+def _numbers(text: str, flag: str, form: str, counts: tuple[int, ...]) -> list[float]:
+    """Comma-separated finite numbers, as many as one of ``counts``; InputError naming the flag."""
+    from ambinav.errors import InputError
+
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        vals = []
+    if len(vals) not in counts or not all(math.isfinite(v) for v in vals):
+        raise InputError(f"{flag} needs {form} (numbers), got {text!r}.")
+    return vals
 
 
 def _print(m, as_json: bool) -> None:

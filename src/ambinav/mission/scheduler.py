@@ -125,16 +125,22 @@ class Scheduler:
 
     def __init__(self, db_path: str | Path, *, lease: float = 30.0, clock: Callable[[], float] = time.time):
         self.path = Path(db_path)
+        if self.path.is_dir():
+            raise InputError(f"{self.path}: is a directory; give the mission database's file name.")
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.lease = lease
         self.clock = clock
         self.owner = owner_id()
         self._local = threading.local()
-        con = self._con()
         try:
+            con = self._con()
             mode = con.execute("PRAGMA journal_mode=WAL").fetchone()[0]
             con.executescript(_SCHEMA)
+        except sqlite3.OperationalError as e:  # cannot open or write the file
+            self.close()
+            raise InputError(f"{self.path}: cannot open the mission database ({e}).") from None
         except sqlite3.DatabaseError as e:
+            self.close()
             raise InputError(f"{self.path}: not a mission database ({e}).") from None
         if mode.lower() != "wal":
             raise InputError(f"{self.path}: SQLite refused WAL mode (journal_mode={mode}).")
