@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -72,9 +73,11 @@ class OccupancyGrid:
         if not yaml_path.is_file():
             raise NotFoundError(f"{yaml_path}: no such map file.")
         try:
-            meta = yaml.safe_load(yaml_path.read_text())
+            meta = yaml.safe_load(yaml_path.read_text(encoding="utf-8"))
         except yaml.YAMLError as e:
             raise InputError(f"{yaml_path}: not valid YAML ({e.__class__.__name__}).") from None
+        except UnicodeDecodeError:
+            raise InputError(f"{yaml_path}: not a text file; give the map's .yaml, not its image.") from None
         if not isinstance(meta, dict):
             raise InputError(f"{yaml_path}: expected a mapping with image, resolution and origin.")
         for key in ("image", "resolution", "origin"):
@@ -85,12 +88,19 @@ class OccupancyGrid:
             origin = tuple(float(v) for v in meta["origin"])
         except (TypeError, ValueError):
             raise InputError(f"{yaml_path}: resolution and origin must be numbers.") from None
-        if res <= 0 or len(origin) != 3:
-            raise InputError(f"{yaml_path}: resolution must be positive and origin [x, y, yaw].")
+        if not (res > 0 and math.isfinite(res)) or len(origin) != 3 or not all(map(math.isfinite, origin)):
+            raise InputError(f"{yaml_path}: resolution must be positive and origin [x, y, yaw] finite numbers.")
+        try:
+            occ_t, free_t = float(meta.get("occupied_thresh", 0.65)), float(meta.get("free_thresh", 0.196))
+            negate = int(meta.get("negate", 0))
+        except (TypeError, ValueError):
+            raise InputError(f"{yaml_path}: occupied_thresh and free_thresh must be numbers, negate 0 or 1.") from None
+        if not 0 <= free_t <= occ_t <= 1:
+            raise InputError(f"{yaml_path}: need 0 <= free_thresh <= occupied_thresh <= 1, "
+                             f"got {free_t} and {occ_t}.")
         pgm = _read_pgm(yaml_path.parent / str(meta["image"]))
-        occ_t, free_t = float(meta.get("occupied_thresh", 0.65)), float(meta.get("free_thresh", 0.196))
         p = pgm.astype(float) / 255.0
-        if not int(meta.get("negate", 0)):
+        if not negate:
             p = 1.0 - p  # dark = occupied
         data = np.full(pgm.shape, UNKNOWN, np.int8)
         data[p > occ_t] = OCCUPIED
@@ -107,7 +117,7 @@ def _read_pgm(path: Path) -> np.ndarray:
         while pos < len(raw) and raw[pos:pos + 1].isspace():
             pos += 1
         if raw[pos:pos + 1] == b"#":
-            pos = raw.index(b"\n", pos) + 1
+            pos = raw.find(b"\n", pos) + 1 or len(raw)
             continue
         start = pos
         while pos < len(raw) and not raw[pos:pos + 1].isspace():
@@ -115,7 +125,10 @@ def _read_pgm(path: Path) -> np.ndarray:
         tokens.append(raw[start:pos])
     if tokens[0] != b"P5":
         raise InputError(f"{path}: only binary PGM (P5) maps are supported.")
-    w, h, maxval = int(tokens[1]), int(tokens[2]), int(tokens[3])
+    try:
+        w, h, maxval = int(tokens[1]), int(tokens[2]), int(tokens[3])
+    except ValueError:
+        raise InputError(f"{path}: the PGM header (width, height, maxval) is cut off or not numbers.") from None
     body = raw[pos + 1:pos + 1 + w * h]
     if maxval > 255 or len(body) != w * h:
         raise InputError(f"{path}: truncated or 16-bit PGM ({len(body)} of {w * h} bytes).")
