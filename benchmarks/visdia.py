@@ -40,7 +40,8 @@ def main(argv: list[str] | None = None) -> int:
     figures: dict = {"configs": {}}
     t0 = time.perf_counter()
     if not (args.data / "dataset.json").is_file():
-        generate_dataset(args.data, args.scale, progress=lambda m: print(m, file=sys.stderr))
+        generate_dataset(args.data, args.scale,
+                         progress=lambda stem, done, total: print(f"rendering {stem}: {done}/{total}", file=sys.stderr))
     figures["generate_seconds"] = round(time.perf_counter() - t0, 1)
     for name in args.configs.split(","):
         cfg = CONFIGS[name]

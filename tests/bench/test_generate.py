@@ -117,3 +117,57 @@ def test_a_scene_without_similar_objects_is_refused():
     spec = _room([_chair(1, 1.0, 1.0), {"id": "table-1", "category": "table", "position": [3.0, 3.0]}])
     with pytest.raises(InputError, match="distinct type-B items"):
         generate_items(spec, "B", 2)
+
+
+def test_shapes_as_a_person_names_them():
+    objs = [{"id": "table-1", "category": "table", "style": "round", "position": [3.0, 2.0], "size": [1.0, 1.0, 0.75]},
+            {"id": "table-2", "category": "table", "style": "rect", "position": [3.0, 0.0], "size": [0.8, 0.82, 0.75]},
+            {"id": "table-3", "category": "table", "style": "rect", "position": [3.0, -2.0], "size": [1.8, 0.8, 0.75]},
+            {"id": "table-4", "category": "table", "style": "rect", "position": [3.0, -4.0], "size": [1.2, 0.95, 0.75]}]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    three = ["table-1", "table-2", "table-3"]
+    # a square top is not "rectangular"
+    assert g.filter_set(Constraint("shape", value="rect"), three) == ["table-3"]
+    assert g.filter_set(Constraint("shape", value="square"), three) == ["table-2"]
+    assert g.filter_set(Constraint("shape", value="round"), three) == ["table-1"]
+    # a 1.26:1 top is neither clearly square nor clearly oblong: no shape is said of a set holding it
+    assert g.filter_set(Constraint("shape", value="round"), three + ["table-4"]) is None
+
+
+def test_windows_are_not_named_by_colour():
+    objs = [{"id": f"window-{i}", "category": "window", "position": [4.9, y], "color": c}
+            for i, (y, c) in enumerate([(-2.0, "black"), (0.0, "white"), (2.0, "white")], start=1)]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    # the glass shows the outdoors: "the black window" (its frame) is not said
+    assert g.filter_set(Constraint("color", value="black"), ["window-1", "window-2", "window-3"]) is None
+
+
+def _sweep_dir(path, inst, depth):
+    import json
+
+    import cv2
+    import numpy as np
+
+    path.mkdir()
+    cv2.imwrite(str(path / "instances_0.png"), inst.astype(np.uint16))
+    np.save(path / "depth_0.npy", depth.astype(np.float32))
+    (path / "instances.json").write_text(json.dumps({"1": "door-1", "2": "cup-1", "3": "chair-1"}))
+    return path
+
+
+def test_visibility_counts_only_pixels_with_a_depth_reading(tmp_path):
+    import numpy as np
+
+    from ambinav.bench.generate import visible_ids, visible_pixels
+
+    inst = np.zeros((480, 640), np.uint16)
+    depth = np.full((480, 640), 2.0)
+    inst[0:100, 0:100] = 1  # a door beyond the depth range: seen in colour, never measured
+    depth[0:100, 0:100] = 0.0
+    inst[200:205, 200:206] = 2  # a cup of 30 pixels, all measured
+    inst[300:340, 300:340] = 3  # a chair of 1600 pixels, a quarter measured
+    depth[300:340, 300:330] = 0.0
+    d = _sweep_dir(tmp_path / "p1", inst, depth)
+    shares = {k: round(v * inst.size) for k, v in visible_pixels([d]).items()}
+    assert shares == {"door-1": 0, "cup-1": 30, "chair-1": 400}
+    assert visible_ids([d]) == {"cup-1", "chair-1"}

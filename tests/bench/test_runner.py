@@ -61,6 +61,24 @@ def test_an_interrupted_run_resumes(fixed_run, small_dataset):
     assert again["spaces"] == report["spaces"]
 
 
+def test_a_regenerated_dataset_is_played_again(fixed_run, small_dataset, tmp_path):
+    import shutil
+
+    out, report = fixed_run
+    data, runs = tmp_path / "data", tmp_path / "runs"
+    shutil.copytree(small_dataset, data)
+    shutil.copytree(out, runs)
+    ds = json.loads((data / "dataset.json").read_text())
+    ds["items"][0]["turns"][-1]["text"] = "Hmm, the one nobody has mentioned yet."
+    (data / "dataset.json").write_text(json.dumps(ds))
+    stamps = {p.name: p.stat().st_mtime_ns for p in (runs / "items").glob("*.json")}
+    again = run_benchmark(data, runs, RunConfig("map", "sim"))
+    changed = {p.name for p in (runs / "items").glob("*.json") if p.stat().st_mtime_ns != stamps[p.name]}
+    assert changed == {f"{ds['items'][0]['id']}.json"}  # the edited item only, from the cached map
+    row = next(r for r in again["items"] if r["id"] == ds["items"][0]["id"])
+    assert row["texts"][-1] == "Hmm, the one nobody has mentioned yet."
+
+
 def test_lambdas_apply_without_replaying(fixed_run, small_dataset):
     out, report = fixed_run
     other = run_benchmark(small_dataset, out, RunConfig("map", "sim", lambdas={"lambda_ar": 1.0, "lambda_ns": 0.0}))

@@ -45,6 +45,11 @@ SHORT = {"meeting-room-1": "mr1", "office": "off", "meeting-room-2": "mr2", "cla
 # Fraction of one view's pixels an object must cover in some view to count as seen: the sim
 # detector's 30 pixels of a 640 x 480 view.
 MIN_VISIBLE_SHARE = 30 / (640 * 480)
+# ... and this many of them with a depth reading: the fewest points Level-1 places an object by.
+MIN_MEASURED_SHARE = 12 / (640 * 480)
+# A landmark the speaker steers by must be plainly in the robot's view, not a speck: about
+# 20 x 20 measured pixels of a 640 x 480 view.
+MIN_LANDMARK_SHARE = 400 / (640 * 480)
 NTH_MAX_SET = 6  # nobody counts "the fifth chair from the left" in a row of twelve
 MIN_ANCHOR_SIZE = 0.3  # m; smaller things (a mug, a book) are poor landmarks to steer by
 ADJECTIVE_KINDS = ("color", "tall", "big", "small", "shape")
@@ -58,17 +63,35 @@ class _Plan:
     turns: list[tuple[list[Constraint | None], list[str]]]
 
 
+# The simulator modules a render depends on: a render made by older code is made again.
+RENDER_SOURCES = ("world.py", "objects.py", "textures.py", "render.py", "noise.py", "lidar.py", "scene.py")
+
+
 def render_stamp(scene: SceneSpec, width: int, height: int) -> str:
-    """What a render folder was made from: image size and a hash of the scene spec."""
+    """What a render folder was made from: image size, a hash of the scene spec, and one of the
+    simulator code that rendered it ("640x480 <scene> r<code>")."""
+    import ambinav.sim
+
     digest = hashlib.sha1(json.dumps(scene.to_dict(), sort_keys=True).encode()).hexdigest()[:16]
-    return f"{width}x{height} {digest}"
+    code = hashlib.sha1()
+    for name in RENDER_SOURCES:
+        path = Path(ambinav.sim.__file__).with_name(name)
+        if path.is_file():
+            code.update(path.read_bytes())
+    return f"{width}x{height} {digest} r{code.hexdigest()[:8]}"
 
 
-def visible_ids(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE_SHARE) -> set[str]:
-    """Scene ids whose instance pixels cover at least ``min_share`` of some view of the sweeps."""
+def visible_pixels(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE_SHARE) -> dict[str, float]:
+    """Scene id -> the largest share of one view's pixels it covers *with a depth reading*, over
+    the views where it covers at least ``min_share`` in all (where a detector finds it).
+
+    Only measured pixels place an object on a map: one the colour camera shows beyond the depth
+    sensor's range (a door 12 m down a cafeteria) is not there for the robot. Views without a
+    depth file count every instance pixel as measured.
+    """
     import cv2
 
-    seen: set[str] = set()
+    best: dict[str, float] = {}
     for d in map(Path, sweep_dirs):
         table_path = d / "instances.json"
         if not table_path.is_file():
@@ -78,33 +101,53 @@ def visible_ids(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE
             inst = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
             if inst is None:
                 continue
-            counts = np.bincount(inst.reshape(-1).astype(np.int64))
-            need = min_share * inst.size
-            seen |= {table[v] for v in np.flatnonzero(counts >= need) if v in table}
-    return seen
+            flat = inst.reshape(-1).astype(np.int64)
+            measured = flat
+            depth_path = d / png.name.replace("instances_", "depth_").replace(".png", ".npy")
+            if depth_path.is_file():
+                depth = np.load(depth_path).reshape(-1)
+                if depth.shape == flat.shape:
+                    measured = np.where(np.isfinite(depth) & (depth > 0), flat, 0)
+            counts = np.bincount(flat) / flat.size
+            got = np.bincount(measured, minlength=len(counts)) / flat.size
+            for v in np.flatnonzero(counts >= min_share):
+                if int(v) in table:
+                    sid = table[int(v)]
+                    best[sid] = max(best.get(sid, 0.0), float(got[v]))
+    return best
+
+
+def visible_ids(sweep_dirs: Iterable[str | Path], min_share: float = MIN_VISIBLE_SHARE) -> set[str]:
+    """Scene ids the robot could map: found by a detector in some view (``min_share``) with
+    enough depth readings there to be placed (``MIN_MEASURED_SHARE``)."""
+    return {sid for sid, share in visible_pixels(sweep_dirs, min_share).items() if share >= MIN_MEASURED_SHARE}
 
 
 class ItemBuilder:
     """Builds dialogue items for one scene and one snapshot point."""
 
     def __init__(self, scene: SceneSpec | dict, point_id: str, observable: set[str] | None = None,
-                 rng: random.Random | None = None):
+                 rng: random.Random | None = None, landmarks: set[str] | None = None):
+        """``observable``: scene ids the robot could see (targets and candidates come from them);
+        ``landmarks``: those seen well enough to be named as anchors (default: ``observable``)."""
         self.scene = as_scene(scene)
         self.point = self.scene.point(point_id)
         self.geo = SceneGeometry.from_scene(self.scene, viewpoint=self.point.pose)
         self.rng = rng or random.Random(0)
         ids = [o.id for o in self.scene.objects]
         self.observable = [i for i in ids if observable is None or i in observable]
+        self.landmarks = set(self.observable) if landmarks is None else set(landmarks) & set(self.observable)
         self.members: dict[str, list[str]] = {}
         for oid in self.observable:
             self.members.setdefault(self.geo.category[self.geo.index[oid]], []).append(oid)
         self.geo.set_observable(self.observable)
         self.anchors = self._anchors()
-        # categories said as "a window": several, all seen, all big enough to steer by
+        # categories said as "a window": several, all seen plainly, all big enough to steer by
         self.groups = []
         for cat, ids in self.members.items():
             in_room = [o for o in self.scene.objects if o.category == cat]
-            if len(ids) >= 2 and len(in_room) == len(ids) and min(max(o.size) for o in in_room) >= MIN_ANCHOR_SIZE:
+            if len(ids) >= 2 and len(in_room) == len(ids) and all(i in self.landmarks for i in ids) \
+                    and min(max(o.size) for o in in_room) >= MIN_ANCHOR_SIZE:
                 self.groups.append(cat)
 
     # --- anchors ----------------------------------------------------------------------
@@ -119,7 +162,7 @@ class ItemBuilder:
         in_room: dict[str, list[str]] = {}
         for o in self.scene.objects:
             in_room.setdefault(o.category, []).append(o.id)
-        seen = set(self.observable)
+        seen = self.landmarks
         for cat, ids in in_room.items():
             word = phrases.category_word(cat)
             if any(max(self.scene.by_id[i].size) < MIN_ANCHOR_SIZE for i in ids):
@@ -143,8 +186,8 @@ class ItemBuilder:
         g, t = self.geo, self.geo.index[target]
         cands: list[Constraint] = [Constraint("color", value=g.color[t]), Constraint("tall"),
                                    Constraint("big"), Constraint("small")]
-        if g.style[t] in ("round", "rect"):
-            cands.append(Constraint("shape", value=g.style[t]))
+        if g.shape[t] is not None:
+            cands.append(Constraint("shape", value=g.shape[t]))
         for cat in self.groups:
             if cat != g.category[t]:
                 cands += [Constraint("near_any", value=cat), Constraint("closest_any", value=cat)]
@@ -259,7 +302,8 @@ class ItemBuilder:
 
 
 def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
-                   observable: set[str] | None = None, prefix: str | None = None,
+                   observable: set[str] | None = None, landmarks: set[str] | None = None,
+                   prefix: str | None = None,
                    scene_path: str | None = None, render_path: str | None = None) -> list[Item]:
     """``n`` dialogue items of type ``kind`` ("A" or "B") over the scene's snapshot points, in turn.
 
@@ -272,7 +316,7 @@ def generate_items(scene: SceneSpec | dict, kind: str, n: int, *, seed: int = 0,
     if not sc.snapshot_points:
         raise InputError(f"scene {sc.name!r} has no snapshot point to speak from.")
     rng = random.Random(f"{sc.name}:{seed}:{kind}")
-    builders = [ItemBuilder(sc, p.id, observable, rng) for p in sc.snapshot_points]
+    builders = [ItemBuilder(sc, p.id, observable, rng, landmarks) for p in sc.snapshot_points]
     prefix = prefix or SHORT.get(sc.name, sc.name)
     items: list[Item] = []
     seen: set[tuple] = set()
@@ -353,9 +397,11 @@ def generate_dataset(out: str | Path, scale: int = 1, *, width: int = 640, heigh
                 report = None if progress is None else (lambda d, t, _p, s=stem: progress(s, d, t))
                 render_scene(scene, render_dir, width=width, height=height, progress=report)
                 done.write_text(stamp)
-            seen = visible_ids(render_dir / p.id for p in scene.snapshot_points)
+            shares = visible_pixels(render_dir / p.id for p in scene.snapshot_points)
+            seen = {i for i, share in shares.items() if share >= MIN_MEASURED_SHARE}
+            plain = {i for i, share in shares.items() if share >= MIN_LANDMARK_SHARE}
             prefix = SHORT.get(space, space) + ("" if seed == 0 else f"-s{seed}")
-            items += generate_items(scene, kind, n, seed=seed, observable=seen, prefix=prefix,
+            items += generate_items(scene, kind, n, seed=seed, observable=seen, landmarks=plain, prefix=prefix,
                                     scene_path=scene_rel, render_path=render_rel)
     ds = Dataset("visdia-sim", items, 1, out, {"scale": scale, "image_size": [width, height]})
     save_dataset(ds, out / "dataset.json")

@@ -99,7 +99,7 @@ def _key(c: Constraint | None) -> str:
 
 
 ADJECTIVES = {"tall": ["high", "tall"], "big": ["big", "large"], "small": ["small"]}
-SHAPES = {"round": "round", "rect": "rectangular"}
+SHAPES = {"round": "round", "square": "square", "rect": "rectangular"}
 
 
 def noun_phrase(rng: random.Random, c: Constraint | None, cat: str, anchor: str | None = None,

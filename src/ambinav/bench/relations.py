@@ -30,6 +30,10 @@ ORDER_MIN_DEG = 9.0  # neighbours in a left-to-right order differ by this much b
 HEIGHT_GAP = 0.12  # "the high chair": its top is this much above every other's
 AREA_RATIO = 1.6  # "the big table": footprint area this many times every other's
 COLOR_DELTA_E = 40.0  # colours closer than this (CIELAB ΔE) could be mistaken for each other
+SQUARE_MAX, OBLONG_MIN = 1.15, 1.4  # long side / short side of a "square" and of a "rectangular" top
+# Things whose look is not their colour: a window shows the outdoors through its glass, so
+# "the black window" (its frame) is not what a person looking at the room would say.
+UNCOLORED = ("window",)
 
 # Colour words people use; the scene's finer names ("dark wood", "cream") are not said.
 SPOKEN_COLORS = ("black", "white", "gray", "red", "orange", "yellow", "green", "blue", "purple",
@@ -81,6 +85,7 @@ class SceneGeometry:
     top: np.ndarray  # (n,) height of the top above the floor
     area: np.ndarray  # (n,) footprint area
     viewpoint: np.ndarray | None = None  # (3,) x, y, yaw
+    shape: list[str | None] = field(default_factory=list)  # "round", "square", "rect" or None (unclear)
     index: dict[str, int] = field(default_factory=dict)
     groups: dict[str, list[str]] = field(default_factory=dict)  # category -> ids a speaker can see
     _gaps: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # anchor -> (n,) gaps
@@ -102,13 +107,14 @@ class SceneGeometry:
                 corners, top, np.array([o.size[0] * o.size[1] for o in objs]),
                 None if viewpoint is None else np.asarray(viewpoint, float))
         g.index = {oid: i for i, oid in enumerate(g.ids)}
+        g.shape = [_shape(o.style, o.size) for o in objs]
         g.set_observable(g.ids)
         return g
 
     def with_viewpoint(self, viewpoint) -> SceneGeometry:
         return SceneGeometry(self.ids, self.category, self.color, self.style, self.on, self.xy,
-                             self.corners, self.top, self.area, np.asarray(viewpoint, float), self.index,
-                             self.groups, self._gaps)
+                             self.corners, self.top, self.area, np.asarray(viewpoint, float), self.shape,
+                             self.index, self.groups, self._gaps)
 
     def rows(self, ids) -> np.ndarray:
         return np.array([self.index[i] for i in ids], int)
@@ -154,7 +160,7 @@ class SceneGeometry:
             return None
         r = self.rows(ids)
         if c.kind == "color":
-            if c.value not in SPOKEN_COLORS:
+            if c.value not in SPOKEN_COLORS or any(self.category[i] in UNCOLORED for i in r):
                 return None
             same = np.array([self.color[i] == c.value for i in r])
             known = np.array([self.color[i] in COLORS for i in r])
@@ -164,10 +170,10 @@ class SceneGeometry:
                 return None
             keep = same
         elif c.kind == "shape":
-            styles = [self.style[i] for i in r]
-            if any(st not in ("round", "rect") for st in styles):
+            shapes = [self.shape[i] for i in r]
+            if None in shapes:  # a top that is neither clearly square nor clearly oblong
                 return None
-            keep = np.array([st == c.value for st in styles])
+            keep = np.array([sh == c.value for sh in shapes])
         elif c.kind == "near_any":
             g, _ = self.group_distances(ids, str(c.value))
             if np.any((g > NEAR_IN) & (g < NEAR_OUT)):
@@ -272,6 +278,17 @@ def color_delta_e(names: list[str], ref: str) -> np.ndarray:
     rgb = np.array([COLORS[n] for n in names] + [COLORS[ref]], np.float32).reshape(1, -1, 3)
     lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2Lab)[0]
     return np.linalg.norm(lab[:-1] - lab[-1], axis=1)
+
+
+def _shape(style: str | None, size) -> str | None:
+    """A table top's shape as a person names it: round, square, rect (oblong), None if unclear
+    (a 1.3:1 top) or not a shaped thing. "Rectangular" is not said of a square top."""
+    if style == "round":
+        return "round"
+    if style != "rect":
+        return None
+    ratio = max(size[0], size[1]) / max(min(size[0], size[1]), 1e-9)
+    return "square" if ratio <= SQUARE_MAX else "rect" if ratio >= OBLONG_MIN else None
 
 
 def _split(values: np.ndarray, kind: str) -> np.ndarray | None:

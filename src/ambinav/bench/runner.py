@@ -124,12 +124,12 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     scene = load_scene(ds.resolve(item.scene))
     render = ds.resolve(item.render)
     done = render / "DONE"
-    stamp = done.read_text().strip() if done.is_file() else ""
-    if stamp and stamp.split()[-1] != render_stamp(scene, 0, 0).split()[-1]:
+    stamp = done.read_text().split() if done.is_file() else []
+    if len(stamp) > 1 and stamp[1] != render_stamp(scene, 0, 0).split()[1]:
         raise InputError(f"{render}: rendered from another version of {item.scene}; "
                          "run 'ambinav bench generate' again.")
     sweep_dirs = [render / p.id for p in scene.snapshot_points]
-    tag = stamp.split()[-1] if stamp else "nostamp"
+    tag = "-".join(stamp[1:]) if stamp else "nostamp"  # the scene and the renderer that drew it
     cache = out / "maps" / f"{Path(item.render).name}-{cfg.map_key()}-{tag}.json"
     if cache.is_file():
         omap = ObjectMap.load(cache)
@@ -271,12 +271,14 @@ def run_benchmark(dataset: str | Path, out: str | Path, cfg: RunConfig | None = 
             progress(item.id, n, len(ds.items))
         key = item.map or item.render or item.scene or item.id
         cache = out / "items" / f"{item.id}.json"
-        rec = _cached(cache, cfg)
+        stamp = item_stamp(ds, item)
+        rec = _cached(cache, cfg, stamp)
         if rec is None:
             if key not in spaces:
                 spaces[key] = load_space(ds, item, cfg, out)
                 map_seconds += spaces[key].seconds
             rec = run_item(item, spaces[key], cfg)
+            rec["item_stamp"] = stamp
             cache.write_text(json.dumps(rec, indent=1), encoding="utf-8")
         records.append(rec)
     if progress:
@@ -296,14 +298,28 @@ def run_benchmark(dataset: str | Path, out: str | Path, cfg: RunConfig | None = 
     return report
 
 
-def _cached(path: Path, cfg: RunConfig) -> dict | None:
+def item_stamp(ds: Dataset, item: Item) -> str:
+    """What an item's result depends on besides the run config: the item itself and the render
+    (or map) it is played on, so a regenerated dataset in the same --out is played again."""
+    h = hashlib.sha1(json.dumps(item.to_dict(), sort_keys=True).encode())
+    done = ds.resolve(item.render) / "DONE" if item.render else None
+    if done is not None and done.is_file():
+        h.update(done.read_bytes())
+    elif item.map is not None and ds.resolve(item.map).is_file():
+        h.update(ds.resolve(item.map).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _cached(path: Path, cfg: RunConfig, stamp: str | None = None) -> dict | None:
     if not path.is_file():
         return None
     try:
         rec = json.loads(path.read_text(encoding="utf-8"))
     except (json.JSONDecodeError, UnicodeDecodeError):
         return None  # a half-written file from an interrupted run: play the item again
-    return rec if rec.get("key") == cfg.item_key() and "error" not in rec else None
+    if rec.get("key") != cfg.item_key() or "error" in rec:
+        return None
+    return rec if stamp is None or rec.get("item_stamp") == stamp else None
 
 
 def build_report(ds: Dataset, records: list[dict], cfg: RunConfig, level1: dict[str, list[Space]]) -> dict:
