@@ -256,6 +256,9 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
     if len(lm_groups) >= 2:
         lm_groups.sort(key=lambda g: -len(g[1]))
         options.append(lm_groups[:MAX_LIST])
+    groups = _by_instance(ev, S)
+    if len(groups) >= 2:
+        options.append(groups)
     if not np.isnan(ix.front[S]).all():  # which way they face, when the map knows
         groups = []
         for lm, (_, faces) in table.items():
@@ -272,13 +275,36 @@ def best_split(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> list[tuple[str,
             continue
         covered = np.unique(np.concatenate([g for _, g in opt]))
         rest = len(S) - len(covered)
-        cost = (sum(len(g) ** 2 for _, g in opt) + rest ** 2) / len(S)
+        # expected candidates left after the answer; a target not offered counts half-way between
+        # its rest of the set and the whole set (the user has to describe it unaided)
+        cost = (sum(len(g) ** 2 for _, g in opt) + rest * (rest + len(S)) / 2) / len(S)
         if cost < best_cost and all(_resolves_to(ev, label, S, g.tolist(), voc) for label, g in opt):
             best, best_cost = opt, cost
     if not best:  # a row of look-alikes: by place in the row, as the robot sees it
         opt = _row_positions(ev, S)
         if opt and all(_resolves_to(ev, label, S, g.tolist(), voc) for label, g in opt):
             best = opt
+    return best
+
+
+def _by_instance(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
+    """Groups by the landmark each candidate stands at, named by its label ("one by T21"): of the
+    kinds with several instances, the one most candidates stand at; its largest MAX_LIST groups."""
+    ix = ev.ix
+    cand = set(ix.cat[S].tolist())
+    best: list[tuple[str, np.ndarray]] = []
+    best_at = len(S) // 2  # at least half of them must stand at one
+    for lm, members in ix.by_cat.items():
+        if lm in cand or len(members) < 2:
+            continue
+        g = ix.gap(S, members)
+        own = np.argmin(g, axis=1)
+        at = g[np.arange(len(S)), own] <= 0.8
+        if at.sum() <= best_at or len(np.unique(own[at])) < 2:
+            continue
+        groups = [(f"one by {ix.ids[members[j]]}", S[at & (own == j)]) for j in np.unique(own[at])]
+        groups.sort(key=lambda x: (-len(x[1]), x[0]))
+        best, best_at = groups[:MAX_LIST], int(at.sum())
     return best
 
 

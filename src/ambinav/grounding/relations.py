@@ -268,10 +268,16 @@ def _along(ix: MapIndex, P, A):
 
 
 def end_of(ix: MapIndex, P, A):
-    """At the head or foot (beyond a short side) of an elongated anchor."""
+    """At the head or foot (beyond a short side) of an elongated anchor; with nothing there, the
+    outermost of those along it ("the stool at the end of the counter", stools in a row along it)."""
     u, v, hl, hw = _along(ix, P, A)
     g = ix.gap(P, A)
-    return ((u >= hl - 0.05) & (v <= hw + 0.1) & (g <= NEAR)).any(axis=1)
+    out = ((u >= hl - 0.05) & (v <= hw + 0.1) & (g <= NEAR)).any(axis=1)
+    if out.any() or len(P) < 3:
+        return out
+    by = g <= NEAR  # (p, a): along this anchor
+    reach = np.where(by, u, -np.inf).max(axis=0)  # (a,) the outermost along each anchor
+    return (by & (u >= reach[None] - 0.3) & (reach[None] > 0)).any(axis=1)
 
 
 def edge_of(ix: MapIndex, P, A):

@@ -30,3 +30,6 @@ dialogues:
 - ["Go to the chair next to the white table closest to you => C13s", "the one closest to you => C13s"]
 - ["Go to the chair by the table that is closest to the door => C21n C21s C21e C21w", "the one facing away from the door => C21w"]
 - ["Go to the chairs at the table closest to the door => C21n C21s C21e C21w", "the ones facing away from the door => C21w"]
+# many look-alikes: by the table each stands at; a row's end along the counter
+- ["Go to the red chair => C21n C21s C21e C21w C22n C22s C22e C22w C23n C23s C23e C23w C24n C24s C24e C24w", "one by T22 => C22n C22s C22e C22w", "the one facing the door => C22e"]
+- ["the stool at the end of the counter => B1 B6", "the one on the left => B6"]
