@@ -129,6 +129,22 @@ def test_options(sweep):
         make_segmenter("depth:max_side=big")
 
 
+@pytest.mark.parametrize("spec, words", [
+    ("depth:grabcut=x", "option grabcut needs a value like 0/1"),  # was read as "on"
+    ("depth:bin=0", "bin=0.0 is out of range"),  # was an OverflowError inside numpy
+    ("depth:bin=-1", "bin=-1.0 is out of range"),
+    ("depth:step=nan", "step=nan is out of range"),
+    ("depth:iterations=0", "iterations=0 is out of range"),
+    ("depth:max_side=0", "max_side=0 is out of range"),
+    ("depth:floor=inf", "floor=inf is out of range"),
+    ("depth:iterations=2.5", "option iterations needs an integer"),
+    ("sim:x=1", "segmenter sim takes no options"),  # was a TypeError
+])
+def test_bad_segmenter_options_are_one_clear_error(spec, words):
+    with pytest.raises(InputError, match=words):
+        make_segmenter(spec)
+
+
 def test_a_false_box_on_bare_wall_gets_no_mask(sweep):
     view = sweep.views[2]  # 90 degrees left: wall and floor only
     box = np.array([[100, 60, 180, 140]])

@@ -129,5 +129,6 @@ def parse_options(arg: str, allowed: dict[str, type], what: str) -> dict:
         try:
             out[key] = allowed[key](value.strip())
         except ValueError:
-            raise InputError(f"{what}: option {key} needs a {allowed[key].__name__}, got {value!r}.") from None
+            kind = {int: "an integer", float: "a number"}.get(allowed[key], "a value like 0/1, yes/no or on/off")
+            raise InputError(f"{what}: option {key} needs {kind}, got {value!r}.") from None
     return out

@@ -24,6 +24,8 @@ Per box, all over whole pixel arrays:
 
 from __future__ import annotations
 
+import math
+
 import cv2
 import numpy as np
 from scipy import ndimage
@@ -101,6 +103,11 @@ class DepthSegmenter:
                  iterations: int = 2, max_side: int = 96, max_range: float = 10.0):
         self.floor, self.step, self.bin, self.grabcut = float(floor), float(step), float(bin), bool(grabcut)
         self.iterations, self.max_side, self.max_range = int(iterations), int(max_side), float(max_range)
+        for key, ok in (("floor", math.isfinite(self.floor)), ("step", 0 < self.step < math.inf),
+                        ("bin", 0 < self.bin < math.inf), ("iterations", self.iterations >= 1),
+                        ("max_side", self.max_side >= 8), ("max_range", 0 < self.max_range < math.inf)):
+            if not ok:
+                raise InputError(f"segmenter depth: {key}={getattr(self, key)} is out of range.")
 
     def segment(self, view, detections: Detections) -> Detections:
         depth = np.asarray(view.depth)
@@ -346,7 +353,10 @@ def _fill(region: np.ndarray) -> float:
 
 
 def _flag(value: str) -> bool:
-    return value.lower() not in ("0", "false", "no", "off")
+    low = value.lower()
+    if low not in ("0", "false", "no", "off", "1", "true", "yes", "on"):
+        raise ValueError(value)
+    return low in ("1", "true", "yes", "on")
 
 
 @register_segmenter("depth")

@@ -190,5 +190,7 @@ def _make_sim_detector(arg: str = "", **kwargs) -> SimDetector:
 
 
 @register_segmenter("sim")
-def _make_sim_segmenter(**kwargs) -> SimSegmenter:
+def _make_sim_segmenter(arg: str = "", **kwargs) -> SimSegmenter:
+    if arg:
+        raise InputError(f"segmenter sim takes no options, got {arg!r}.")
     return SimSegmenter(**kwargs)
