@@ -113,3 +113,36 @@ def test_bad_run_options():
         RunConfig(projection="fisheye")
     with pytest.raises(InputError, match="unknown weight"):
         RunConfig(lambdas={"lambda_x": 1})
+
+
+@pytest.mark.parametrize("kw, words", [
+    ({"lambdas": {"lambda_sr": 2.0}}, "--lambda-sr must be between 0 and 1"),
+    ({"lambdas": {"lambda_ns": float("nan")}}, "--lambda-ns must be between 0 and 1"),
+    ({"mode": "interactive", "max_turns": 0}, "--max-turns must be at least 1"),
+])
+def test_out_of_range_run_options(kw, words):
+    with pytest.raises(InputError, match=words):
+        RunConfig(**kw)
+
+
+def test_an_empty_dataset_is_refused(tmp_path):
+    (tmp_path / "dataset.json").write_text(json.dumps({"name": "none", "version": 1, "items": []}))
+    with pytest.raises(InputError, match="has no items"):
+        run_benchmark(tmp_path, tmp_path / "out")
+
+
+def test_an_unknown_snapshot_point_fails_that_item_only(fixed_run, small_dataset, tmp_path):
+    import shutil
+
+    out, report = fixed_run
+    data, runs = tmp_path / "data", tmp_path / "runs"
+    shutil.copytree(small_dataset, data)
+    shutil.copytree(out, runs)
+    ds = json.loads((data / "dataset.json").read_text())
+    ds["items"][0]["snapshot_point"] = "p9"
+    (data / "dataset.json").write_text(json.dumps(ds))
+    again = run_benchmark(data, runs, RunConfig("map", "sim"))
+    rows = {r["id"]: r for r in again["items"]}
+    bad = rows[ds["items"][0]["id"]]
+    assert "snapshot point 'p9' is not in its scene" in bad["error"]
+    assert all("error" not in r for i, r in rows.items() if i != ds["items"][0]["id"])

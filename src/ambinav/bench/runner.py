@@ -53,6 +53,11 @@ class RunConfig:
         bad = set(self.lambdas) - {"lambda_sr", "lambda_as", "lambda_ar", "lambda_ns"}
         if bad:
             raise InputError(f"unknown weight {sorted(bad)[0]!r}; use lambda_sr, lambda_as, lambda_ar, lambda_ns.")
+        for key, value in self.lambdas.items():
+            if not 0.0 <= float(value) <= 1.0:  # also refuses NaN
+                raise InputError(f"--{key.replace('_', '-')} must be between 0 and 1, got {value}.")
+        if self.max_turns < 1:
+            raise InputError(f"--max-turns must be at least 1, got {self.max_turns}.")
 
     def map_key(self) -> str:
         return f"{self.detector}-{self.segmenter}-{self.projection}-c".replace(":", "_").replace("/", "_")
@@ -165,6 +170,10 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
 # --- playing ------------------------------------------------------------------------------
 
 def _viewpoint(item: Item, omap: ObjectMap) -> Pose2D | None:
+    known = [sp.id for sp in omap.snapshot_points]
+    if item.snapshot_point is not None and known and item.snapshot_point not in known:
+        raise InputError(f"item {item.id}: snapshot point {item.snapshot_point!r} is not in its scene "
+                         f"(it has {', '.join(known)}).")
     vp = item.extra.get("viewpoint")
     if vp is not None:
         return Pose2D.parse(vp, f"item {item.id}: viewpoint")
@@ -259,6 +268,8 @@ def run_benchmark(dataset: str | Path, out: str | Path, cfg: RunConfig | None = 
 
     cfg = cfg or RunConfig()
     ds = load_dataset(dataset)
+    if not ds.items:
+        raise InputError(f"{dataset}: the dataset has no items to run.")
     _resolver(cfg.resolver, None)  # a resolver that cannot start (no model given) stops here, once
     out = Path(out)
     (out / "items").mkdir(parents=True, exist_ok=True)
