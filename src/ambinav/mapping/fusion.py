@@ -265,7 +265,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
         for g in np.unique(group[whole & has_prior]):
             alike = whole & (group == g)
             if np.count_nonzero(alike) >= MIN_WHOLE:
-                prior0[group == g, :2] = np.quantile(seen[alike], 0.75, axis=0)
+                v = np.sort(seen[alike], axis=0)
+                prior0[group == g, :2] = v[round(0.75 * (len(v) - 1))]
     # The prior fills in what the points do not show (the depth of a cabinet seen face-on),
     # scaled down when the silhouette, seen whole across the ray, is narrower than the prior's.
     wide = prior0[:, 0] * s_ + prior0[:, 1] * c
