@@ -88,8 +88,10 @@ def _landmark_table(ev: Evaluator, S: np.ndarray, marks: list[str]) -> dict[str,
         for lm in marks:
             A = ix.where([lm])
             if len(A):
+                # "facing the door" tells things apart; "facing a table" among a hall of tables does not
+                faces = fronts and (len(A) <= MAX_LIST or len(S) <= MAX_LIST)
                 table[lm] = (ix.gap(S, A).min(axis=1),
-                             rel.facing(ix, S, A, strict=True) if fronts else np.zeros(len(S), bool))
+                             rel.facing(ix, S, A, strict=True) if faces else np.zeros(len(S), bool))
         cache[key] = table
     return cache[key]
 
@@ -292,20 +294,21 @@ def _by_instance(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
     kinds with several instances, the one most candidates stand at; its largest MAX_LIST groups."""
     ix = ev.ix
     cand = set(ix.cat[S].tolist())
-    best: list[tuple[str, np.ndarray]] = []
-    best_at = len(S) // 2  # at least half of them must stand at one
+    best, best_at = None, len(S) // 2  # at least half of them must stand at one
     for lm, members in ix.by_cat.items():
         if lm in cand or len(members) < 2:
             continue
         g = ix.gap(S, members)
         own = np.argmin(g, axis=1)
         at = g[np.arange(len(S)), own] <= 0.8
-        if at.sum() <= best_at or len(np.unique(own[at])) < 2:
-            continue
-        groups = [(f"one by {ix.ids[members[j]]}", S[at & (own == j)]) for j in np.unique(own[at])]
-        groups.sort(key=lambda x: (-len(x[1]), x[0]))
-        best, best_at = groups[:MAX_LIST], int(at.sum())
-    return best
+        if at.sum() > best_at and len(np.unique(own[at])) >= 2:
+            best, best_at = (members, own, at), int(at.sum())
+    if best is None:
+        return []
+    members, own, at = best
+    sizes = np.bincount(own[at], minlength=len(members))
+    top = sorted(np.flatnonzero(sizes), key=lambda j: (-sizes[j], ix.ids[members[j]]))[:MAX_LIST]
+    return [(f"one by {ix.ids[members[j]]}", S[at & (own == j)]) for j in top]
 
 
 def _row_positions(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:

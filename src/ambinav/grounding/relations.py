@@ -215,13 +215,15 @@ def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
     if not known.any():
         raise Unsupported("the map does not say which way the objects face")
     d = ix.xy[A][None] - ix.xy[P][:, None]  # (p, a, 2)
-    ang = np.arctan2(d[..., 1], d[..., 0]) - np.nan_to_num(f)[:, None]
-    c = np.cos(ang)
-    tol = np.full(c.shape, np.radians(50))
+    dist = np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-6)
+    f = np.nan_to_num(f)
+    c = (d[..., 0] * np.cos(f)[:, None] + d[..., 1] * np.sin(f)[:, None]) / dist  # cos of the bearing off the front
     if strict:
-        span = np.arctan2(ix.half[A].max(axis=1)[None], np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-6))
-        tol = np.minimum(span + np.radians(15), tol)
-    ok = (c < -np.cos(tol)) if away else (c > np.cos(tol))
+        span = np.arctan2(ix.half[A].max(axis=1)[None], dist)
+        cos_tol = np.cos(np.minimum(span + np.radians(15), np.radians(50)))
+    else:
+        cos_tol = np.cos(np.radians(50))
+    ok = (c < -cos_tol) if away else (c > cos_tol)
     ok &= known[:, None]
     ok[P[:, None] == A[None]] = False
     return ok.any(axis=1)
