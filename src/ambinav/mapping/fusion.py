@@ -266,7 +266,9 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
             alike = whole & (group == g)
             if np.count_nonzero(alike) >= MIN_WHOLE:
                 v = np.sort(seen[alike], axis=0)
-                prior0[group == g, :2] = v[round(0.75 * (len(v) - 1))]
+                q = 0.75 * (len(v) - 1)  # the upper quartile, interpolated
+                lo = int(q)
+                prior0[group == g, :2] = v[lo] + (q - lo) * (v[min(lo + 1, len(v) - 1)] - v[lo])
     # The prior fills in what the points do not show (the depth of a cabinet seen face-on),
     # scaled down when the silhouette, seen whole across the ray, is narrower than the prior's.
     wide = prior0[:, 0] * s_ + prior0[:, 1] * c
