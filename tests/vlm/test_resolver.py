@@ -288,6 +288,20 @@ def test_no_views_is_a_failed_turn_not_a_crash(chat, room, kit):
     assert r.failed and "sweeps" in r.error and script.requests == []
 
 
+@pytest.mark.parametrize("make", [lambda tmp: tmp / "nowhere", lambda tmp: tmp,
+                                  lambda tmp: [tmp / "nowhere"]])
+def test_a_wrong_sweeps_path_fails_at_once(chat, room, kit, tmp_path, make):
+    from ambinav.errors import NotFoundError
+
+    script, model = chat
+    with pytest.raises(NotFoundError, match="neither a sweep directory nor a folder of them"):
+        VLMResolver(model, sweeps=make(tmp_path), **kit.FAST)
+    with pytest.raises(NotFoundError):
+        make_resolver(f"hybrid:{model}", sweeps=make(tmp_path))
+    assert script.requests == []
+    assert VLMResolver(model, sweeps=[room[1]], **kit.FAST)._sweep_arg == [room[1]]
+
+
 def test_registered_by_name(chat, room, kit):
     _, model = chat
     assert isinstance(make_resolver(f"vlm:{model}", sweeps=[room[1]]), VLMResolver)

@@ -84,6 +84,7 @@ class VLMResolver:
                                  f"{self.name}:openai:gpt-4o, or {MODEL_ENV} in the environment.")
             client = ChatClient(parse_model(model), timeout=timeout, retries=retries, backoff=backoff)
         self.client = client
+        _check_sweeps(sweeps)  # a wrong --sweeps path fails here, not as a failed answer every turn
         self._sweep_arg = sweeps
         self._sweeps: dict[str, Sweep] | None = None
         self._parts: dict[tuple, dict] = {}  # encoded image parts, reused across the turns of a run
@@ -393,6 +394,23 @@ def _category_in(text: str, omap: ObjectMap) -> str | None:
     low = text.lower()
     found = [c for c in omap.categories if re.search(rf"\b{re.escape(c)}s?\b", low)]
     return max(found, key=len) if found else None
+
+
+def _check_sweeps(arg) -> None:
+    """NotFoundError unless every path in ``arg`` (as _sweeps_from takes it) holds a sweep."""
+    if arg is None or isinstance(arg, Sweep):
+        return
+    if isinstance(arg, dict):
+        arg = list(arg.values())
+    if isinstance(arg, list | tuple):
+        for a in arg:
+            _check_sweeps(a)
+        return
+    path = Path(arg)
+    if (path / "sweep.json").is_file() or (path.is_dir() and any((p / "sweep.json").is_file()
+                                                                 for p in path.iterdir())):
+        return
+    raise NotFoundError(f"{path}: neither a sweep directory nor a folder of them.")
 
 
 def _sweeps_from(arg) -> list[Sweep]:
