@@ -134,3 +134,15 @@ def test_malformed_numbers_are_one_line(room, capsys, args, message):
 def test_unusable_database_is_one_line(room, capsys, make, words):
     code, _, err = run(capsys, "mission", "list", "--db", str(make(room)))
     assert code == 2 and err.startswith("error: ") and err.count("\n") == 1 and words.lower() in err.lower()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["sweep", "--out", "p1", "--omega", "0"], "error: --omega must be at least 1, got 0.\n"),
+    (["sweep", "--out", "p1", "--max-turn", "0"], "error: --max-turn must be a positive turn rate in rad/s, got 0.0.\n"),
+    (["sweep", "--out", "p1", "--turn", "wiggle"], "error: --turn must be cmd_vel or spin, got 'wiggle'.\n"),
+    (["map", "--out", "map.yaml", "--ros", "3"], "error: --ros must be 1 or 2, got 3.\n"),
+])
+def test_robot_options_checked_before_connecting(tmp_path, capsys, args, message):
+    # port 1: nothing listens; the option error must come first
+    code, _, err = run(capsys, "robot", *args[:2], str(tmp_path / args[2]), *args[3:], "--port", "1")
+    assert code == 2 and err == message

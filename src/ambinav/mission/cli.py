@@ -230,6 +230,12 @@ def robot_sweep_cmd(
     from ambinav.geometry.camera import CameraMount
     from ambinav.navigation.capture import RosbridgeSweepRobot, capture_sweep
 
+    if omega < 1:
+        raise InputError(f"--omega must be at least 1, got {omega}.")
+    if not 0 < max_turn < math.inf:
+        raise InputError(f"--max-turn must be a positive turn rate in rad/s, got {max_turn}.")
+    if turn not in ("cmd_vel", "spin"):
+        raise InputError(f"--turn must be cmd_vel or spin, got {turn!r}.")
     topics = {"rgb_topic": rgb_topic, "depth_topic": depth_topic, "info_topic": info_topic,
               "odom_topic": odom_topic, "pose_topic": pose_topic, "cmd_vel": cmd_vel}
     if via == "rosbridge":
@@ -253,8 +259,11 @@ def robot_map_cmd(out: Path = typer.Option(..., "--out", help="map.yaml to write
                   topic: str = typer.Option("/map", "--topic"), host: str = HOST, port: int = PORT,
                   ros: int = typer.Option(2, "--ros", help="1 (move_base) or 2 (Nav2): only the navigator differs.")) -> None:
     """Save the robot's /map (nav_msgs/OccupancyGrid over rosbridge) as map_server files."""
+    from ambinav.errors import InputError
     from ambinav.navigation.base import make_navigator
 
+    if ros not in (1, 2):
+        raise InputError(f"--ros must be 1 or 2, got {ros}.")
     nav = make_navigator("ros2" if ros == 2 else "ros1", host=host, port=port)
     try:
         print(nav.fetch_map(topic).save(out))
