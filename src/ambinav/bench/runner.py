@@ -155,7 +155,18 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     gt = np.array([truth[j].xy for _, j in pairs]).reshape(-1, 2)
     level1 = metrics.level1_errors(est, gt, n_truth=len(truth))
     level1["false_objects"] = len(omap.objects) - len(pairs)
-    names = {truth[j].id: omap.objects[i].id for i, j in pairs}
+    # the simulated user calls each object by the pipeline id the run scores it under (instance
+    # masks), so "the one by chair26" means the same object to the user, the robot and the metric
+    names: dict[str, str] = {}
+    for o in omap.objects:
+        sid = idmap[o.id]
+        if not sid.startswith(UNMATCHED):
+            names.setdefault(sid, o.id)
+    used = set(names.values())
+    for i, j in pairs:  # maps without instance masks: matched by distance
+        if truth[j].id not in names and omap.objects[i].id not in used:
+            names[truth[j].id] = omap.objects[i].id
+            used.add(omap.objects[i].id)
     truth_objs = []
     for o in scene.objects:
         if o.id in seen:
