@@ -171,3 +171,17 @@ def test_visibility_counts_only_pixels_with_a_depth_reading(tmp_path):
     shares = {k: round(v * inst.size) for k, v in visible_pixels([d]).items()}
     assert shares == {"door-1": 0, "cup-1": 30, "chair-1": 400}
     assert visible_ids([d]) == {"cup-1", "chair-1"}
+
+
+def test_an_before_a_vowel():
+    import random
+
+    from ambinav.bench import phrases
+
+    rng = random.Random(0)
+    np_text = phrases.noun_phrase(rng, Constraint("color", value="orange"), "chair", many=True)
+    assert np_text == "a orange chair"  # the bank's raw template; the turn fixes the article
+    assert "an orange chair" in phrases.first_turn(rng, np_text)
+    said = {phrases.later_turn_b(random.Random(s), Constraint("color", value="orange"), "chair", None, many=True)
+            for s in range(12)}
+    assert all(" a orange" not in t and not t.startswith("A orange") for t in said), said

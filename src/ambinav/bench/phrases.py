@@ -12,6 +12,7 @@ noun phrase, ``{color}`` a colour word, ``{nth}`` an ordinal.
 from __future__ import annotations
 
 import random
+import re
 
 from ambinav.bench.relations import Constraint
 
@@ -134,19 +135,25 @@ def predicate(rng: random.Random, c: Constraint, cat: str, anchor: str | None = 
 
 
 def first_turn(rng: random.Random, np_text: str) -> str:
-    return rng.choice(FIRST_TURNS).format(np=np_text)
+    return _articles(rng.choice(FIRST_TURNS).format(np=np_text))
+
+
+def _articles(s: str) -> str:
+    """'a orange chair' -> 'an orange chair' (by the next word's first letter; the bank has no
+    'a university' or 'an hour')."""
+    return re.sub(r"\b([Aa]) (?=[aeiouAEIOU])", r"\1n ", s)
 
 
 def later_turn_a(rng: random.Random, pred: str, cat: str, last: bool = False) -> str:
     bank = LATER_TURNS_A + (LAST_TURN_A if last else [])
-    return _cap(rng.choice(bank).format(pred=pred, cat=category_word(cat)))
+    return _cap(_articles(rng.choice(bank).format(pred=pred, cat=category_word(cat))))
 
 
 def later_turn_b(rng: random.Random, c: Constraint, cat: str, anchor: str | None, many: bool = False) -> str:
     if rng.random() < 0.5:
-        return _cap(rng.choice(LATER_TURNS_B_NP).format(np=noun_phrase(rng, c, cat, anchor, many=many)))
-    return _cap(rng.choice(LATER_TURNS_B_PRED).format(pred=predicate(rng, c, cat, anchor),
-                                                      cat=category_word(cat)))
+        return _cap(_articles(rng.choice(LATER_TURNS_B_NP).format(np=noun_phrase(rng, c, cat, anchor, many=many))))
+    return _cap(_articles(rng.choice(LATER_TURNS_B_PRED).format(pred=predicate(rng, c, cat, anchor),
+                                                                cat=category_word(cat))))
 
 
 def _cap(s: str) -> str:
