@@ -314,15 +314,17 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     does not. At most ``max_points`` points per row.
     """
     n, M = dx.shape
-    # max_points spread evenly over each row's own points (rows are padded to the longest)
-    count = np.maximum(np.count_nonzero(np.isfinite(dx), axis=1), 1)
+    # max_points spread evenly over each row's kept points (a short row repeats some of them)
+    flat = np.flatnonzero(keep)
+    nk = np.count_nonzero(keep, axis=1)
     m = min(max_points, M)
-    cols = ((np.arange(m) + 0.5) * count[:, None] / m).astype(int)
-    rows = np.arange(n)[:, None]
-    x, y, k = (a[rows, cols][:, None, :] for a in (dx, dy, keep))  # (n, 1, m)
+    first = np.cumsum(nk) - nk
+    pick = first[:, None] + ((np.arange(m) + 0.5) * nk[:, None] / m).astype(int)
+    src = flat[np.minimum(pick, max(len(flat) - 1, 0))] if len(flat) else np.zeros((n, m), int)
+    x, y = (np.where(nk[:, None] > 0, a.reshape(-1)[src], 0.0)[:, None, :] for a in (dx, dy))  # (n, 1, m)
     step = np.pi / 2 / coarse
     t = np.broadcast_to(np.arange(coarse) * step, (n, coarse))
-    score = _closeness(x, y, k, t, d0)
+    score = _closeness(x, y, t, d0)
     i = np.argmax(score, axis=1)
     rows = np.arange(n)
     # The peak of the parabola through the best angle and its two neighbours (the angles wrap).
@@ -333,16 +335,14 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     return (i + np.clip(shift, -0.5, 0.5)) * step % (np.pi / 2)
 
 
-def _closeness(x, y, k, t: np.ndarray, d0: float) -> np.ndarray:
-    """(n, a) closeness score of the points x, y (n, 1, m) kept where k, for angles t (n, a)."""
+def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:
+    """(n, a) closeness score of the points x, y (n, 1, m) for angles t (n, a)."""
     c, s = np.cos(t).astype(np.float32)[:, :, None], np.sin(t).astype(np.float32)[:, :, None]
     d = None
     for a in (x * c + y * s, y * c - x * s):  # (n, a, m): the points along each rectangle axis
-        a_max = np.where(k, a, -np.inf).max(axis=2, keepdims=True)
-        a_min = np.where(k, a, np.inf).min(axis=2, keepdims=True)
-        e = np.minimum(a_max - a, a - a_min)
+        e = np.minimum(a.max(axis=2, keepdims=True) - a, a - a.min(axis=2, keepdims=True))
         d = e if d is None else np.minimum(d, e)
-    return np.where(k, 1.0 / np.maximum(d, d0), 0.0).sum(axis=2)
+    return (1.0 / np.maximum(d, d0)).sum(axis=2)
 
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
