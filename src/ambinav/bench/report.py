@@ -114,8 +114,12 @@ def plot_scores(report: dict, path: Path) -> list[Path]:
     ax.bar(x - 0.2, ours, 0.4, label=f"ambinav ({report['config']['resolver']}, {report['config']['detector']})",
            color="#2a7ab0")
     pm = [p[0] if p else 0.0 for p in paper]
-    err = np.array([[p[0] - p[1], p[2] - p[0]] if p else [0, 0] for p in paper]).T
-    ax.bar(x + 0.2, pm, 0.4, yerr=err, capsize=3, label="paper, GPT-4o (Table I)", color="#c9a227")
+    ax.bar(x + 0.2, pm, 0.4, label="paper, GPT-4o (Table I)", color="#c9a227")
+    ranged = [i for i, p in enumerate(paper) if p and p[2] > p[1]]  # spaces the paper gave per case
+    if ranged:
+        ax.errorbar(x[ranged] + 0.2, [pm[i] for i in ranged],
+                    yerr=np.array([[paper[i][0] - paper[i][1], paper[i][2] - paper[i][0]] for i in ranged]).T,
+                    fmt="none", ecolor="black", capsize=3, lw=1)
     ax.set_xticks(x, [f"{n}\n(type {report['spaces'][n]['type']})" for n in names], fontsize=8)
     ax.set_ylim(0, 1.05)
     ax.set_ylabel("T_A / T_B")
