@@ -57,8 +57,10 @@ class CameraIntrinsics:
             raise InputError(f"{where}: missing field {e.args[0]!r}.") from None
         except (TypeError, ValueError):
             raise InputError(f"{where}: width, height, fx, fy, cx, cy must be numbers.") from None
-        if out.width <= 0 or out.height <= 0 or out.fx <= 0 or out.fy <= 0:
+        if out.width <= 0 or out.height <= 0 or not (0 < out.fx < math.inf and 0 < out.fy < math.inf):
             raise InputError(f"{where}: width, height, fx and fy must be positive.")
+        if not (math.isfinite(out.cx) and math.isfinite(out.cy)):
+            raise InputError(f"{where}: cx and cy must be finite numbers.")
         return out
 
 
@@ -86,10 +88,18 @@ class CameraMount:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, d: dict | None) -> CameraMount:
+    def from_dict(cls, d: dict | None, where: str = "mount") -> CameraMount:
         d = d or {}
-        return cls(float(d.get("x", 0.0)), float(d.get("y", 0.0)), float(d.get("height", 1.1)),
-                   float(d.get("pitch", 0.0)))
+        if not isinstance(d, dict):
+            raise InputError(f"{where}: expected an object with x, y, height and pitch, got {d!r}.")
+        try:
+            vals = [float(d.get(k, default)) for k, default in (("x", 0.0), ("y", 0.0), ("height", 1.1),
+                                                                 ("pitch", 0.0))]
+        except (TypeError, ValueError):
+            raise InputError(f"{where}: x, y, height and pitch must be numbers.") from None
+        if not all(math.isfinite(v) for v in vals):
+            raise InputError(f"{where}: x, y, height and pitch must be finite, got {vals}.")
+        return cls(*vals)
 
 
 @dataclass(frozen=True)

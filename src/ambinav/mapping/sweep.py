@@ -121,21 +121,30 @@ def load_sweep(path: str | Path) -> Sweep:
         if key not in meta:
             raise InputError(f"{meta_path}: missing field {key!r}.")
     K = CameraIntrinsics.from_dict(meta["intrinsics"], f"{meta_path}: intrinsics")
-    mount = CameraMount.from_dict(meta.get("mount"))
+    mount = CameraMount.from_dict(meta.get("mount"), f"{meta_path}: mount")
     pose = Pose2D.parse(meta["pose"], f"{meta_path}: pose")
     if not isinstance(meta["views"], list) or not meta["views"]:
         raise InputError(f"{meta_path}: 'views' must be a non-empty list.")
     warnings: list[str] = []
     omega = len(meta["views"])
     views = []
+    skipped: dict[str, list[int]] = {}  # reason -> view indices, so eight equal reasons read as one
     for j, entry in enumerate(meta["views"]):
-        idx = int(entry.get("index", j)) if isinstance(entry, dict) else j
+        idx = entry.get("index", j) if isinstance(entry, dict) else j
         try:
-            views.append(_load_view(path, entry, idx, K, mount, pose, omega))
+            if isinstance(idx, bool) or not isinstance(idx, int) or idx < 0:
+                raise InputError(f"index {idx!r} is not a whole number >= 0")
+            if any(v.index == idx for v in views):
+                raise InputError(f"index {idx} appears twice in 'views'")
+            views.append(_load_view(path, entry, idx, K, mount, pose, omega, warnings))
         except InputError as e:
-            warnings.append(f"view {idx} skipped: {e}")
+            label = f"view {idx}" if isinstance(idx, int) and not isinstance(idx, bool) else f"views[{j}]"
+            warnings.append(f"{label} skipped: {e}")
+            skipped.setdefault(str(e), []).append(j)
     if not views:
-        raise InputError(f"{path}: no readable view ({'; '.join(warnings)}).")
+        reasons = "; ".join(f"{'view' if len(js) == 1 else 'views'} {', '.join(map(str, js))}: {why}"
+                            for why, js in skipped.items())
+        raise InputError(f"{path}: no readable view ({reasons}).")
     instance_ids: dict[int, str] = {}
     inst_name = meta.get("instances")
     if inst_name:
@@ -150,7 +159,7 @@ def load_sweep(path: str | Path) -> Sweep:
 
 
 def _load_view(root: Path, entry, idx: int, K: CameraIntrinsics, mount: CameraMount,
-               pose: Pose2D, omega: int) -> View:
+               pose: Pose2D, omega: int, warnings: list[str]) -> View:
     if not isinstance(entry, dict) or "rgb" not in entry or "depth" not in entry:
         raise InputError("needs 'rgb' and 'depth' file names")
     rgb_path, depth_path = root / entry["rgb"], root / entry["depth"]
@@ -170,6 +179,14 @@ def _load_view(root: Path, entry, idx: int, K: CameraIntrinsics, mount: CameraMo
         raise InputError(f"rgb {bgr.shape[1]}x{bgr.shape[0]} and depth {depth.shape[1]}x{depth.shape[0]} differ in size")
     if depth.shape != (K.height, K.width):
         raise InputError(f"image is {depth.shape[1]}x{depth.shape[0]} but intrinsics say {K.width}x{K.height}")
+    if np.issubdtype(depth.dtype, np.integer):
+        # 16UC1 depth images count millimetres (REP 118); the sweep format wants float32 metres
+        depth = depth.astype(np.float32) / 1000.0
+        note = "depth files hold integers; read as millimetres"
+        if note not in warnings:
+            warnings.append(note)
+    elif not np.issubdtype(depth.dtype, np.floating):
+        raise InputError(f"{depth_path.name} holds {depth.dtype} values, expected float32 metres")
     depth = depth.astype(np.float32, copy=False)
     if "pose" in entry:
         vpose = Pose2D.parse(entry["pose"], f"views[{idx}].pose")
