@@ -102,8 +102,9 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     of pixels. On ``lines`` lines across each side (rows for left and right, columns for top and
     bottom) where the object reaches that edge (its mask within ``band`` pixels of it), the side
     is cut when on ``share`` of them a reading in the ``band`` pixels just outside is nearer than
-    the object's edge there by ``margin`` and above the floor (the floor just below an object is
-    nearer than it but hides nothing): an occluding contour.
+    the object's edge there by ``margin`` (and, below it, above the floor: the floor just below an
+    object is nearer than it but hides nothing; beside it, the floor in the same rows lies
+    farther): an occluding contour.
 
     Returns (n,) bool arrays ``left, right, top, bottom`` and ``bottom_occluded`` (cut at the
     bottom by an occluder, not the image border).
@@ -129,8 +130,15 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     zi = np.full(r_in.shape, np.nan, np.float32)
     zo = np.full(r_in.shape, np.nan, np.float32)
     mi = np.ones(r_in.shape, bool)
-    for fi in np.unique(view).tolist():
-        sel = np.flatnonzero(view == fi)
+    order = np.argsort(view, kind="stable")  # one view's boxes as one slice (usually already so)
+    if np.any(order != np.arange(n)):
+        inv = np.argsort(order)
+        return {k: v[inv] for k, v in find_cuts(depths, masks, boxes[order], view[order], det[order],
+                                                 np.asarray(z_near)[order], height_of, band, lines,
+                                                 margin, share).items()}
+    bounds = np.flatnonzero(np.diff(view)) + 1
+    for a, b in zip(np.r_[0, bounds].tolist(), np.r_[bounds, n].tolist(), strict=True):
+        fi, sel = int(view[a]), slice(a, b)
         d = depths[fi]
         if d is None:
             continue
@@ -147,10 +155,10 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     no_mask = np.array([masks[fi] is None for fi in view.tolist()])
     edge = np.where(no_mask[None, :, None], np.asarray(z_near, np.float32)[None, :, None], edge)
     near = (zo > 0) & (zo < edge[..., None] - margin)  # False for NaN (no reading) too
-    if height_of is not None and near.any():
-        idx = np.nonzero(near)
-        above = height_of(c_out[idx], r_out[idx], zo[idx], view[idx[1]]) > FLOOR_CUT + 0.03
-        near[tuple(i[~above] for i in idx)] = False
+    if height_of is not None and near[3].any():  # only below an object is the floor nearer
+        idx = np.nonzero(near[3])
+        above = height_of(c_out[3][idx], r_out[3][idx], zo[3][idx], view[idx[0]]) > FLOOR_CUT + 0.03
+        near[3][tuple(i[~above] for i in idx)] = False
     reach = np.isfinite(edge)
     hits = np.count_nonzero(near.any(axis=3) & reach, axis=2)
     occluded = hits >= np.maximum(share * np.count_nonzero(reach, axis=2), 1)  # (4, n)
