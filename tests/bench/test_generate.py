@@ -185,3 +185,15 @@ def test_an_before_a_vowel():
     said = {phrases.later_turn_b(random.Random(s), Constraint("color", value="orange"), "chair", None, many=True)
             for s in range(12)}
     assert all(" a orange" not in t and not t.startswith("A orange") for t in said), said
+
+
+def test_a_round_top_is_as_big_as_it_looks():
+    # a 1.1 m round top covers 0.95 m², a 0.83 m square one 0.69 m²: not "the big table"
+    objs = [{"id": f"table-{i}", "category": "table", "style": st, "position": [3.0, 2.0 * i], "size": sz}
+            for i, (st, sz) in enumerate([("round", [1.1, 1.1, 0.75]), ("round", [1.1, 1.1, 0.75]),
+                                           ("rect", [0.83, 0.83, 0.75]), ("rect", [0.83, 0.83, 0.75]),
+                                           ("rect", [0.83, 0.83, 0.75])], start=1)]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    ids = [f"table-{i}" for i in range(1, 6)]
+    assert g.filter_set(Constraint("big"), ids) is None
+    assert g.area[0] == pytest.approx(math.pi / 4 * 1.21)

@@ -104,7 +104,7 @@ class SceneGeometry:
         top = np.array([base_height(sc, o) + o.size[2] for o in objs])
         g = cls([o.id for o in objs], [o.category for o in objs], [o.color for o in objs],
                 [o.style for o in objs], [o.on for o in objs], np.array([o.position for o in objs], float).reshape(-1, 2),
-                corners, top, np.array([o.size[0] * o.size[1] for o in objs]),
+                corners, top, np.array([_top_area(o.style, o.size) for o in objs]),
                 None if viewpoint is None else np.asarray(viewpoint, float))
         g.index = {oid: i for i, oid in enumerate(g.ids)}
         g.shape = [_shape(o.style, o.size) for o in objs]
@@ -278,6 +278,14 @@ def color_delta_e(names: list[str], ref: str) -> np.ndarray:
     rgb = np.array([COLORS[n] for n in names] + [COLORS[ref]], np.float32).reshape(1, -1, 3)
     lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2Lab)[0]
     return np.linalg.norm(lab[:-1] - lab[-1], axis=1)
+
+
+def _top_area(style: str | None, size) -> float:
+    """Footprint area in m²: a round top (the simulator draws it with diameter = the shorter
+    side) covers pi/4 of its bounding square, so "the big table" compares what is seen."""
+    if style == "round":
+        return math.pi / 4 * min(size[0], size[1]) ** 2
+    return size[0] * size[1]
 
 
 def _shape(style: str | None, size) -> str | None:
