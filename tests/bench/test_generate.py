@@ -189,7 +189,7 @@ def test_an_before_a_vowel():
 
 def test_a_round_top_is_as_big_as_it_looks():
     # a 1.1 m round top covers 0.95 m², a 0.83 m square one 0.69 m²: not "the big table"
-    objs = [{"id": f"table-{i}", "category": "table", "style": st, "position": [3.0, 2.0 * i], "size": sz}
+    objs = [{"id": f"table-{i}", "category": "table", "style": st, "position": [3.0, 1.5 * i - 4.5], "size": sz}
             for i, (st, sz) in enumerate([("round", [1.1, 1.1, 0.75]), ("round", [1.1, 1.1, 0.75]),
                                            ("rect", [0.83, 0.83, 0.75]), ("rect", [0.83, 0.83, 0.75]),
                                            ("rect", [0.83, 0.83, 0.75])], start=1)]
