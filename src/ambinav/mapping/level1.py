@@ -128,7 +128,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
     points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
     category, score); ``depths`` the depth image per flat view (None if skipped)."""
-    us, vs, zs, counts = [], [], [], []
+    us, vs, zs, lattice = [], [], [], []  # lattice: (stride, first column, first row) per detection
     depths = [None] * len(flat)
     table = []
     for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
@@ -147,40 +147,44 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
             continue
         depth = depths[fi] = view.depth
         boxes = clip_xyxy(d.xyxy, w, h)
-        for j in range(len(d)):
-            x1, y1, x2, y2 = boxes[j]
-            c0, r0 = int(math.floor(x1)), int(math.floor(y1))
-            c1, r1 = int(math.ceil(x2)), int(math.ceil(y2))
-            if c1 - c0 < 2 or r1 - r0 < 2:
+        c0, r0 = np.floor(boxes[:, 0]).astype(int), np.floor(boxes[:, 1]).astype(int)
+        c1, r1 = np.ceil(boxes[:, 2]).astype(int), np.ceil(boxes[:, 3]).astype(int)
+        stride = np.full(len(d), min_stride)
+        if max_points:
+            area = np.maximum(c1 - c0, 0) * np.maximum(r1 - r0, 0)
+            stride = np.maximum(stride, np.ceil(np.sqrt(area / max_points)).astype(int))
+        # Start on the stride lattice so pixels from overlapping boxes coincide.
+        r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
+        per_box = zip(c0.tolist(), r0.tolist(), c1.tolist(), r1.tolist(), stride.tolist(), r0s.tolist(),
+                      c0s.tolist(), strict=True)
+        for j, (a0, b0, a1, b1, k, rs, cs) in enumerate(per_box):
+            if a1 - a0 < 2 or b1 - b0 < 2:
                 warnings.append(f"{where}: {d.category[j]} detection {j} skipped: its box "
-                                f"{[round(float(b)) for b in d.xyxy[j]]} is outside the image.")
+                                f"{[round(float(v)) for v in d.xyxy[j]]} is outside the image.")
                 continue
-            stride = min_stride
-            if max_points:
-                stride = max(stride, math.ceil(math.sqrt((c1 - c0) * (r1 - r0) / max_points)))
-            # Start on the stride lattice so pixels from overlapping boxes coincide.
-            r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
-            zc = depth[r0s:r1:stride, c0s:c1:stride]
+            zc = depth[rs:b1:k, cs:a1:k]
             ok = (zc > 0) & (zc < MAX_RANGE)  # no reading: 0, NaN, negative, inf
             if d.mask is not None:
-                ok &= d.mask[j, r0s:r1:stride, c0s:c1:stride]
+                ok &= d.mask[j, rs:b1:k, cs:a1:k]
             rr, cc = np.nonzero(ok)
             if len(rr) == 0:
                 warnings.append(f"{where}: {d.category[j]} detection {j} skipped: no valid depth "
                                 "in its mask.")
                 continue
             table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
-            us.append(cc * stride + c0s)
-            vs.append(rr * stride + r0s)
+            us.append(cc)
+            vs.append(rr)
             zs.append(zc[rr, cc])
-            counts.append(len(rr))
+            lattice.append((k, cs, rs))
 
     def cat(parts, dtype):
         return np.concatenate(parts).astype(dtype, copy=False) if parts else np.zeros(0, dtype)
 
-    counts = np.array(counts, int)
+    counts = np.array([len(z) for z in zs], int)
     fis = np.array([t[0] for t in table], int)
-    px = {"u": cat(us, np.int32), "v": cat(vs, np.int32), "z": cat(zs, np.float32),
+    k, c0s, r0s = (np.repeat(np.array(col, np.int32).reshape(-1), counts)
+                   for col in (zip(*lattice, strict=True) if lattice else ([], [], [])))
+    px = {"u": cat(us, np.int32) * k + c0s, "v": cat(vs, np.int32) * k + r0s, "z": cat(zs, np.float32),
           "view": np.repeat(fis, counts).astype(np.int32), "det": np.repeat(np.arange(len(table)), counts).astype(np.int32)}
     px["inst"] = np.zeros(len(px["z"]), np.int64)
     ends = np.cumsum(counts)
