@@ -272,7 +272,10 @@ def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     if not sel.any():
         return [(0, 0)] * n
     inst, det = px["inst"][sel], px["det"][sel]
-    values, code = np.unique(inst, return_inverse=True)  # few distinct values: a small table
+    values = np.flatnonzero(np.bincount(inst))  # few distinct values: a small table
+    code = np.zeros(int(values[-1]) + 1, np.int64)
+    code[values] = np.arange(len(values))
+    code = code[inst]
     counts = np.bincount(det * len(values) + code, minlength=n * len(values)).reshape(n, len(values))
     best = counts.argmax(axis=1)
     top = counts[np.arange(n), best]
