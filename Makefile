@@ -6,10 +6,12 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 SYS_STAMP := $(VENV)/.system
 MODELS_DIR ?= models
+ULTRA := .venv-ultra
+ULTRA_STAMP := $(ULTRA)/.installed
 export MUJOCO_GL ?= egl
 export PYOPENGL_PLATFORM ?= egl
 
-.PHONY: setup system models demo test lint bench clean
+.PHONY: setup system models ultra demo test lint bench clean
 
 setup: $(SYS_STAMP) $(STAMP) models
 
@@ -27,10 +29,17 @@ $(STAMP): pyproject.toml constraints.txt
 models: $(STAMP)
 	@bash scripts/fetch-models.sh $(MODELS_DIR)
 
+# The optional yolo/sam backends' torch + ultralytics, in a venv of their own (scripts/setup-ultra.sh).
+ultra: $(ULTRA_STAMP)
+
+$(ULTRA_STAMP): $(STAMP) constraints.txt scripts/setup-ultra.sh
+	@bash scripts/setup-ultra.sh $(VENV) $(ULTRA)
+	@touch $@
+
 demo: setup
 	@$(VENV)/bin/ambinav demo --out out/demo
 
-test: setup
+test: setup ultra
 	@$(PY) -m pytest -q; rc=$$?; if [ $$rc -eq 5 ]; then echo 'no tests collected'; exit 0; fi; exit $$rc
 
 lint: $(STAMP)
@@ -40,4 +49,4 @@ bench: setup
 	@for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) out .pytest_cache
+	rm -rf $(VENV) $(ULTRA) out .pytest_cache
