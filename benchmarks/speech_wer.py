@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-VOICES = ["en-us", "en-us+f2", "en-gb", "en-us+m3"]
+VOICES = ["en-us", "en-us+f2", "en-us+klatt", "en-us+f4", "en-us+m1"]  # US English, as the acoustic model
 SPEEDS = [150, 175, 130]
 
 

@@ -86,3 +86,22 @@ def test_remote_failure_is_one_sentence(httpserver, spoken):
     stt = make_stt(f"{httpserver.url_for('/v1')}#whisper-1")
     with pytest.raises(AmbinavError, match="HTTP 503"):
         stt.transcribe(decode_audio(spoken("go to the chair")))
+
+
+def test_pronunciations_for_words_the_dictionary_lacks(tmp_path):
+    from ambinav.speech.pronounce import cmudict, non_rhotic, pronounce, write_dictionary
+
+    assert pronounce("chair") == cmudict()["chair"]
+    assert pronounce("c12").startswith(cmudict()["c"])  # letters and digits spoken apart
+    assert pronounce("bookshelfs").startswith(cmudict()["book"])  # the longest dictionary prefix
+    assert pronounce("zorbix")  # letter-to-sound when nothing fits
+    assert non_rhotic("CH EH R") == "CH EH AH" and non_rhotic("R EH D") == "R EH D"
+    lines = write_dictionary(["chair", "red"], tmp_path / "d.dict").read_text().splitlines()
+    assert lines == ["chair CH EH R", "chair(2) CH EH AH", "red R EH D"]
+
+
+def test_word_errors_normalise_spelling_and_numbers():
+    assert word_errors("Go to C 8, the grey one.", "go to c eight the gray one") == (0, 7)
+    assert word_errors("the red chair", "the chair") == (1, 3)
+    assert word_errors("the chair", "the red chair") == (1, 2)
+    assert word_errors("", "noise") == (1, 0)

@@ -97,7 +97,7 @@ def _pick(rng: random.Random, items) -> str:
     return rng.choices([p for p, _ in items], weights=[w for _, w in items])[0]
 
 
-def _weighted(common: dict[str, int], every, rare: float = 0.3) -> list[tuple[str, float]]:
+def _weighted(common: dict[str, int], every, rare: float = 0.05) -> list[tuple[str, float]]:
     """The common phrases with their weights, every other phrase of the parser with a small one."""
     out = dict(common)
     for p in every:
@@ -119,12 +119,12 @@ class _Sampler:
         self.nouns = list(said.items())
         self.anchors = [(c, 3.0) for c in cats] + [(w, 2.0) for w in LANDMARKS if w not in said]
         colours = sorted({o.color for o in objs if o.color})
-        self.colours = [(c, 4.0) for c in colours] + [(c, 0.5) for c in lx.COLORS if c not in colours]
+        self.colours = [(c, 4.0) for c in colours] + [(c, 0.2) for c in lx.COLORS if c not in colours]
         self.ids = [spoken_id(o.id) for o in objs]
         self.relations = _weighted(COMMON_RELATIONS, lx.RELATIONS)
         self.positions = _weighted(COMMON_POSITIONS, lx.POSITIONS)
         self.supers = _weighted(COMMON_SUPERLATIVES, lx.SUPERLATIVES)
-        self.adjs = [(a, 2.0) for a in SIZES] + [(a, 0.3) for a in lx.ADJECTIVES if a not in SIZES]
+        self.adjs = [(a, 2.0) for a in SIZES] + [(a, 0.1) for a in lx.ADJECTIVES if a not in SIZES]
         self.ordinals = [(o, 3.0 if i < 4 else 1.0) for i, o in enumerate(lx.ORDINAL_NAMES)] + [("last", 2.0)]
 
     def pick(self, items) -> str:

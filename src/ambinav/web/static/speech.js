@@ -11,7 +11,7 @@
   btn.id = "mic";
   btn.className = "ghost";
   btn.dataset.testid = "mic";
-  btn.title = "Hold a turn by voice: click, speak, click again";
+  btn.title = "Say a turn: click, speak, click again; check the words, then Send";
   btn.textContent = "🎤";
   form.insertBefore(btn, document.getElementById("send"));
   const note = document.createElement("div");
@@ -53,6 +53,7 @@
     proc.connect(ctx.destination);
     rec = { stream, ctx, proc, chunks, rate: ctx.sampleRate };
     btn.classList.add("recording");
+    btn.textContent = "■";
     note.textContent = "Listening… click 🎤 again when you are done.";
   }
 
@@ -60,6 +61,7 @@
     const r = rec;
     rec = null;
     btn.classList.remove("recording");
+    btn.textContent = "🎤";
     r.proc.disconnect();
     r.stream.getTracks().forEach((t) => t.stop());
     await r.ctx.close();
@@ -91,6 +93,7 @@
     (rec ? stop() : start()).catch((e) => {
       rec = null;
       btn.classList.remove("recording");
+      btn.textContent = "🎤";
       note.textContent = "I could not use the microphone: " + (e && e.message ? e.message : e);
     });
   });
