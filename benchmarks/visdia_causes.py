@@ -58,8 +58,9 @@ def furthest_to_the_right() -> tuple[list[str], list[str]]:
 
 
 def rectangular_table() -> tuple[list[str], list[str]]:
-    """cafeteria: 'a rectangular table' -> "I did not understand: rectangular". The map gives
-    each table's footprint (size), which tells a 2.2 x 0.85 m top from a 1.1 x 1.1 m one."""
+    """cafeteria: 'a rectangular table' -> "I did not understand: rectangular" (and so for
+    'square' and 'round'). The map gives each table's footprint (size), which tells a 2.2 x
+    0.85 m top from a 1.1 x 1.1 m one; round from square needs Level-1 to record the shape (a)."""
     objs = [MapObject(f"table{i}", "table", np.array([3.0, 2.0 * i - 3, 0.37]), np.array(s + [0.75]), 0.0)
             for i, s in enumerate([[2.2, 0.85], [1.1, 1.1], [1.1, 1.1], [2.1, 0.84]], start=1)]
     got = _play(_map(objs), ["Navigate to a rectangular table."])[-1]
@@ -74,6 +75,19 @@ def closest_one_to() -> tuple[list[str], list[str]]:
                       color="blue")]
     got = _play(_map(objs), ["Please go to a black chair.", "It should be the closest one to the blue trash can."])[-1]
     return got, ["chair1"]
+
+
+def is_on_the_left_side_of() -> tuple[list[str], list[str]]:
+    """cafeteria: 'The table I want is on the left side of the door.' (and 'It is on the left
+    side of the door.') keeps every table ("None of the candidates is ..."), while 'It should
+    be on the left side of the door.' and 'The table I want is to the left of the door.' pick
+    the one on the left: 'is' + 'on the left side of' is misread."""
+    objs = [MapObject(f"table{i}", "table", np.array([x, y, 0.37]), np.array([1.1, 1.1, 0.75]), 0.0)
+            for i, (x, y) in enumerate([(-1.0, 8.0), (3.0, 8.0), (3.0, 4.0)], start=1)]
+    objs.append(MapObject("door1", "door", np.array([0.5, 10.0, 1.0]), np.array([0.1, 0.9, 2.0]), -math.pi / 2,
+                          front=-math.pi / 2))
+    got = _play(_map(objs), ["Go to the table.", "The table I want is on the left side of the door."])[-1]
+    return got, ["table1"]
 
 
 def not_that_one() -> tuple[list[str], list[str]]:
@@ -120,6 +134,7 @@ def black_laptop_screen() -> tuple[list[str], list[str]]:
 
 CASES = {"high_chairs": ("b", high_chairs), "furthest_to_the_right": ("b", furthest_to_the_right),
          "rectangular_table": ("b", rectangular_table), "closest_one_to": ("b", closest_one_to),
+         "is_on_the_left_side_of": ("b", is_on_the_left_side_of),
          "not_that_one": ("b", not_that_one), "black_laptop_screen": ("a", black_laptop_screen)}
 
 
