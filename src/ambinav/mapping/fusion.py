@@ -127,29 +127,30 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     c_in = np.stack(np.broadcast_arrays(c(x1) + k_in, c(x2) - 1 - k_in, cols, cols))
     r_out = np.stack(np.broadcast_arrays(rows, rows, c(y1) - k_out, c(y2) - 1 + k_out))
     c_out = np.stack(np.broadcast_arrays(c(x1) - k_out, c(x2) - 1 + k_out, cols, cols))
-    zi = np.full(r_in.shape, np.nan, np.float32)
-    zo = np.full(r_in.shape, np.nan, np.float32)
-    mi = np.ones(r_in.shape, bool)
     order = np.argsort(view, kind="stable")  # one view's boxes as one slice (usually already so)
     if np.any(order != np.arange(n)):
         inv = np.argsort(order)
         return {k: v[inv] for k, v in find_cuts(depths, masks, boxes[order], view[order], det[order],
                                                  np.asarray(z_near)[order], height_of, band, lines,
                                                  margin, share).items()}
+    H, W = h[None, :, None, None], w[None, :, None, None]
+    r_in, c_in = np.clip(r_in, 0, H - 1), np.clip(c_in, 0, W - 1)
+    outside = (r_out < 0) | (r_out >= H) | (c_out < 0) | (c_out >= W)
+    r_out, c_out = np.clip(r_out, 0, H - 1), np.clip(c_out, 0, W - 1)
+    zi = np.full(r_in.shape, np.nan, np.float32)
+    zo = np.full(r_in.shape, np.nan, np.float32)
+    mi = np.ones(r_in.shape, bool)
     bounds = np.flatnonzero(np.diff(view)) + 1
     for a, b in zip(np.r_[0, bounds].tolist(), np.r_[bounds, n].tolist(), strict=True):
         fi, sel = int(view[a]), slice(a, b)
         d = depths[fi]
         if d is None:
             continue
-        H, W = d.shape
-        ri, ci = np.clip(r_in[:, sel], 0, H - 1), np.clip(c_in[:, sel], 0, W - 1)
-        ro, co = r_out[:, sel], c_out[:, sel]
-        inside = (ro >= 0) & (ro < H) & (co >= 0) & (co < W)
-        zi[:, sel] = d[ri, ci]
-        zo[:, sel] = np.where(inside, d[np.clip(ro, 0, H - 1), np.clip(co, 0, W - 1)], np.nan)
+        zi[:, sel] = d[r_in[:, sel], c_in[:, sel]]
+        zo[:, sel] = d[r_out[:, sel], c_out[:, sel]]
         if masks[fi] is not None:
-            mi[:, sel] = masks[fi][det[sel][None, :, None, None], ri, ci]
+            mi[:, sel] = masks[fi][det[sel][None, :, None, None], r_in[:, sel], c_in[:, sel]]
+    zo[outside] = np.nan
     own = mi & (zi > 0) & (zi < MAX_RANGE)
     edge = np.where(own, zi, np.inf).min(axis=3)  # (4, n, K): the object's nearest edge reading
     no_mask = np.array([masks[fi] is None for fi in view.tolist()])
