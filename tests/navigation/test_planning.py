@@ -134,3 +134,32 @@ def test_start_inside_the_soft_zone_can_leave_it(meeting_room):
     start = Pose2D(0.3, 0.3)  # 0.2 m from two walls: closer than the robot radius
     path = plan(cmap, start, Pose2D(6.5, 5.5))
     assert np.allclose(path[0], [0.3, 0.3]) and np.allclose(path[-1], [6.5, 5.5])
+
+
+def test_no_goal_or_path_through_a_gap_in_a_scanned_wall(meeting_room):
+    """A LiDAR map: unknown beyond the walls, and a gap in the south wall where the scan was
+    sparse. A sofa whose front (as Level-1 guessed it) faces that wall must get its goal inside,
+    and no path may leave the room through the gap (it did: unknown was passable everywhere)."""
+    from ambinav.mapping.objectmap import MapObject, ObjectMap
+
+    omap, grid = meeting_room
+    data = grid.data.copy()
+    xy = grid.cell_to_world(np.argwhere(np.ones(data.shape, bool))).reshape(data.shape + (2,))
+    # the scan saw the walls one cell thick (the south wall's outer half is unknown)
+    outside = (xy[..., 0] < 0) | (xy[..., 0] > 8.0) | (xy[..., 1] < 0.05) | (xy[..., 1] > 6.5)
+    data[outside] = UNKNOWN
+    gap = (np.abs(xy[..., 0] - 4.5) < 0.5) & (xy[..., 1] < 0.1)  # 1 m of the south wall unseen
+    data[gap] = UNKNOWN
+    scanned = type(grid)(data, grid.resolution, grid.origin)
+    sofa = MapObject("sofa1", "sofa", np.array([2.4, 0.58, 0.42]), np.array([2.0, 0.85, 0.84]), yaw=0.0,
+                     front=-math.pi / 2)
+    room = ObjectMap([sofa], omap.snapshot_points)
+    cmap = build_costmap(scanned, room)
+    g = choose_goal(room, "sofa1", cmap, start=Pose2D(1.5, 3.0))
+    assert g.pose.y >= 0.1 + 0.25 and g.side == "fallback"
+    path = plan(cmap, Pose2D(1.5, 3.0), Pose2D(6.0, 0.5))
+    dense = np.concatenate([np.linspace(a, b, 20) for a, b in zip(path[:-1], path[1:], strict=True)])
+    assert (dense[:, 1] > 0.1).all() and (dense[:, 0] > 0.1).all()
+    # a map with no free cell at all (nothing scanned yet) stays passable, as before
+    assert np.isfinite(build_costmap(type(grid)(np.full(data.shape, UNKNOWN, np.int8), grid.resolution,
+                                                grid.origin)).weights).all()

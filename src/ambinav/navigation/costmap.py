@@ -19,7 +19,7 @@ from scipy import ndimage
 
 from ambinav.errors import InputError
 from ambinav.mapping.objectmap import MapObject, ObjectMap
-from ambinav.mapping.occupancy import OCCUPIED, UNKNOWN, OccupancyGrid
+from ambinav.mapping.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 
 ROBOT_RADIUS = 0.25  # m, the simulated robot's (sim/scene.py uses the same)
 ROBOT_HEIGHT = 1.3  # m; an object whose bottom is higher (a wall TV) does not block the robot
@@ -89,7 +89,9 @@ def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
 
     Unknown cells (LiDAR shadows behind furniture, seen by the camera but not the scanner) are
     passable at ``UNKNOWN_COST`` extra, like Nav2's ``allow_unknown``; with
-    ``unknown_is_obstacle`` they are obstacles instead."""
+    ``unknown_is_obstacle`` they are obstacles instead. Unknown space that reaches the map's
+    edge is the never-seen world outside the mapped rooms: lethal whenever the map has seen
+    any free space, so no path leaves through a gap a sparse scan left in a wall."""
     if not math.isfinite(robot_radius) or robot_radius <= 0:
         raise InputError(f"robot radius must be a positive number of metres, got {robot_radius!r}.")
     data = np.asarray(grid.data)
@@ -101,7 +103,19 @@ def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
     cmap = costmap_from_obstacles(grid, obstacle, robot_radius=robot_radius, inflation=inflation)
     if not unknown_is_obstacle:
         cmap.weights[(data == UNKNOWN) & np.isfinite(cmap.weights)] += UNKNOWN_COST
+        if (data == FREE).any():
+            cmap.weights[outside_unknown(data == UNKNOWN)] = np.inf
     return cmap
+
+
+def outside_unknown(unknown: np.ndarray) -> np.ndarray:
+    """(rows, cols) bool: the unknown cells connected (4-neighbourhood, through unknown cells)
+    to the border of the map."""
+    labels, n = ndimage.label(unknown)
+    if n == 0:
+        return np.zeros(unknown.shape, bool)
+    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
+    return np.isin(labels, edge[edge > 0])
 
 
 def costmap_from_obstacles(grid: OccupancyGrid, obstacle: np.ndarray, *, robot_radius: float = ROBOT_RADIUS,
