@@ -202,37 +202,32 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
     n = len(table)
     start = np.searchsorted(px["det"], np.arange(n + 1))
     fis = np.array([t[0] for t in table], int).reshape(-1)
+    js = np.array([t[1] for t in table], int).reshape(-1)
+    boxes = np.array([t[2] for t in table], float).reshape(-1, 4)
+    cats = np.array([t[3] for t in table], object).reshape(-1)
+    scores = np.array([t[4] for t in table], float).reshape(-1)
     z, z_near = px["z"], np.zeros(n, np.float32)
     for g in np.flatnonzero([masks[f] is None for f in fis]).tolist():  # boxes without a mask
         a, b = start[g], start[g + 1]
         z_near[g] = np.partition(z[a:b], (b - a) // 10)[(b - a) // 10]
-    cuts = find_cuts(depths, masks, np.array([t[2] for t in table], float).reshape(-1, 4), fis,
-                     np.array([t[1] for t in table], int).reshape(-1), z_near, _height_fn(cams))
-    priors = np.array([_prior_or_nan(t[3]) for t in table], float).reshape(-1, 3)
-    cats = np.array([t[3] for t in table], object).reshape(-1)
-    est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator,
-                         np.unique(cats, return_inverse=True)[1])
+    cuts = find_cuts(depths, masks, boxes, fis, js, z_near, _height_fn(cams))
+    names, group = np.unique(cats, return_inverse=True)
+    priors = np.array([_prior_or_nan(c) for c in names], float).reshape(-1, 3)[group]
+    est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator, group)
     inst = _dominant_instance(px, n)
-    keep = []
-    for g, (fi, j, _, cat, _) in enumerate(table):
-        if est["ok"][g]:
-            keep.append(g)
-            continue
-        si, view = flat[fi]
-        warnings.append(f"{sweeps[si].id} view {view.index}: {cat} detection {j} skipped: "
+    for g in np.flatnonzero(~est["ok"]).tolist():
+        si, view = flat[fis[g]]
+        warnings.append(f"{sweeps[si].id} view {view.index}: {cats[g]} detection {js[g]} skipped: "
                         "too few points with valid depth in the object's height band.")
-    k = np.array(keep, int)
+    k = np.flatnonzero(est["ok"])
     truncated = (cuts["left"] | cuts["right"])[k]
-    score = np.array([t[4] for t in table], float).reshape(-1)[k]
     obs = Observations(
-        view=fis[k], det=np.array([t[1] for t in table], int).reshape(-1)[k],
-        category=np.array([t[3] for t in table], object).reshape(-1)[k], score=score,
-        bbox=np.array([t[2] for t in table], float).reshape(-1, 4)[k],
+        view=fis[k], det=js[k], category=cats[k], score=scores[k], bbox=boxes[k],
         center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
-        weight=est["n_points"][k] * np.maximum(score, 0.05) * np.where(truncated, 0.15, 1.0),
+        weight=est["n_points"][k] * np.maximum(scores[k], 0.05) * np.where(truncated, 0.15, 1.0),
         truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k],
         tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=k)
-    return obs, [inst[g] for g in keep]
+    return obs, [inst[g] for g in k.tolist()]
 
 
 def _tolerance(px, start, cams: Cameras, projection: str, center, fis) -> np.ndarray:
