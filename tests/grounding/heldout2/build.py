@@ -3,7 +3,7 @@
     .venv/bin/python tests/grounding/heldout2/build.py
 
 The maps are two generated scenes (seeds other than 0) turned into object maps and two
-rooms drawn by hand (a library, a waiting room). Every expected candidate set comes from
+rooms drawn by hand (a library, a waiting room, a kitchen, a lab). Every expected candidate set comes from
 the predicates of ``Geo`` below (distances, bearings from the viewpoint, heights, colours)
 applied to the previous turn's set, never from a resolver; dialogues.py says in words what
 each turn means.
@@ -119,11 +119,80 @@ def waiting_room() -> dict:
             "source": "hand-made waiting room"}
 
 
+def kitchen() -> dict:
+    """6 x 5 m kitchen; the robot stands at the south wall looking north at the counter."""
+    N, S, E, W = math.pi / 2, -math.pi / 2, 0.0, math.pi
+    chair = (0.45, 0.45, 0.9)
+    o = [
+        _obj("door1", "door", 5.97, 1.5, (0.06, 0.9, 2.1), "white", yaw=W),
+        _obj("window1", "window", 0.02, 2.5, (0.06, 1.4, 1.1), "white", z0=1.0, yaw=E),
+        _obj("counter1", "counter", 3.0, 4.7, (4.0, 0.6, 0.9), "wood"),
+        _obj("shelf1", "shelf", 3.0, 4.85, (2.0, 0.3, 0.04), "white", z0=1.6),
+        _obj("kettle1", "kettle", 1.5, 4.7, (0.2, 0.15, 0.25), "silver", z0=0.9),
+        _obj("microwave1", "microwave", 4.5, 4.75, (0.5, 0.35, 0.3), "white", z0=0.9),
+        _obj("mug1", "mug", 2.2, 4.6, (0.1, 0.08, 0.1), "red", z0=0.9),
+        _obj("mug2", "mug", 2.6, 4.6, (0.1, 0.08, 0.1), "blue", z0=0.9),
+        _obj("mug3", "mug", 3.0, 4.6, (0.1, 0.08, 0.1), "red", z0=0.9),
+        _obj("cup1", "cup", 2.4, 4.85, (0.08, 0.08, 0.1), "white", z0=1.64),
+        _obj("cup2", "cup", 4.0, 4.6, (0.08, 0.08, 0.1), "white", z0=0.9),
+        _obj("bowl2", "bowl", 3.5, 4.6, (0.16, 0.16, 0.07), "white", z0=0.9),
+        _obj("fridge1", "fridge", 5.6, 4.6, (0.7, 0.7, 1.8), "white"),
+        _obj("table1", "table", 3.0, 2.5, (1.0, 1.0, 0.75), "white", shape="round"),
+        _obj("rug1", "rug", 3.0, 2.5, (2.0, 2.0, 0.01), "gray"),
+        _obj("bowl1", "bowl", 3.2, 2.4, (0.15, 0.15, 0.06), "blue", z0=0.01),
+        _obj("bowl3", "bowl", 2.8, 2.6, (0.18, 0.18, 0.07), "green", z0=0.75),
+        _obj("chair1", "chair", 2.3, 2.5, chair, "red", yaw=E, front=E),
+        _obj("chair2", "chair", 3.7, 2.5, chair, "red", yaw=W, front=W),
+        _obj("chair3", "chair", 3.0, 3.2, chair, "blue", yaw=S, front=S),
+        _obj("chair4", "chair", 3.0, 1.8, chair, "blue", yaw=N, front=N),
+        _obj("barstool1", "bar stool", 1.0, 3.9, (0.4, 0.4, 0.75), "black"),
+        _obj("barstool2", "bar stool", 1.8, 3.9, (0.4, 0.4, 0.75), "black"),
+        _obj("trashcan1", "trash can", 5.7, 3.8, (0.3, 0.3, 0.6), "green"),
+        _obj("trashcan2", "trash can", 0.3, 0.3, (0.3, 0.3, 0.5), "gray"),
+    ]
+    return {"frame": "map", "snapshot_points": [{"id": "p1", "pose": [3.0, 0.6, N]}], "objects": o,
+            "source": "hand-made kitchen"}
+
+
+def lab() -> dict:
+    """8 x 6 m lab with two long benches; the robot stands at the west end looking east (+x)."""
+    N, S, E = math.pi / 2, -math.pi / 2, 0.0
+    oc = (0.6, 0.6, 1.0)
+    o = [
+        _obj("door1", "door", 0.03, 5.0, (0.06, 0.9, 2.1), "white", yaw=E),
+        _obj("window1", "window", 4.0, 0.03, (2.0, 0.06, 1.2), "white", z0=1.0, yaw=N),
+        _obj("whiteboard1", "whiteboard", 4.0, 5.97, (2.0, 0.04, 1.1), "white", z0=0.9, yaw=S),
+        _obj("bench1", "lab bench", 4.5, 4.5, (5.0, 0.8, 0.9), "gray"),
+        _obj("bench2", "lab bench", 4.5, 1.5, (5.0, 0.8, 0.9), "gray"),
+        _obj("microscope1", "microscope", 2.8, 4.5, (0.25, 0.35, 0.4), "black", z0=0.9),
+        _obj("microscope2", "microscope", 4.5, 4.5, (0.25, 0.35, 0.4), "black", z0=0.9),
+        _obj("microscope3", "microscope", 6.2, 4.5, (0.25, 0.35, 0.4), "white", z0=0.9),
+        _obj("laptop2", "laptop", 3.6, 4.4, (0.34, 0.25, 0.02), "silver", z0=0.9),
+        _obj("monitor1", "monitor", 3.0, 1.5, (0.55, 0.15, 0.4), "black", z0=0.9),
+        _obj("monitor2", "monitor", 5.5, 1.5, (0.55, 0.15, 0.4), "black", z0=0.9),
+        _obj("laptop1", "laptop", 4.2, 1.4, (0.34, 0.25, 0.02), "silver", z0=0.9),
+        _obj("oc1", "office chair", 3.0, 3.6, oc, "black", yaw=N, front=N),
+        _obj("oc2", "office chair", 4.5, 3.6, oc, "black", yaw=N, front=N),
+        _obj("oc3", "office chair", 3.0, 2.4, oc, "gray", yaw=S, front=S),
+        _obj("oc4", "office chair", 5.5, 2.4, oc, "gray", yaw=S, front=S),
+        _obj("stool1", "stool", 6.2, 3.6, (0.4, 0.4, 0.65), "white"),
+        _obj("fumehood1", "fume hood", 7.6, 3.0, (0.8, 1.5, 2.2), "white"),
+        _obj("extinguisher1", "fire extinguisher", 7.8, 5.7, (0.2, 0.2, 0.6), "red"),
+        _obj("extinguisher2", "fire extinguisher", 0.2, 0.3, (0.2, 0.2, 0.6), "red"),
+        _obj("cabinet1", "cabinet", 2.0, 0.25, (1.2, 0.5, 0.9), "gray"),
+        _obj("cabinet2", "cabinet", 6.0, 0.25, (1.2, 0.5, 0.9), "gray"),
+    ]
+    return {"frame": "map", "snapshot_points": [{"id": "p1", "pose": [1.0, 3.0, E]}], "objects": o,
+            "source": "hand-made lab"}
+
+
 MAPS = {
     "meeting1_s3": lambda: scene_map("meeting-room-1", 3),
     "office_s7": lambda: scene_map("office", 7),
     "library": library,
     "waiting": waiting_room,
+    "kitchen": kitchen,
+    "lab": lab,
 }
 
 

@@ -300,6 +300,88 @@ dlg(OF, "A", (["the plant on the table", "go to the potted plant on the table",
     tags="on")
 dlg(OF, "A", (["chair7", "go to chair7", "chair7 please"], ids("chair7")), tags="id")
 
+# --- kitchen: robot at the south wall looking north at the counter; left = west -------------------
+K = "kitchen"
+MIDDLE = lambda g, s: {g.ranked(s, lambda a: g.bearing(a))[1]}  # noqa: E731  (of three)
+dlg(K, "B", (["Go to the mug", "could you get me a mug", "mug please"], cat("mug")),
+    (["the blue one between the red ones", "the one in the middle", "the one between the two red ones"],
+     MIDDLE), tags="between middle")
+dlg(K, "A", (["the mug between the two red mugs", "go to the mug that's between the red mugs",
+              "fetch the mug sitting between the two red ones"], ids("mug2")), tags="between")
+dlg(K, "B", (["Go to the cup", "I want a cup", "get me the cup"], cat("cup")),
+    (["the one on the shelf", "the one up on the shelf above the counter", "the cup on the shelf"],
+     on("shelf1")), tags="on above")
+dlg(K, "B", (["go to the bowl", "find the bowl", "the bowl, please"], cat("bowl")),
+    (["the one under the table", "the one on the floor under the table", "the bowl underneath the table"],
+     ids("bowl1")), tags="under")
+dlg(K, "A", (["fetch the bowl that's on the table", "the bowl on top of the table",
+              "bring me the bowl from the table"], then(cat("bowl"), on("table1"))), tags="on")
+dlg(K, "A", (["the bin next to the fridge", "go to the trash can beside the fridge",
+              "the bin by the refrigerator"], then(cat("trash can"), near("fridge1"))), tags="near synonym")
+dlg(K, "B", (["go to the bar stool", "go to a bar stool", "bar stool"], cat("bar stool")),
+    (["the one nearer the fridge", "the one closer to the fridge", "whichever is nearest the fridge"],
+     closest_to("fridge1")), tags="multiword closest")
+dlg(K, "B", (["go to a chair", "Please go to the chair.", "chair"], cat("chair")),
+    (["a blue one", "the blue ones", "blue"], col("blue")),
+    (["the one on the far side of the table", "the one behind the table", "the one further away"],
+     FARTHEST_ME), tags="colour behind")
+dlg(K, "A", (["the chair closest to the window", "go to the chair nearest the window",
+              "the chair nearest to the window"], then(cat("chair"), closest_to("window1"))), tags="closest")
+dlg(K, "A", (["the red chair on the left", "the red chair on your left", "the left red chair"],
+             then(cat("chair"), col("red"), LEFTMOST)), tags="left_view colour")
+dlg(K, "A", (["the third mug from the left", "the 3rd mug from the left", "the mug third from the left"],
+             then(cat("mug"), lambda g, s: {list(reversed(g.ranked(s, lambda a: g.bearing(a))))[2]})),
+    tags="ordinal")
+dlg(K, "A", (["the rightmost mug", "the mug furthest to the right", "the mug on the far right"],
+             then(cat("mug"), RIGHTMOST)), tags="right_view")
+dlg(K, "A", (["a mug, but not a red one", "the mug that isn't red", "any mug except the red ones"],
+             then(cat("mug"), lambda g, s: s - g.color(s, "red"))), tags="negation")
+dlg(K, "A", (["go to the blue chair nearest you", "the closest blue chair", "the blue chair closest to you"],
+             then(cat("chair"), col("blue"), NEAREST_ME)),
+    (["actually, the other blue one", "no, the other one", "not that one, the other blue chair"],
+     ids("chair3")), tags="correction")
+
+# --- lab: robot at the west end looking east along the benches; left = north --------------------
+LB = "lab"
+dlg(LB, "B", (["go to the microscope", "take me to a microscope", "microscope"], cat("microscope")),
+    (["the one in the middle", "the middle one", "the one between the other two"], MIDDLE),
+    tags="middle between")
+dlg(LB, "A", (["the white microscope", "go to the white microscope", "the microscope that's white"],
+             then(cat("microscope"), col("white"))), tags="colour")
+dlg(LB, "A", (["the second closest microscope to you", "the microscope second nearest to you",
+              "the second microscope from you"],
+             then(cat("microscope"), least(lambda g, a: g.me(a), 2))), tags="ordinal")
+dlg(LB, "A", (["the last microscope", "the microscope at the far end of the bench",
+              "the microscope farthest from you"], then(cat("microscope"), FARTHEST_ME)),
+    tags="ordinal farthest")
+dlg(LB, "B", (["go to the lab bench", "go to a lab bench", "the lab bench"], cat("lab bench")),
+    (["the one on your left", "the left one", "the one to your left"], LEFTMOST),
+    tags="left_view multiword")
+dlg(LB, "A", (["the laptop between the two monitors", "go to the laptop that's between the monitors",
+              "the laptop in between the monitors"], then(cat("laptop"), ids("laptop1"))), tags="between")
+dlg(LB, "B", (["go to the laptop", "a laptop", "find the laptop"], cat("laptop")),
+    (["the one on the bench on your right", "the one on the right bench", "the one on the bench to your right"],
+     on("bench2")), tags="on right_view")
+dlg(LB, "B", (["go to an office chair", "go to the office chair", "office chair please"], cat("office chair")),
+    (["a gray one", "a grey one", "one of the gray ones"], col("gray")),
+    (["not the one nearer the fume hood", "not the one closer to the fume hood",
+      "the one that's not next to the fume hood"], ids("oc3")), tags="negation multiword british")
+dlg(LB, "B", (["go to the fire extinguisher", "the fire extinguisher", "find a fire extinguisher"],
+              cat("fire extinguisher")),
+    (["the one furthest from you", "the far one", "the one farthest away"], FARTHEST_ME),
+    tags="multiword farthest")
+dlg(LB, "B", (["go to the cabinet", "the cabinet please", "a cabinet"], cat("cabinet")),
+    (["the one closer to the door", "the one nearest the door", "the one nearer to the door"], closest_to("door1")),
+    tags="closest")
+dlg(LB, "A", (["the black office chair closest to you", "the nearest black office chair",
+              "the black office chair nearest to you"], then(cat("office chair"), col("black"), NEAREST_ME)),
+    tags="closest_viewer multiword")
+dlg(LB, "B", (["a chair at the bench with the microscopes", "a chair at the microscope bench",
+              "one of the chairs at the bench with the microscopes"],
+             then(cat("office chair"), near("bench1", 0.6))),
+    (["the one closest to the middle microscope", "the one nearest the middle microscope",
+      "the one by the middle microscope"], closest_to("microscope2")), tags="near supporting closest")
+
 DIALOGUES = []
 for d in D:
     n = max(len(t) if isinstance(t, list) else 1 for t, _ in d["turns"])

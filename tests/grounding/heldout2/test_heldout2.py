@@ -44,7 +44,7 @@ def test_turn_sets_meet_issue_target(figures):
     assert figures["turn_set_pct"] >= 90.0, figures["failures"][:10]
 
 
-@pytest.mark.xfail(strict=False, reason="measured 90.0 % correct targets on heldout2 (issue 4 asks >= 95 %); "
+@pytest.mark.xfail(strict=False, reason="measured 87.8 % correct targets (per-turn sets 91.5 %) on heldout2 (issue 4 asks >= 95 %); "
                    "see benchmarks/grounding_heldout2.py for the failures")
 def test_targets_meet_issue_target(figures):
     assert figures["target_pct"] >= 95.0, figures["failures"][:10]
