@@ -27,7 +27,7 @@ NUMBER_WORDS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "
 ACTIONS = [("go to", 8), ("please go to", 3), ("take me to", 2), ("navigate to", 2), ("find", 3),
            ("help me find", 1), ("drive to", 1), ("move to", 1), ("head to", 1), ("head over to", 1),
            ("go over to", 1), ("bring me", 2), ("get me", 1), ("fetch", 1), ("check", 1),
-           ("look at", 1), ("clean", 1), ("wipe", 1), ("open", 1), ("close", 1), ("turn on", 1),
+           ("look at", 1), ("clean", 1), ("wipe", 1), ("open", 0.3), ("close", 0.3), ("turn on", 1),
            ("turn off", 1), ("show me", 1), ("come to", 1), ("approach", 1), ("visit", 1),
            ("i want you to go to", 1), ("can you go to", 1), ("could you go to", 1), ("take", 1),
            ("walk to", 0.5), ("get to", 0.5), ("reach", 0.5), ("locate", 0.5), ("look for", 1),
@@ -67,6 +67,9 @@ TIMES = [("now", 3), ("right now", 1), ("tomorrow", 2), ("tomorrow morning", 2),
          ("tonight", 1), ("this evening", 1), ("later", 1), ("at noon", 1), ("in an hour", 1),
          ("in half an hour", 1), ("in {n} minutes", 3), ("in {n} hours", 1), ("at {h} pm", 3),
          ("at {h} am", 2), ("at {h} oclock", 1), ("at {h} thirty", 1), ("at {h}", 1)]
+# Determiners: people say "the"; "that window" is rare in a request and easily misheard for "the".
+DETS = [("the", 12), ("a", 2), ("that", 0.3), ("this", 0.3), ("my", 0.2)]
+ANCHOR_DETS = [("the", 20), ("a", 1), ("that", 0.2)]
 SIZES = ["high", "tall", "low", "short", "big", "large", "small", "little", "long", "wide", "narrow"]
 
 
@@ -151,7 +154,7 @@ class _Sampler:
         if self.p(0.12):
             return self.pick(VIEWERS)
         mod = f"{self.pick(self.colours)} " if self.p(0.1) else ""
-        return f"{self.pick(['the'] * 6 + ['a', 'that'])} {mod}{self.pick(self.anchors)}"
+        return f"{self.pick(ANCHOR_DETS)} {mod}{self.pick(self.anchors)}"
 
     def relation(self) -> str:
         rel = self.pick(self.relations)
@@ -174,7 +177,7 @@ class _Sampler:
         return f"{self.pick(self.supers)} to {self.anchor()}"
 
     def np(self) -> str:
-        det = self.pick([("the", 10), ("a", 3), ("that", 1), ("this", 1), ("my", 0.5)])
+        det = self.pick(DETS)
         mod = f"{self.modifier()} " if self.p(0.35) else ""
         if self.p(0.08):
             return f"{self.pick(['the', 'all the'])} {mod}{self.noun(plural=True)}"
@@ -191,7 +194,7 @@ class _Sampler:
         parts = [self.pick(OPENERS)]
         if self.p(0.08):
             parts.append(self.time())
-        if self.p(0.05):
+        if self.p(0.02):
             verb, particle = self.rng.choice(SPLIT_ACTIONS)
             parts += [verb, self.np(), particle]
         else:
