@@ -99,8 +99,9 @@ def rendered_sweep(cache: Path):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print one JSON line")
-    ap.add_argument("--repeat", type=int, default=7, help="timed runs of the vectorised path (median)")
-    ap.add_argument("--naive-repeat", type=int, default=3, help="timed runs of the naive loop (median)")
+    ap.add_argument("--repeat", type=int, default=9, help="timed runs of the vectorised path")
+    ap.add_argument("--rounds", type=int, default=3, help="rounds: each times the naive loop once and "
+                    "the vectorised path repeat/rounds times (medians)")
     ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "ambinav-level1-speed")
     args = ap.parse_args(argv)
 
@@ -120,13 +121,17 @@ def main(argv=None) -> int:
             times.append(time.process_time() - t0)
         return statistics.median(times) * 1000
 
-    vec_ms = timed(lambda: map_detections([sweep], dets, describe=False))
+    # Rounds of both, interleaved, so that a load change on a shared machine hits both alike.
+    vec, naive = [], []
+    for _ in range(args.rounds):
+        vec.append(timed(lambda: map_detections([sweep], dets, describe=False), max(args.repeat // args.rounds, 1)))
+        naive.append(timed(lambda: naive_eq1(sweep, dets[0]), 1))
+    vec_ms, naive_ms = statistics.median(vec), statistics.median(naive)
     full_ms = timed(lambda: map_detections([sweep], dets))
     omap = map_detections([sweep], dets)
     u, v, z, vi = mask_pixels(sweep, dets[0])
     cams = Cameras.from_views(sweep.views)
     proj_ms = timed(lambda: backproject(u, v, z, vi, cams, "paper"))
-    naive_ms = timed(lambda: naive_eq1(sweep, dets[0]), args.naive_repeat)
     res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1),
            "projection_all_pixels_ms": round(proj_ms, 2), "projection_ratio": round(naive_ms / proj_ms, 1),
            "description_ms": round(full_ms - vec_ms, 2)}
@@ -135,8 +140,8 @@ def main(argv=None) -> int:
     else:
         print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
               f"{sum(len(d) for d in dets[0])} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
-        print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (median of {args.repeat}; target <= 50)")
-        print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms  (median of {args.naive_repeat})")
+        print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (target <= 50)")
+        print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms  (medians over {args.rounds} rounds)")
         print(f"ratio:                           {res['ratio']:8.1f} x  (target >= 50)")
         print(f"Eq. 1 vectorised, all {len(u)} pixels: {proj_ms:6.1f} ms  ({res['projection_ratio']:.0f} x the loop)")
         print(f"colour and front of the objects: {res['description_ms']:8.1f} ms  (not in the ratio)")
