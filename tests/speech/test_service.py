@@ -96,3 +96,20 @@ def test_voice_without_device_or_files(omap):
         pytest.skip("this machine has a sound device")
     with pytest.raises(AmbinavError, match="--wav"):
         VoiceTurns(omap)
+
+
+@needs_espeak
+def test_heard_turn_can_be_corrected_before_it_is_sent(spoken, omap, tmp_path):
+    from ambinav.speech.voice import VoiceTurns
+
+    for i, text in enumerate(["go to the red chair", "the one closest to you"]):
+        (tmp_path / f"t{i}.wav").write_bytes(spoken(text))
+    shown, answers = [], iter(["", "the one by the whiteboard"])
+    turns = VoiceTurns(omap, wavs=[tmp_path / "t0.wav", tmp_path / "t1.wav"], tts="none",
+                       echo=shown.append, ask=lambda prompt: next(answers), interactive=True)
+    assert turns.read() == "go to the red chair"  # Enter sends what was heard
+    assert turns.read() == "the one by the whiteboard"  # typing replaces it
+    assert [s for s in shown if s.startswith("heard: ")] == ["heard: go to the red chair",
+                                                            "heard: the one closest to you"]
+    with pytest.raises(EOFError):
+        turns.read()

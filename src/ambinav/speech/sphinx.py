@@ -17,6 +17,7 @@ from __future__ import annotations
 import tempfile
 import threading
 import time
+from collections import OrderedDict
 from pathlib import Path
 
 from ambinav.mapping.objectmap import ObjectMap
@@ -25,7 +26,8 @@ from ambinav.speech.lm import domain_model, model_key
 from ambinav.speech.stt import Transcript, _nothing, clean_text, register_stt
 
 CHUNK = 4096
-_DECODERS: dict[tuple, tuple] = {}  # (lm, dict) -> (decoder, initial cmn, lock); shared per process
+MAX_DECODERS = 8  # each holds the acoustic model (tens of MB); older maps are reloaded on use
+_DECODERS: OrderedDict[tuple, tuple] = OrderedDict()  # (lm, dict) -> (decoder, initial cmn, lock)
 _GLOBAL_LOCK = threading.Lock()
 
 
@@ -45,7 +47,11 @@ def _decoder(lm: str | None, dic: str | None):
 
     key = (lm, dic)
     with _GLOBAL_LOCK:
-        if key not in _DECODERS:
+        if key in _DECODERS:
+            _DECODERS.move_to_end(key)
+        else:
+            while len(_DECODERS) >= MAX_DECODERS:
+                _DECODERS.popitem(last=False)  # a caller still holding it keeps it alive
             pocketsphinx.set_loglevel("FATAL")
             kw = {"loglevel": "FATAL"}
             if lm is not None:
