@@ -31,3 +31,14 @@ def test_without_a_grid_the_canvas_covers_the_objects():
     img = draw_object_map(_map())
     assert img.ndim == 3 and min(img.shape[:2]) > 100
     assert (img != 255).any()
+
+
+def test_an_object_with_a_front_gets_an_arrow_out_of_that_side():
+    omap = _map()
+    chair = omap.objects[0]
+    plain = draw_object_map(omap, px_per_m=40)
+    chair.front = 0.0  # facing +x: the arrow leaves the footprint on its right
+    img = draw_object_map(omap, px_per_m=40)
+    changed = np.argwhere((img != plain).any(axis=2))
+    # Pixels change right of the chair's front side (x = 2.3 m) only: an arrow 0.3 m long.
+    assert len(changed) and changed[:, 1].min() >= int(2.3 * 40) - 3 and changed[:, 1].max() >= int(2.5 * 40)

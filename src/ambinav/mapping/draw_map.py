@@ -3,8 +3,8 @@
     img = draw_object_map(omap, OccupancyGrid.load("out/render/map.yaml"))
 
 Free cells are white, occupied dark, unknown grey; north (+y) is up. Each object is its
-footprint in its id colour (the same as its marks) with its id; each snapshot point a circle
-with the robot's heading.
+footprint in its id colour (the same as its marks) with its id, and an arrow out of its front
+side where it has a front; each snapshot point a circle with the robot's heading.
 """
 
 from __future__ import annotations
@@ -57,6 +57,11 @@ def draw_object_map(omap: ObjectMap, grid: OccupancyGrid | None = None, px_per_m
         poly = to_px(_footprint(o)).round().astype(np.int32)
         color = id_color(o.id)
         cv2.polylines(img, [poly], True, color, 2, cv2.LINE_AA)
+        if o.front is not None:  # from the front side outwards, clear of the id tag
+            ahead = np.array([math.cos(o.front), math.sin(o.front)])
+            edge = o.xy + (o.size[0] / 2 if o.size is not None else 0.15) * ahead
+            ends = to_px([edge, edge + 0.3 * ahead]).round().astype(int)
+            cv2.arrowedLine(img, tuple(ends[0]), tuple(ends[1]), color, 2, cv2.LINE_AA, tipLength=0.4)
         (tw, th), base = cv2.getTextSize(o.id, FONT, scale, 1)
         cx, cy = to_px(o.xy)[0].round().astype(int)
         x1, y1 = int(np.clip(cx - tw // 2 - 2, 0, W - tw - 4)), int(np.clip(cy - th // 2 - 2, 0, H - th - 4))
