@@ -160,6 +160,13 @@ def test_no_goal_or_path_through_a_gap_in_a_scanned_wall(meeting_room):
     path = plan(cmap, Pose2D(1.5, 3.0), Pose2D(6.0, 0.5))
     dense = np.concatenate([np.linspace(a, b, 20) for a, b in zip(path[:-1], path[1:], strict=True)])
     assert (dense[:, 1] > 0.1).all() and (dense[:, 0] > 0.1).all()
+    # a LiDAR shadow running from the room through the unseen part of the east wall to the map's
+    # edge stays passable inside the room: a robot standing in it still finds its goal
+    shadow = (np.abs(xy[..., 1] - 4.0) < 0.4) & (xy[..., 0] > 6.0)
+    data[shadow] = UNKNOWN
+    shadowed = build_costmap(type(grid)(data, grid.resolution, grid.origin), room)
+    assert choose_goal(room, "sofa1", shadowed, start=Pose2D(7.0, 4.0)).pose.y >= 0.35
+    assert len(plan(shadowed, Pose2D(7.0, 4.0), Pose2D(1.5, 3.0))) >= 2
     # a map with no free cell at all (nothing scanned yet) stays passable, as before
     assert np.isfinite(build_costmap(type(grid)(np.full(data.shape, UNKNOWN, np.int8), grid.resolution,
                                                 grid.origin)).weights).all()

@@ -89,9 +89,10 @@ def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
 
     Unknown cells (LiDAR shadows behind furniture, seen by the camera but not the scanner) are
     passable at ``UNKNOWN_COST`` extra, like Nav2's ``allow_unknown``; with
-    ``unknown_is_obstacle`` they are obstacles instead. Unknown space that reaches the map's
-    edge is the never-seen world outside the mapped rooms: lethal whenever the map has seen
-    any free space, so no path leaves through a gap a sparse scan left in a wall."""
+    ``unknown_is_obstacle`` they are obstacles instead. Unknown space outside the convex hull
+    of the free cells is the never-seen world beyond the mapped rooms: lethal whenever the map
+    has seen any free space, so no goal or path lies behind a gap a sparse scan left in a wall
+    (shadows inside the room stay passable: the scan saw free floor on both sides of them)."""
     if not math.isfinite(robot_radius) or robot_radius <= 0:
         raise InputError(f"robot radius must be a positive number of metres, got {robot_radius!r}.")
     data = np.asarray(grid.data)
@@ -103,19 +104,20 @@ def build_costmap(grid: OccupancyGrid, omap: ObjectMap | None = None, *,
     cmap = costmap_from_obstacles(grid, obstacle, robot_radius=robot_radius, inflation=inflation)
     if not unknown_is_obstacle:
         cmap.weights[(data == UNKNOWN) & np.isfinite(cmap.weights)] += UNKNOWN_COST
-        if (data == FREE).any():
-            cmap.weights[outside_unknown(data == UNKNOWN)] = np.inf
+        cmap.weights[(data == UNKNOWN) & ~free_hull(data == FREE)] = np.inf
     return cmap
 
 
-def outside_unknown(unknown: np.ndarray) -> np.ndarray:
-    """(rows, cols) bool: the unknown cells connected (4-neighbourhood, through unknown cells)
-    to the border of the map."""
-    labels, n = ndimage.label(unknown)
-    if n == 0:
-        return np.zeros(unknown.shape, bool)
-    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
-    return np.isin(labels, edge[edge > 0])
+def free_hull(free: np.ndarray) -> np.ndarray:
+    """(rows, cols) bool: the cells inside the convex hull of the ``free`` cells (everything
+    when no cell is free: with nothing scanned yet, unknown space stays passable)."""
+    if not free.any():
+        return np.ones(free.shape, bool)
+    rc = np.argwhere(free)
+    hull = cv2.convexHull(rc[:, ::-1].astype(np.int32))  # (col, row) points
+    mask = np.zeros(free.shape, np.uint8)
+    cv2.fillConvexPoly(mask, hull, 1)
+    return mask.astype(bool)
 
 
 def costmap_from_obstacles(grid: OccupancyGrid, obstacle: np.ndarray, *, robot_radius: float = ROBOT_RADIUS,
