@@ -128,9 +128,8 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
     points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
     category, score); ``depths`` the depth image per flat view (None if skipped)."""
-    us, vs, zs, lattice = [], [], [], []  # lattice: (stride, first column, first row) per detection
+    us, vs, cands = [], [], []  # cands: (flat view, index, stride, first column, first row)
     depths = [None] * len(flat)
-    table = []
     for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
         where = f"{sweeps[si].id} view {view.index}"
         h, w = view.depth.shape[:2]
@@ -145,7 +144,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
             warnings.append(f"{where} skipped: masks are {d.mask.shape[2]}x{d.mask.shape[1]}, "
                             f"the image {w}x{h}.")
             continue
-        depth = depths[fi] = view.depth
+        depths[fi] = view.depth
         boxes = clip_xyxy(d.xyxy, w, h)
         c0, r0 = np.floor(boxes[:, 0]).astype(int), np.floor(boxes[:, 1]).astype(int)
         c1, r1 = np.ceil(boxes[:, 2]).astype(int), np.ceil(boxes[:, 3]).astype(int)
@@ -162,38 +161,44 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
                 warnings.append(f"{where}: {d.category[j]} detection {j} skipped: its box "
                                 f"{[round(float(v)) for v in d.xyxy[j]]} is outside the image.")
                 continue
-            zc = depth[rs:b1:k, cs:a1:k]
-            ok = (zc > 0) & (zc < MAX_RANGE)  # no reading: 0, NaN, negative, inf
-            if d.mask is not None:
-                ok &= d.mask[j, rs:b1:k, cs:a1:k]
-            rr, cc = np.nonzero(ok)
-            if len(rr) == 0:
-                warnings.append(f"{where}: {d.category[j]} detection {j} skipped: no valid depth "
-                                "in its mask.")
-                continue
-            table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
+            if d.mask is None:
+                rr, cc = np.indices(((b1 - rs + k - 1) // k, (a1 - cs + k - 1) // k)).reshape(2, -1)
+            else:
+                rr, cc = np.nonzero(d.mask[j, rs:b1:k, cs:a1:k])
             us.append(cc)
             vs.append(rr)
-            zs.append(zc[rr, cc])
-            lattice.append((k, cs, rs))
-
-    def cat(parts, dtype):
-        return np.concatenate(parts).astype(dtype, copy=False) if parts else np.zeros(0, dtype)
-
-    counts = np.array([len(z) for z in zs], int)
-    fis = np.array([t[0] for t in table], int)
-    k, c0s, r0s = (np.repeat(np.array(col, np.int32).reshape(-1), counts)
-                   for col in (zip(*lattice, strict=True) if lattice else ([], [], [])))
-    px = {"u": cat(us, np.int32) * k + c0s, "v": cat(vs, np.int32) * k + r0s, "z": cat(zs, np.float32),
-          "view": np.repeat(fis, counts).astype(np.int32), "det": np.repeat(np.arange(len(table)), counts).astype(np.int32)}
-    px["inst"] = np.zeros(len(px["z"]), np.int64)
+            cands.append((fi, j, k, cs, rs))
+    # Depth at every lattice pixel, view by view (one view's pixels are contiguous); the
+    # readings kept are those with a value (not 0, NaN, negative, inf or out of range).
+    counts = np.array([len(u) for u in us], int)
+    col = np.array(cands, int).reshape(-1, 5)
+    rep = [np.repeat(col[:, i], counts) for i in range(5)]
+    u = (np.concatenate(us) * rep[2] + rep[3]).astype(np.int32) if us else np.zeros(0, np.int32)
+    v = (np.concatenate(vs) * rep[2] + rep[4]).astype(np.int32) if vs else np.zeros(0, np.int32)
+    z = np.zeros(len(u), np.float32)
+    inst = np.zeros(len(u), np.int64)
     ends = np.cumsum(counts)
-    for fi in np.unique(fis).tolist():  # one view's points are contiguous
-        inst = flat[fi][1].instances
-        if inst is not None:
-            rows = np.flatnonzero(fis == fi)
-            a, b = ends[rows[0]] - counts[rows[0]], ends[rows[-1]]
-            px["inst"][a:b] = inst[px["v"][a:b], px["u"][a:b]]
+    for fi in np.unique(col[:, 0]).tolist():
+        rows = np.flatnonzero(col[:, 0] == fi)
+        a, b = ends[rows[0]] - counts[rows[0]], ends[rows[-1]]
+        z[a:b] = depths[fi][v[a:b], u[a:b]]
+        if flat[fi][1].instances is not None:
+            inst[a:b] = flat[fi][1].instances[v[a:b], u[a:b]]
+    ok = (z > 0) & (z < MAX_RANGE)
+    cand = np.repeat(np.arange(len(cands)), counts)
+    n_ok = np.bincount(cand[ok], minlength=len(cands))
+    table = []
+    for c, (fi, j, *_) in enumerate(cands):
+        d = flat_dets[fi]
+        if n_ok[c] == 0:
+            si, view = flat[fi]
+            warnings.append(f"{sweeps[si].id} view {view.index}: {d.category[j]} detection {j} skipped: "
+                            "no valid depth in its mask.")
+        else:
+            table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
+    det = (np.cumsum(n_ok > 0) - 1)[cand]
+    px = {"u": u[ok], "v": v[ok], "z": z[ok], "view": rep[0][ok].astype(np.int32),
+          "det": det[ok].astype(np.int32), "inst": inst[ok]}
     return px, table, depths
 
 
