@@ -146,3 +146,20 @@ def test_robot_options_checked_before_connecting(tmp_path, capsys, args, message
     # port 1: nothing listens; the option error must come first
     code, _, err = run(capsys, "robot", *args[:2], str(tmp_path / args[2]), *args[3:], "--port", "1")
     assert code == 2 and err == message
+
+
+def test_a_mission_whose_map_is_gone_fails_alone(room, capsys):
+    import shutil
+
+    shutil.copy(room / "objects.json", room / "gone.json")
+    db = ["--db", str(room / "m.db")]
+    for target, omap in (("chair1", "gone.json"), ("cabinet1", "objects.json")):
+        code, _, err = run(capsys, "mission", "add", target, "--map", str(room / omap), "--grid", str(room / "map.yaml"),
+                           *db)
+        assert code == 0, err
+    (room / "gone.json").unlink()
+    code, out, err = run(capsys, "mission", "run", *db, "--scene", str(room / "scene.json"), "--until-idle",
+                         "--poll", "0.05")
+    assert code == 0, err
+    assert f"m1 failed    chair1: {room / 'gone.json'}: no such object map file." in out
+    assert "m2 succeeded cabinet1" in out

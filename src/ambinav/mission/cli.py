@@ -123,9 +123,12 @@ def run_cmd(
     if navigator == "sim":
         if scene is None:
             raise InputError("--navigator sim needs --scene scene.json to check collisions against.")
-        first = next((m for m in sched.list(include_done=False)), None)
-        grid = grid or (Path(first.grid) if first and first.grid else None)
-        map_ = map_ or (Path(first.map) if first and first.map else None)
+        # the robot's own map: the first queued mission whose files still exist (a mission whose
+        # map is gone fails on its own when its turn comes; it must not stop the runner)
+        for m in sched.list(include_done=False):
+            if m.grid and m.map and Path(m.grid).is_file() and Path(m.map).is_file():
+                grid, map_ = grid or Path(m.grid), map_ or Path(m.map)
+                break
         kw = {"scene": scene, "grid": grid, "omap": map_}
         if start:
             vals = _numbers(start, "--start", "x,y or x,y,yaw_deg", (2, 3))
