@@ -6,6 +6,7 @@ Runs, on the standard dataset (65 items in five spaces):
   map resolver + sim perception, fixed dialogues      (target: T >= 0.90 in every space)
   map resolver + sim perception, interactive mode      (target: cafeteria mean turns <= 2)
   map resolver + ssd perception (depth segmenter), fixed dialogues (reported honestly beside)
+  map resolver + sim perception with the paper's projection (Eq. 1), fixed dialogues
 Rendering is timed separately from the runs (target: a full run <= 5 minutes, rendering excluded).
 """
 
@@ -24,6 +25,7 @@ CONFIGS = {
     "map-sim": RunConfig("map", "sim"),
     "map-sim-interactive": RunConfig("map", "sim", mode="interactive"),
     "map-ssd": RunConfig("map", "ssd"),
+    "map-sim-paper": RunConfig("map", "sim", projection="paper"),
 }
 
 
