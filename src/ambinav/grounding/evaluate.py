@@ -274,6 +274,9 @@ class Evaluator:
             if name == "far":
                 return d >= rel.FAR
             return None
+        if name == "taken_from":  # on or in it when the map tells, else by it
+            got = np.zeros(len(S), bool) if self.ix.flat else rel.on(self.ix, S, A) | rel.inside(self.ix, S, A)
+            return got if got.any() else rel.near(self.ix, S, A)
         fn = rel.PREDICATES.get(name)
         if fn is None:
             return None
@@ -410,7 +413,7 @@ class Evaluator:
             else:
                 return S[np.argsort(-direction * self.gradable(S, dim), kind="stable")]
         if o in ("left", "right"):
-            b = ix.bearing(S)
+            b = ix.side_bearing(S)
             if b is None:
                 self.note("there is no viewpoint, so I do not know what is left or right")
                 return None
@@ -451,7 +454,7 @@ class Evaluator:
                 np.hypot(*(ix.xy[S] - ix.xy[S].mean(axis=0)).T)
             return _pick(S, -d, 1, TIE_M)
         if side in ("left", "right", "middle"):
-            b = ix.bearing(S)
+            b = ix.side_bearing(S)
             if b is None:
                 self.note(f"there is no viewpoint, so I do not know what is {side}")
                 return None

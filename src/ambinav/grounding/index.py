@@ -80,7 +80,9 @@ class MapIndex:
         area = self.size[:, 0] * self.size[:, 1]
         self.volume = np.where(self.size[:, 2] > 0, area * self.size[:, 2], area)
         self.length = self.size[:, :2].max(axis=1)
-        self.width = self.size[:, :2].min(axis=1)
+        # a slab on a wall (whiteboard, window, screen) is as wide as it is long: its thickness is not its width
+        thin = self.size[:, :2].min(axis=1)
+        self.width = np.where(self.has_size & (thin < 0.15), self.length, thin)
         self.flat = bool(np.all(self.center[:, 2] == 0) and not self.has_size.any())
         cats = self.cat.astype(str) if self.n else np.zeros(0, str)
         names, inverse = np.unique(cats, return_inverse=True)
@@ -175,6 +177,15 @@ class MapIndex:
         """Angle of each object left of the viewer's heading (rad, CCW positive), or None."""
         f = self.viewer_frame(P)
         return None if f is None else np.arctan2(f[1], f[0])
+
+    def side_bearing(self, P: np.ndarray) -> np.ndarray | None:
+        """How far left of the viewer's heading each of P is (rad, in [-pi/2, pi/2]), or None.
+
+        Things behind the viewer count by their side, not by the bearing's wrap at +-180 degrees:
+        a door straight behind is in the middle, not the rightmost (``atan2(left, |forward|)``).
+        """
+        f = self.viewer_frame(P)
+        return None if f is None else np.arctan2(f[1], np.abs(f[0]))
 
     def viewer_dist(self, P: np.ndarray) -> np.ndarray | None:
         vp = self.viewpoint

@@ -145,7 +145,7 @@ def describe(ev: Evaluator, r: int, S: np.ndarray, marks: list[str] | None = Non
 
 def _position_phrase(ev: Evaluator, r: int, R: np.ndarray) -> str | None:
     ix = ev.ix
-    b = ix.bearing(R)
+    b = ix.side_bearing(R)
     if b is not None:
         order = R[np.argsort(-b, kind="stable")]
         k = int(np.flatnonzero(order == r)[0])
@@ -224,7 +224,7 @@ def clarifying_question(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> tuple[
 
 def _listing_order(ev: Evaluator, S: np.ndarray) -> list[int]:
     """Candidates left to right as the robot sees them (by id without a viewer)."""
-    b = ev.ix.bearing(S)
+    b = ev.ix.side_bearing(S)
     if b is None:
         return sorted(S.tolist(), key=lambda i: ev.ix.ids[i])
     return [int(i) for i in S[np.argsort(-b, kind="stable")]]
@@ -313,7 +313,7 @@ def _by_instance(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
 
 def _row_positions(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
     """'the one on the left', 'the second from the left', ... for up to 8 candidates apart in bearing."""
-    b = ev.ix.bearing(S)
+    b = ev.ix.side_bearing(S)
     if b is None or len(S) > 8:
         return []
     order = S[np.argsort(-b, kind="stable")]

@@ -66,11 +66,29 @@ def _on_matrix(ix: MapIndex, P, A):
     inside = _inside(ix, P, A, 0.05)
     # resting on it: off the anchor's floor, not floating above its top (a cushion on a sofa's seat)
     bp = ix.bottom[P][:, None]
-    touching = (bp >= ix.bottom[A][None] + 0.1) & (bp <= ix.top[A][None] + TOUCH) & \
+    # (a thin board - a wall shelf - has no floor to rest beside: half its thickness will do)
+    lift = np.minimum(0.1, np.where(ix.has_size[A], ix.size[A, 2] / 2, 0.1))
+    touching = (bp >= ix.bottom[A][None] + lift[None]) & (bp <= ix.top[A][None] + TOUCH) & \
         (ix.center[P, 2][:, None] > ix.center[A, 2][None])
     out = inside & touching
     out[P[:, None] == A[None]] = False
+    if out.any():
+        # resting on the surface right beneath it: a cup on the counter under a shelf is not on the
+        # shelf, a bowl on the floor under a table not on the table
+        rest = _resting_surface(ix, P)
+        out &= ~np.isfinite(rest)[:, None] | (ix.top[A][None] >= rest[:, None] - TOUCH)
     return out
+
+
+def _resting_surface(ix: MapIndex, P):
+    """(p,) height of the highest top that each of P rests on (within TOUCH of its bottom), -inf
+    where none does (an object in a bookshelf's compartment); the floor counts at height 0."""
+    every = np.arange(ix.n)
+    bp = ix.bottom[P][:, None]
+    under = _inside(ix, P, every, 0.05) & (np.abs(ix.top[every][None] - bp) <= TOUCH) & ix.has_size[every][None]
+    under[P[:, None] == every[None]] = False
+    top = np.where(under, ix.top[every][None], -np.inf).max(axis=1)
+    return np.where(np.isfinite(top), top, np.where(ix.bottom[P] <= TOUCH, 0.0, -np.inf))
 
 
 def supports(ix: MapIndex, P, A):
@@ -185,7 +203,7 @@ def behind(ix: MapIndex, P, A):
 
 def _side(ix: MapIndex, P, A, sign: float):
     if ix.viewpoint is not None:
-        bp, ba = ix.bearing(P), ix.bearing(A)
+        bp, ba = ix.side_bearing(P), ix.side_bearing(A)
         d = (bp[:, None] - ba[None] + np.pi) % (2 * np.pi) - np.pi
         out = sign * d > 0.03
     else:
@@ -327,10 +345,28 @@ def between(ix: MapIndex, P, A, B):
     return ok.any(axis=(1, 2))
 
 
+def _across(ix: MapIndex, P, A, sign: float):
+    """By A and beyond it as the viewer sees it (sign +1, 'the far side of') or before it (-1)."""
+    if ix.viewpoint is None:
+        raise Unsupported("there is no viewpoint, so I do not know which side of it is the far one")
+    fp, _ = ix.viewer_frame(P)
+    fa, _ = ix.viewer_frame(A)
+    by = ix.gap(P, A) <= 2 * NEAR
+    return (by & (sign * (fp[:, None] - fa[None]) > 0.1)).any(axis=1)
+
+
+def far_side_of(ix: MapIndex, P, A):
+    return _across(ix, P, A, +1.0)
+
+
+def near_side_of(ix: MapIndex, P, A):
+    return _across(ix, P, A, -1.0)
+
+
 PREDICATES = {
     "near": near, "far": far, "on": on, "supports": supports, "with": with_, "in": inside,
     "under": under, "above": above, "below": below, "front_of": front_of, "behind": behind,
     "left_of": left_of, "right_of": right_of, "facing": facing, "facing_away": facing_away,
     "opposite": opposite, "end_of": end_of, "edge_of": edge_of, "corner_of": corner_of,
-    "side_of": side_of, "far_end_of": far_end_of,
+    "side_of": side_of, "far_end_of": far_end_of, "far_side_of": far_side_of, "near_side_of": near_side_of,
 }

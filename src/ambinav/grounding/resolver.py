@@ -86,7 +86,7 @@ class MapResolver:
         if first:
             mission, body = split_mission(stripped, voc)
             bad_time = unread_time(stripped) if mission.time is None else None
-        q = parse(body, voc)
+        q = parse(body, voc, followup=not first)
         np_ = q.np
         restated = None if first else _restate(body, np_, getattr(ctx.resolutions[-1], "last_np", None))
         if restated is not None:
@@ -158,8 +158,11 @@ class MapResolver:
                              + (f"all {len(pool)} candidates." if len(pool) > 1 else "the one candidate."))
             else:
                 kept = cur_idx
-                wider = self._widen(ix, ev, np_, cur_idx) if q.leading_no else np.zeros(0, int)
-                if len(wider):  # "no wait, the red one": the user changed their mind, not the set
+                # "no wait, the red one", "sorry, I meant the orange one" after a single target: the
+                # user changed their mind, not the set - the kind re-opens, with what else they said
+                reopen = q.leading_no or len(cur_idx) == 1 or _sounds_corrected(body)
+                wider = self._widen(ix, ev, np_, cur_idx, earlier_np(ctx)) if reopen else np.zeros(0, int)
+                if len(wider):
                     kept = wider
                 else:
                     notes.append(f"None of the candidates is {said}, so I kept "
@@ -183,12 +186,24 @@ class MapResolver:
         res.confidence = q.confidence * (0.8 if ev.notes else 1.0) * (0.9 if q.corrected else 1.0)
         return res
 
-    def _widen(self, ix: MapIndex, ev: Evaluator, np_, cur_idx: np.ndarray) -> np.ndarray:
-        """What the turn describes among all objects of the candidates' kinds outside the candidates."""
+    def _widen(self, ix: MapIndex, ev: Evaluator, np_, cur_idx: np.ndarray, earlier: NP | None = None) -> np.ndarray:
+        """What the turn describes among all objects of the candidates' kinds outside the candidates.
+
+        The earlier description's other constraints still hold ("the black chair by the door" ->
+        "sorry, the orange one": the orange chair by the door) when any object meets them all.
+        """
         cats = np_.categories or sorted(set(ix.cat[cur_idx].tolist()))
         pool = ix.where(cats)
         pool = pool[~np.isin(pool, cur_idx)]
-        return Evaluator(ix, ev.listing).apply(np_.constraints, pool, np_) if len(pool) else pool
+        if not len(pool):
+            return pool
+        if earlier is not None and (not np_.categories or set(np_.categories) & set(earlier.categories or [])):
+            kept = [c for c in earlier.constraints if not any(_same_attribute(c, n) for n in np_.constraints)]
+            if kept:
+                got = Evaluator(ix, ev.listing).apply(kept + np_.constraints, pool, np_)
+                if len(got):
+                    return got
+        return Evaluator(ix, ev.listing).apply(np_.constraints, pool, np_)
 
     # -- replies -------------------------------------------------------------------------------
     def _reply(self, ix: MapIndex, voc: Vocabulary, ev: Evaluator, S: np.ndarray, notes: list[str],
@@ -241,6 +256,28 @@ def _viewpoint_sweep(ctx: DialogueContext) -> str | None:
         if vp is not None and abs(sp.pose.x - vp.x) < 1e-3 and abs(sp.pose.y - vp.y) < 1e-3:
             return sp.id
     return None
+
+
+def earlier_np(ctx: DialogueContext) -> NP | None:
+    """The last description that named a kind (what a correction keeps the rest of)."""
+    return getattr(ctx.resolutions[-1], "last_np", None) if ctx.resolutions else None
+
+
+def _same_attribute(old, new) -> bool:
+    """True when a new constraint replaces an old one: a colour a colour, a height a height, a
+    selection (closest, the one on the left) any selection."""
+    if old.kind in ("color", "style") or new.kind in ("color", "style"):
+        return old.kind == new.kind
+    if old.kind == "adj" and new.kind == "adj":
+        return old.value[0] == new.value[0]
+    return old.selects and new.selects
+
+
+_CORRECTED = re.compile(r"^(sorry|oops|whoops|actually|rather|my bad|i meant|i mean|no|wait|hmm no)\b")
+
+
+def _sounds_corrected(text: str) -> bool:
+    return bool(_CORRECTED.search(normalize(text)))
 
 
 _SAME = re.compile(r"\b(same|similar|like that|like it|like before|like the last)\b.*\b(but|only|except)\b")

@@ -182,7 +182,7 @@ SUPERLATIVES = {
     "furthest": ("distance", 1), "most distant": ("distance", 1),
     # comparatives pick one of two the same way ("the one nearer the window")
     "nearer": ("distance", -1), "closer": ("distance", -1), "farther": ("distance", 1),
-    "further": ("distance", 1),
+    "further": ("distance", 1), "far": ("distance", 1),
     "leftmost": ("lateral", 1), "left most": ("lateral", 1), "rightmost": ("lateral", -1),
     "right most": ("lateral", -1), "frontmost": ("depth", -1), "front most": ("depth", -1),
     "backmost": ("depth", 1), "rearmost": ("depth", 1),
@@ -237,6 +237,11 @@ RELATIONS = {
     "at the edge of": "edge_of", "on the edge of": "edge_of", "at the side of the": "near",
     "along the side of": "side_of", "at the long side of": "side_of", "on the side of": "side_of",
     "on the long side of": "side_of",
+    # beyond or before an anchor as the viewer sees it
+    "on the far side of": "far_side_of", "on the other side of": "far_side_of", "at the far side of": "far_side_of",
+    "the far side of": "far_side_of", "beyond": "far_side_of", "across": "far_side_of",
+    "on the near side of": "near_side_of", "on this side of": "near_side_of", "on our side of": "near_side_of",
+    "this side of": "near_side_of", "on the nearer side of": "near_side_of", "at the near side of": "near_side_of",
 }
 # Viewer-relative positions among the candidates (no anchor).
 POSITIONS = {
@@ -255,6 +260,11 @@ POSITIONS = {
     "at the end": "end", "at the end of the row": "end", "at the edge": "end",
     "on the far left": "left", "at the far left": "left", "to the far left": "left", "far left": "left",
     "on the very left": "left", "furthest left": "left",
+    # the extreme of a row as the viewer sees it ("the one furthest to the right")
+    "furthest to the right": "right", "farthest to the right": "right", "furthest on the right": "right",
+    "farthest on the right": "right", "most to the right": "right", "furthest to the left": "left",
+    "farthest to the left": "left", "furthest on the left": "left", "farthest on the left": "left",
+    "most to the left": "left", "farthest right": "right", "farthest left": "left",
     "on the far right": "right", "at the far right": "right", "to the far right": "right",
     "far right": "right", "on the very right": "right", "furthest right": "right",
 }
@@ -336,7 +346,10 @@ PLACES = {"kitchen", "bathroom", "bedroom", "hallway", "corridor", "office", "lo
 # Chat spellings and slips read as the word meant (longer slips are matched by similarity).
 SPELLINGS = {"pls": "please", "plz": "please", "teh": "the", "u": "you", "ur": "your", "thx": "thanks",
              "hte": "the", "adn": "and", "nd": "and", "n": "and", "r": "are", "cn": "can", "2nd": "second",
-             "3rd": "third", "1st": "first", "nxt": "next", "lft": "left", "rght": "right"}
+             "3rd": "third", "1st": "first", "nxt": "next", "lft": "left", "rght": "right",
+             # short colour slips, too short for the similarity match
+             "blu": "blue", "bleu": "blue", "grn": "green", "blk": "black", "wht": "white", "gry": "gray",
+             "yelow": "yellow"}
 
 
 def known_words() -> set[str]:

@@ -21,6 +21,10 @@ _SELECTING_RELS = {"closest", "farthest"}
 _DETERMINERS = {"the", "a", "an", "this", "that"}
 _INVERSE = {"on": "supports", "near": "near", "under": "above", "above": "below", "below": "above",
             "supports": "on", "in": "supports"}
+_OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well", "actually", "so", "and",
+            "maybe", "probably", "perhaps", "i", "think", "guess", "mean", "meant", "just", "its", "it", "thats",
+            "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
+_POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
 
@@ -101,14 +105,19 @@ class Query:
         return 1.0 if total == 0 else round(self.n_known / total, 3)
 
 
-def parse(text: str, voc: Vocabulary) -> Query:
-    """Parse one turn with the map's vocabulary. Never raises on any text."""
-    return _Parser(voc.tokenize(text), text, voc).run()
+def parse(text: str, voc: Vocabulary, followup: bool = False) -> Query:
+    """Parse one turn with the map's vocabulary. Never raises on any text.
+
+    ``followup``: a reply to the robot's question, where a phrase that opens with a preposition
+    or a comparative ("on the long table", "nearer the lamp") describes the candidates.
+    """
+    return _Parser(voc.tokenize(text), text, voc, followup).run()
 
 
 class _Parser:
-    def __init__(self, tokens: list[Token], text: str, voc: Vocabulary | None = None):
+    def __init__(self, tokens: list[Token], text: str, voc: Vocabulary | None = None, followup: bool = False):
         self.voc = voc
+        self.followup = followup
         self.toks = tokens
         self.q = Query(text, NP())
         self.head = self.q.np
@@ -238,6 +247,23 @@ class _Parser:
             np.count = t.value
 
     def on_pos(self, t: Token, i: int) -> None:
+        nxt = self.toks[i + 1] if i + 1 < len(self.toks) else None
+        words = t.text.split()
+        if nxt is not None and nxt.kind == "cat":
+            if self.anchor is not None and not self.anchor.has_head:
+                # "the one by the middle microscope": the position picks the anchor
+                self.pending.append(Constraint("pos", t.value, text=t.text))
+                return
+            if self.anchor is None and len(words) >= 3 and words[0] in _POS_PREPS and words[1] == "the" \
+                    and (self.head.has_head or self.followup):
+                # "the one on the right bench": on [the right bench], the bench the position picks
+                if not self.head.has_head:
+                    self.head.one = True
+                c = Constraint("rel", _POS_PREPS[words[0]], text=words[0])
+                self.head.constraints.append(c)
+                self.open_anchor(c)
+                self.pending.append(Constraint("pos", t.value, text=" ".join(words[2:])))
+                return
         for c in self.pending + self.head.constraints:
             if c.kind == "ord" and c.order == "listing" and not c.anchors and t.value in ("left", "right", "front", "back"):
                 c.order = t.value  # "the second one on the left"
@@ -285,11 +311,24 @@ class _Parser:
             self.add(c, owner)
             self._maybe_anchor(c, i)
             return
+        nxt = self.toks[i + 1] if i + 1 < len(self.toks) else None
+        if dim == "distance" and self.anchor is None and not self.pending and nxt is not None \
+                and nxt.text in _DETERMINERS and self._noun_after(i):
+            # "nearer the lamp", "whichever is nearest the fridge": the noun is what it is near
+            if not self.head.has_head:
+                self.head.one = True
+            self.head.constraints.append(c)
+            self.open_anchor(c, ordinal=True)
+            return
         self.add(c)
         if dim == "distance" and self.next_kind(i) in ("id", "viewer", "pron", "noun", "place"):
             self._maybe_anchor(c, i)
 
     def _maybe_anchor(self, c: Constraint, i: int) -> None:
+        k = next((j for j in range(i + 1, len(self.toks)) if self.toks[j].kind != "filler"), None)
+        if k is not None and self.toks[k].kind == "pos" and k + 1 < len(self.toks) and self.toks[k + 1].kind == "cat":
+            self.open_anchor(c, ordinal=True)  # "nearest the middle microscope"
+            return
         if self.next_kind(i) in ("cat", "noun", "id", "viewer", "pron", "place", "color", "adj", "style", "filler"):
             self.open_anchor(c, ordinal=True)
 
@@ -302,7 +341,9 @@ class _Parser:
         head = self.head
         if not head.has_head and not self.pending and self.anchor is None and " " not in t.text \
                 and t.text in _WEAK_PREPOSITIONS:
-            return  # "look at the chair", "go over to the sofa": not a relation yet
+            if not (self.followup and self._opens(i)):
+                return  # "look at the chair", "go over to the sofa": not a relation yet
+            head.one = True  # a reply "on the long table": the one on it, of the candidates
         if not head.has_head and self.anchor is None and " " in t.text and not self.pending:
             # Fronted: "next to the window, there is a chair ..." -> the target comes later.
             c = Constraint("rel", t.value, negated=bool(self.neg), text=t.text)
@@ -338,6 +379,17 @@ class _Parser:
             # "just to the left of the yellow one": the nearest of those to its left
             owner.constraints.append(Constraint("super", ("distance", -1), anchors=[self.anchor],
                                                 text=f"{self.prev_word} {t.text}"))
+
+    def _opens(self, i: int) -> bool:
+        """True when only hesitations stand before token ``i`` ("uh, on the table")."""
+        return all(t.kind == "comma" or t.text in _OPENERS for t in self.toks[:i])
+
+    def _noun_after(self, i: int) -> bool:
+        """True when a noun follows token ``i`` directly, past a determiner ("nearest [the] fridge")."""
+        rest = [t for t in self.toks[i + 1:i + 3]]
+        if rest and rest[0].text in _DETERMINERS:
+            rest = rest[1:]
+        return bool(rest) and rest[0].kind in ("cat", "noun")
 
     def _relative_clause(self, i: int) -> bool:
         """'... the table that is closest to the door': the clause marks the anchor explicitly."""
@@ -386,8 +438,10 @@ class _Parser:
                 return
             if np is self.head and self.prev_word in ("of",):
                 return
-            # A second noun with no relation between: treat it as a new anchor of 'near'.
-            c = Constraint("rel", "near", text="")
+            # A second noun with no relation between: treat it as a new anchor of 'near' ('from' it:
+            # where it is taken from, "the bowl from the table")
+            c = Constraint("rel", "taken_from", text="from") if self.prep == "from" and self.anchor is None \
+                else Constraint("rel", "near", text="")
             self.owner().constraints.append(c)
             self.open_anchor(c)
             np = self.anchor
