@@ -128,3 +128,15 @@ def test_bad_rgb_is_a_clear_error(ssd, big_view):
                           big_view.mount)
     with pytest.raises(InputError, match="expected \\(H, W, 3\\)"):
         ssd.detect(gray)
+
+
+def test_making_the_detector_prints_no_runtime_notes():
+    import subprocess
+    import sys
+
+    path = _model_or_skip()
+    # in a fresh process: the runtime prints its note once per process
+    code = f"from ambinav.perception.ssd import _interpreter; _interpreter({str(path)!r}, 1)"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "INFO:" not in r.stderr and "XNNPACK" not in r.stderr

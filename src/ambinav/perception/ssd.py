@@ -14,6 +14,9 @@ from __future__ import annotations
 
 import math
 import os
+import sys
+import tempfile
+from contextlib import contextmanager
 from functools import cache
 from pathlib import Path
 
@@ -129,11 +132,32 @@ def _interpreter(path: str, threads: int):
     from ai_edge_litert.interpreter import Interpreter
 
     try:
-        it = Interpreter(model_path=path, num_threads=threads)
-        it.allocate_tensors()
+        with _without_info_logs():
+            it = Interpreter(model_path=path, num_threads=threads)
+            it.allocate_tensors()
     except (ValueError, RuntimeError) as e:
         raise InputError(f"{path} is not a usable TFLite model ({e}).") from None
     return it
+
+
+@contextmanager
+def _without_info_logs():
+    """Run with file descriptor 2 captured; pass on every line except the runtime's "INFO: "
+    notes (its C++ logger prints "Created TensorFlow Lite XNNPACK delegate for CPU." into every
+    command's output otherwise, and Python cannot set its level)."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            for line in tmp.read().decode("utf-8", "replace").splitlines():
+                if not line.startswith("INFO: "):
+                    print(line, file=sys.stderr)
 
 
 class SSDDetector:
