@@ -30,7 +30,12 @@ main=$(cd "$main" && pwd)
 # them, are read too.
 echo "import site; site.addsitedir('$main')" > "$own/ambinav-main-venv.pth"
 
-YOLO_OFFLINE=true "$py" -c 'import sys, torch, torchvision, ultralytics, ambinav.perception.ultra
+# The command line, run by this interpreter (as pip writes a console script).
+printf '#!%s\nimport sys\nfrom ambinav.cli import main\nsys.exit(main())\n' \
+  "$(cd "$ULTRA/bin" && pwd)/python" > "$ULTRA/bin/ambinav"
+chmod +x "$ULTRA/bin/ambinav"
+
+YOLO_OFFLINE=true YOLO_VERBOSE=false "$py" -c 'import sys, torch, torchvision, ultralytics, ambinav.perception.ultra
 torchvision.ops.nms(torch.zeros(1, 4), torch.zeros(1), 0.5)  # the op that fails on a mismatched pair
 print(sys.prefix, "torch", torch.__version__, "torchvision", torchvision.__version__,
       "ultralytics", ultralytics.__version__)'

@@ -1,8 +1,9 @@
 """Detector ``yolo:PATH`` and segmenter ``sam:PATH``: weights the user has, run through ultralytics.
 
-    pip install 'ambinav[ultralytics]'                  # optional extra (torch CPU + ultralytics)
+    make ultra          # .venv-ultra: torch 2.14.1, torchvision 0.29.1, ultralytics (scripts/setup-ultra.sh)
+    .venv-ultra/bin/ambinav map SWEEP --detector yolo:/models/yolov8n.pt --segmenter sam:/models/mobile_sam.pt ...
     make_detector("yolo:/models/yolov8n.pt").detect(view)
-    make_segmenter("sam:/models/mobile_sam.pt").segment(view, dets)   # SAM, MobileSAM or FastSAM
+    make_segmenter("sam:/models/mobile_sam.pt").segment(view, dets)   # SAM, MobileSAM, SAM 2 or FastSAM
 
 Nothing is downloaded: the path must exist, and ultralytics' online checks are switched off
 before it is imported. COCO class names become scene categories by COCO_TO_CATEGORY; other
@@ -33,8 +34,8 @@ def _ultralytics():
     try:
         import ultralytics
     except ImportError:
-        raise InputError("the yolo and sam backends need the optional extra: "
-                         "pip install 'ambinav[ultralytics]' (torch CPU and ultralytics).") from None
+        raise InputError("the yolo and sam backends need torch and ultralytics: run `make ultra` and use "
+                         ".venv-ultra/bin/ambinav (or pip install 'ambinav[ultralytics]').") from None
     return ultralytics
 
 
@@ -46,6 +47,12 @@ def _weights(path: str | None, kind: str) -> str:
     if not p.is_file():
         raise NotFoundError(f"{kind} weights {p} do not exist.")
     return str(p)
+
+
+def _first_line(e: Exception) -> str:
+    """An exception as one short line (ultralytics' messages run to several, with advice)."""
+    text = str(e).strip().splitlines()[0] if str(e).strip() else ""
+    return f"{type(e).__name__}: {text[:200].rstrip('. ')}" if text else type(e).__name__
 
 
 def scene_category(name: str) -> str:
@@ -65,7 +72,7 @@ class YoloDetector:
         try:
             self.model = YOLO(self.path)
         except Exception as e:  # ultralytics raises many kinds for a bad file
-            raise InputError(f"{self.path} is not a usable YOLO model ({type(e).__name__}: {e}).") from None
+            raise InputError(f"{self.path} is not a usable YOLO model ({_first_line(e)}).") from None
         self.conf, self.iou, self.imgsz = float(conf), float(iou), int(imgsz)
 
     def detect(self, view) -> Detections:
@@ -73,59 +80,139 @@ class YoloDetector:
         h, w = rgb.shape[:2]
         # ultralytics takes numpy images as BGR, like OpenCV.
         res = self.model.predict(np.ascontiguousarray(rgb[..., ::-1]), conf=self.conf, iou=self.iou,
-                                 imgsz=self.imgsz, device="cpu", verbose=False)[0]
+                                 imgsz=self.imgsz, device="cpu", retina_masks=True, verbose=False)[0]
         boxes = res.boxes
         if boxes is None or len(boxes) == 0:
-            return Detections.empty(h, w)
+            out = Detections.empty(h, w)
+            out.meta["detector"] = self.name
+            return out
         names = res.names
         cls = boxes.cls.cpu().numpy().astype(int)
         cats = np.array([scene_category(names.get(c, c) if isinstance(names, dict) else names[c]) for c in cls],
                         dtype=object)
         mask = None
-        if res.masks is not None:
-            from ultralytics.utils.ops import scale_masks
-
-            mask = scale_masks(res.masks.data[None].float(), (h, w))[0].cpu().numpy() > 0.5
+        if res.masks is not None:  # retina_masks: already (n, h, w), no letterbox padding to undo
+            mask = res.masks.data.cpu().numpy() > 0.5
         return Detections(clip_xyxy(boxes.xyxy.cpu().numpy(), w, h), boxes.conf.cpu().numpy(), cats, mask,
                           meta={"detector": self.name})
 
 
 class SamSegmenter:
-    """Box-prompted SAM / MobileSAM (ultralytics ``SAM``) or FastSAM (file name containing "fastsam")."""
+    """Box-prompted SAM / MobileSAM / SAM 2 (ultralytics ``SAM``), or FastSAM.
+
+    ultralytics tells the SAM architecture by the file's name (sam_b.pt, mobile_sam.pt,
+    sam2.1_t.pt, ...); a name containing "fastsam" is FastSAM, a YOLOv8-seg that segments
+    everything: each box then takes the mask that best fills it (IoU of the mask with the box).
+    Masks are cut to their box either way, as the fusion expects of a detection's mask, and
+    ``meta["mask_score"]`` holds one score per detection (SAM's predicted mask quality, or
+    FastSAM's mask-box IoU; NaN where the box got no mask). conf: the least SAM mask quality
+    kept (default 0), or FastSAM's detection confidence (default 0.25).
+    """
 
     name = "sam"
 
-    def __init__(self, path: str | None = None, *, imgsz: int = 1024):
+    def __init__(self, path: str | None = None, *, imgsz: int = 1024, conf: float | None = None,
+                 iou: float = 0.7):
         self.path = _weights(path, "sam")
         u = _ultralytics()
-        cls = u.FastSAM if "fastsam" in Path(self.path).name.lower() else u.SAM
+        self.fast = "fastsam" in Path(self.path).name.lower()
         try:
-            self.model = cls(self.path)
+            self.model = (u.FastSAM if self.fast else u.SAM)(self.path)
+        except FileNotFoundError:  # build_sam: a name it knows no architecture for
+            raise InputError(f"{self.path}: name a SAM weights file after its model (sam_b.pt, "
+                             "mobile_sam.pt, sam2.1_t.pt, ... or *fastsam*.pt); ultralytics picks "
+                             "the architecture by the name.") from None
         except Exception as e:
-            raise InputError(f"{self.path} is not a usable SAM model ({type(e).__name__}: {e}).") from None
-        self.imgsz = int(imgsz)
+            raise InputError(f"{self.path} is not a usable SAM model ({_first_line(e)}).") from None
+        self.imgsz, self.iou = int(imgsz), float(iou)
+        self.conf = float(conf if conf is not None else 0.25 if self.fast else 0.0)
 
     def segment(self, view, detections: Detections) -> Detections:
         rgb = np.asarray(view.rgb)
         h, w = rgb.shape[:2]
         n = len(detections)
-        masks = np.zeros((n, h, w), bool)
         boxes = clip_xyxy(detections.xyxy, w, h)
-        ok = np.flatnonzero((boxes[:, 2] > boxes[:, 0]) & (boxes[:, 3] > boxes[:, 1]))
+        inside = box_masks(boxes, h, w)
+        masks, score = np.zeros((n, h, w), bool), np.full(n, np.nan)
+        ok = np.flatnonzero(inside.any(axis=(1, 2)))
+        bgr = np.ascontiguousarray(rgb[..., ::-1])  # ultralytics takes numpy images as BGR
         if len(ok):
-            res = self.model(np.ascontiguousarray(rgb[..., ::-1]), bboxes=boxes[ok].tolist(),
-                             device="cpu", verbose=False)[0]
-            if res.masks is not None:
-                got = res.masks.data.cpu().numpy() > 0.5
-                if got.shape[1:] != (h, w):
-                    import cv2
-
-                    got = np.stack([cv2.resize(m.astype(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST)
-                                    for m in got]).astype(bool)
-                masks[ok[: len(got)]] = got[: len(ok)]
+            masks[ok], score[ok] = (self._everything if self.fast else self._prompted)(bgr, boxes[ok])
         out = detections[np.arange(n)]
-        out.mask = masks
+        out.mask = masks & inside
+        out.meta = {**out.meta, "segmenter": self.name, "mask_score": score.tolist()}
         return out
+
+    def _masks(self, res, h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+        """A result's masks (m, h, w) bool and their scores (m,)."""
+        if res.masks is None:
+            return np.zeros((0, h, w), bool), np.zeros(0)
+        got = res.masks.data.cpu().numpy() > 0.5
+        if got.shape[1:] != (h, w):
+            raise InputError(f"{self.path}: the model gave {got.shape[1]}x{got.shape[2]} masks for a "
+                             f"{h}x{w} image.")
+        return got, res.boxes.conf.cpu().numpy().astype(float)
+
+    def _everything(self, bgr: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        res = self.model.predict(bgr, imgsz=self.imgsz, conf=self.conf, iou=self.iou, retina_masks=True,
+                                 device="cpu", verbose=False)[0]
+        return best_mask_per_box(self._masks(res, *bgr.shape[:2])[0], boxes)
+
+    def _prompted(self, bgr: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """SAM's mask (n, H, W) and quality (n,) for each box prompt (n, 4); none (NaN) for a box
+        whose mask SAM dropped.
+
+        SAM returns the masks in prompt order but drops those whose quality is not above conf,
+        so a short answer does not say whose mask went missing: then each box is asked alone, on
+        the image embedding computed once (set_image)."""
+        h, w = bgr.shape[:2]
+        res = self.model.predict(bgr, bboxes=boxes.tolist(), imgsz=self.imgsz, conf=self.conf,
+                                 device="cpu", verbose=False)[0]
+        got, quality = self._masks(res, h, w)
+        if len(got) == len(boxes):
+            return got, quality
+        masks, quality = np.zeros((len(boxes), h, w), bool), np.full(len(boxes), np.nan)
+        predictor = self.model.predictor  # set up by the call above, with its conf and imgsz
+        predictor.set_image(bgr)
+        try:
+            for i, box in enumerate(boxes.tolist()):  # the prompt decoder only, per box
+                one, q = self._masks(predictor(bboxes=[box])[0], h, w)
+                if len(one):
+                    masks[i], quality[i] = one[0], q[0]
+        finally:
+            predictor.reset_image()
+        return masks, quality
+
+
+def box_masks(xyxy: np.ndarray, height: int, width: int) -> np.ndarray:
+    """(n, H, W) bool: the pixels each box (n, 4) [x1, y1, x2, y2] covers, pixel corners at
+    integers (the same pixels as ``boxes.crop_slices``)."""
+    b = clip_xyxy(xyxy, width, height)
+    c0, r0 = np.floor(b[:, 0]), np.floor(b[:, 1])
+    c1, r1 = np.ceil(b[:, 2]), np.ceil(b[:, 3])
+    rows, cols = np.arange(height), np.arange(width)
+    in_r = (rows >= r0[:, None]) & (rows < r1[:, None])
+    in_c = (cols >= c0[:, None]) & (cols < c1[:, None])
+    return in_r[:, :, None] & in_c[:, None, :]
+
+
+def best_mask_per_box(masks: np.ndarray, xyxy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each box (n, 4) the mask of masks (m, H, W) bool whose IoU with the box's rectangle is
+    highest: (n, H, W) bool and that IoU (n,); all False and NaN for a box no mask touches."""
+    n, (m, h, w) = len(xyxy), masks.shape
+    if m == 0:
+        return np.zeros((n, h, w), bool), np.full(n, np.nan)
+    inside = box_masks(xyxy, h, w)
+    area = masks.reshape(m, -1).sum(1)
+    inter = np.empty((n, m), np.int64)
+    for i, box in enumerate(inside):  # per box, not per pixel: crop the masks to its rows and columns
+        rs, cs = np.flatnonzero(box.any(1)), np.flatnonzero(box.any(0))
+        inter[i] = masks[:, rs[0]:rs[-1] + 1, cs[0]:cs[-1] + 1].sum((1, 2)) if len(rs) else 0
+    union = inside.reshape(n, -1).sum(1)[:, None] + area[None] - inter
+    iou = inter / np.maximum(union, 1)
+    best = iou.argmax(1)
+    score = iou[np.arange(n), best]
+    return masks[best] & (score > 0)[:, None, None], np.where(score > 0, score, np.nan)
 
 
 @register_detector("yolo")
