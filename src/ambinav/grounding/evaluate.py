@@ -22,6 +22,7 @@ from ambinav.language.refexp import NP, Constraint
 TIE_M = 0.1  # m: distances this close count as equally close
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
 TIE_REL = 0.05  # relative: sizes this close count as equal
+ADJACENT = 0.5  # m: a gap this small is right by it, however close another one stands
 MAX_DEPTH = 12  # nested anchors deeper than people speak
 ROW_GAP = 0.6  # m: a jump in depth from the front this large starts the next row
 FOCAL = ("whiteboard", "blackboard", "chalkboard", "board", "podium", "lectern", "stage", "screen",
@@ -40,6 +41,7 @@ class Evaluator:
         self.fixed = False  # True: trailing superlatives stay where the parser attached them
         self.fixed_colors = False  # True: a colour means exactly that colour (for checking descriptions)
         self._depth = 0
+        self._one = False  # the NP being evaluated names one thing ("the chair"), not "a chair"
 
     def note(self, msg: str) -> None:
         if msg not in self.notes:
@@ -127,6 +129,7 @@ class Evaluator:
         fn = getattr(self, f"c_{c.kind}")
         if c.selects and c.count is None and np_ is not None and np_.count and np_.count > 1:
             c.count = np_.count
+        self._one = bool(np_ is not None and np_.definite and not np_.plural and not np_.count)
         try:
             got = fn(c, S, plural=bool(np_ and np_.plural))
         except rel.Unsupported as e:
@@ -274,15 +277,30 @@ class Evaluator:
             if name == "far":
                 return d >= rel.FAR
             return None
-        if name == "taken_from":  # on or in it when the map tells, else by it
-            got = np.zeros(len(S), bool) if self.ix.flat else rel.on(self.ix, S, A) | rel.inside(self.ix, S, A)
-            return got if got.any() else rel.near(self.ix, S, A)
+        if name == "taken_from":  # on it, else in it, when the map tells; else by it
+            for fn in ((rel.on, rel.inside) if not self.ix.flat else ()) + (rel.near,):
+                got = fn(self.ix, S, A)
+                if got.any():
+                    return got
+            return got
         fn = rel.PREDICATES.get(name)
         if fn is None:
             return None
         got = fn(self.ix, S, A)
         if name == "near" and not got.any() and len(S) > 1:
             got = self._relatively_near(S, A)
+        elif name in ("near", "with") and self._one and not c.negated and got.sum() > 1:
+            got = self._clearly_nearest(S, A, got)
+        return got
+
+    def _clearly_nearest(self, S: np.ndarray, A: np.ndarray, got: np.ndarray) -> np.ndarray:
+        """'The chair next to the backpack' (one of them): the one clearly closest, when one is;
+        else all of those by it, to ask about."""
+        d = rel.distance(self.ix, S, A)
+        srt = np.sort(d[got])
+        # chairs round a table all stand right by it (the next one within ADJACENT): ask which
+        if srt[1] > ADJACENT and srt[1] >= max(srt[0] + 0.3, 1.5 * srt[0]):
+            return got & (d <= srt[0] + 1e-9)
         return got
 
     def _relatively_near(self, S: np.ndarray, A: np.ndarray) -> np.ndarray:
@@ -436,6 +454,8 @@ class Evaluator:
             k = n - 1 if n > 0 else len(groups) + n
             if 0 <= k < len(groups):
                 return groups[k][np.isin(groups[k], S)]
+        if n < 0 and c.at_side:
+            n = -n  # "the last one on the right" is the rightmost: the end of the row on that side
         k = n - 1 if n > 0 else len(srt) + n
         if not 0 <= k < len(srt):
             self.note(f"there are only {len(srt)} to count, so I cannot take the {c.text} one")

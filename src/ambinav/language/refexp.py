@@ -42,6 +42,8 @@ class Constraint:
     # a superlative said after an anchor's noun ("the stool next to the counter closest to you"):
     # attached to the anchor, but it may describe the target; the evaluator decides
     trailing: bool = False
+    # an ordinal said with a side ("the last one on the right"): counted from that side's end
+    at_side: bool = False
 
     @property
     def selects(self) -> bool:
@@ -68,6 +70,7 @@ class NP:
     one: bool = False
     count: int | None = None
     constraints: list[Constraint] = field(default_factory=list)
+    definite: bool = False  # "the chair", "that one": one particular thing, not "a chair"
 
     @property
     def has_head(self) -> bool:
@@ -238,6 +241,8 @@ class _Parser:
         self.add(Constraint("ord", t.value, order="listing", text=t.text))
 
     def on_num(self, t: Token, i: int) -> None:
+        if self.prev_sig == "of" or [x.text for x in self.toks[max(0, i - 2):i]] == ["of", "the"]:
+            return  # "the closer of the two": how many there are to choose from, not how many to take
         nk = self.next_kind(i)
         if nk == "super":
             self.pending_count = t.value
@@ -266,7 +271,7 @@ class _Parser:
                 return
         for c in self.pending + self.head.constraints:
             if c.kind == "ord" and c.order == "listing" and not c.anchors and t.value in ("left", "right", "front", "back"):
-                c.order = t.value  # "the second one on the left"
+                c.order, c.at_side = t.value, True  # "the second one on the left"
                 return
         # viewer positions describe the target, not an anchor ("the chair at the head of the table on the left")
         c = Constraint("pos", t.value, text=t.text)
@@ -380,6 +385,14 @@ class _Parser:
             owner.constraints.append(Constraint("super", ("distance", -1), anchors=[self.anchor],
                                                 text=f"{self.prev_word} {t.text}"))
 
+    def _definite(self, i: int) -> bool:
+        """True when the noun at token ``i`` follows 'the', 'this' or 'that' (past its modifiers)."""
+        for t in reversed(self.toks[:i]):
+            if t.kind in ("color", "adj", "style", "pos", "super"):
+                continue
+            return t.text in ("the", "this", "that")
+        return False
+
     def _opens(self, i: int) -> bool:
         """True when only hesitations stand before token ``i`` ("uh, on the table")."""
         return all(t.kind == "comma" or t.text in _OPENERS for t in self.toks[:i])
@@ -440,7 +453,8 @@ class _Parser:
                 return
             # A second noun with no relation between: treat it as a new anchor of 'near' ('from' it:
             # where it is taken from, "the bowl from the table")
-            c = Constraint("rel", "taken_from", text="from") if self.prep == "from" and self.anchor is None \
+            c = Constraint("rel", "taken_from", text="from") if "from" in (self.prep, self.prev_sig) \
+                and self.anchor is None \
                 else Constraint("rel", "near", text="")
             self.owner().constraints.append(c)
             self.open_anchor(c)
@@ -448,6 +462,7 @@ class _Parser:
         if np.has_head and (np.viewer or np.ids):
             return
         np.categories, np.noun, np.plural = cats, noun, plural
+        np.definite = self._definite(i)
         if self.neg and np is self.head:
             self.neg = None
         self.set_head(np, t)
@@ -511,6 +526,7 @@ class _Parser:
         np = self.cur()
         if not np.has_head:
             np.one, np.plural = True, bool(t.value)
+            np.definite = self._definite(i)
             self.flush(np)
 
 
