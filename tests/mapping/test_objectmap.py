@@ -36,6 +36,23 @@ def test_malformed_maps_name_the_fault(tmp_path, text, needle):
         ObjectMap.load(p)
 
 
+@pytest.mark.parametrize("field, needle", [
+    ({"attributes": [1]}, r"attributes: expected an object of name: value"),  # was a TypeError
+    ({"footprint": [[0, 0], [1]]}, r"footprint: expected a list of at least 3 \[x, y\] points"),  # ValueError
+    ({"footprint": "x"}, "footprint: expected a list of at least 3"),
+    ({"size": [-1, 1, 1]}, "size: extents must not be negative"),
+    ({"color": ["red"]}, "color: expected a colour name"),
+    ({"views": [{"sweep": "p1", "view": 0, "bbox": [0, 0, float("nan"), 5]}]}, r"views\[0\]: needs sweep, view and bbox"),
+    ({"views": [{"sweep": "p1", "view": 0, "bbox": [0, 0, 5]}]}, r"views\[0\]: needs sweep, view and bbox"),
+    ({"id": " "}, "'id' and 'category' must not be empty"),
+    ({"category": ""}, "'id' and 'category' must not be empty"),
+])
+def test_malformed_optional_fields_name_the_field(field, needle):
+    obj = {"id": "chair1", "category": "chair", "center": [1, 2, 0.4], **field}
+    with pytest.raises(InputError, match=needle):
+        ObjectMap.from_dict({"objects": [obj]})
+
+
 def test_unknown_id_is_not_found():
     with pytest.raises(NotFoundError, match="piano1"):
         ObjectMap().get("piano1")

@@ -92,7 +92,9 @@ class MapObject:
         for key in ("id", "category", "center"):
             if key not in d or d[key] is None:
                 raise InputError(f"{where}: missing required field {key!r}.")
-        oid = str(d["id"])
+        oid = str(d["id"]).strip()
+        if not oid or not str(d["category"]).strip():
+            raise InputError(f"{where}: 'id' and 'category' must not be empty.")
         where = f"{where} ({oid})"
         center = _vector(d["center"], (2, 3), f"{where}.center")
         if center.shape[0] == 2:
@@ -100,20 +102,29 @@ class MapObject:
         size = None if d.get("size") is None else _vector(d["size"], (2, 3), f"{where}.size")
         if size is not None and size.shape[0] == 2:
             size = np.array([size[0], size[1], 0.0])
+        if size is not None and (size < 0).any():
+            raise InputError(f"{where}.size: extents must not be negative, got {d['size']!r}.")
         views = []
         for j, v in enumerate(d.get("views") or []):
             try:
-                views.append(ViewRef(str(v["sweep"]), int(v["view"]), [float(x) for x in v["bbox"]]))
+                ref = ViewRef(str(v["sweep"]), int(v["view"]), [float(x) for x in v["bbox"]])
             except (KeyError, TypeError, ValueError):
-                raise InputError(f"{where}.views[{j}]: needs sweep, view and bbox [x1, y1, x2, y2].") from None
-        fp = d.get("footprint")
+                ref = None
+            if ref is None or len(ref.bbox) != 4 or not all(map(math.isfinite, ref.bbox)):
+                raise InputError(f"{where}.views[{j}]: needs sweep, view and bbox [x1, y1, x2, y2].")
+            views.append(ref)
+        color, attributes = d.get("color"), d.get("attributes") or {}
+        if color is not None and not isinstance(color, str):
+            raise InputError(f"{where}.color: expected a colour name, got {color!r}.")
+        if not isinstance(attributes, dict):
+            raise InputError(f"{where}.attributes: expected an object of name: value, got {attributes!r}.")
+        fp = None if d.get("footprint") is None else _polygon(d["footprint"], f"{where}.footprint")
         return cls(
             id=oid, category=str(d["category"]).strip().lower(), center=center, size=size,
             yaw=_opt_float(d.get("yaw"), f"{where}.yaw"), front=_opt_float(d.get("front"), f"{where}.front"),
-            color=None if d.get("color") is None else str(d["color"]).lower(),
-            attributes=dict(d.get("attributes") or {}), score=_opt_float(d.get("score"), f"{where}.score"),
-            views=views, footprint=None if fp is None else np.asarray(fp, dtype=float).reshape(-1, 2),
-            extra={k: v for k, v in d.items() if k not in _KNOWN},
+            color=None if color is None else color.lower(),
+            attributes=dict(attributes), score=_opt_float(d.get("score"), f"{where}.score"),
+            views=views, footprint=fp, extra={k: v for k, v in d.items() if k not in _KNOWN},
         )
 
 
@@ -231,6 +242,17 @@ def _vector(value, lengths: tuple[int, ...], where: str) -> np.ndarray:
         raise InputError(f"{where}: expected a list of numbers, got {value!r}.") from None
     if arr.shape[0] not in lengths or not np.all(np.isfinite(arr)):
         raise InputError(f"{where}: expected {' or '.join(map(str, lengths))} finite numbers, got {value!r}.")
+    return arr
+
+
+def _polygon(value, where: str) -> np.ndarray:
+    """(n, 2) finite points, n >= 3."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        arr = np.zeros((0,))
+    if arr.ndim != 2 or arr.shape[1] != 2 or len(arr) < 3 or not np.all(np.isfinite(arr)):
+        raise InputError(f"{where}: expected a list of at least 3 [x, y] points, got {value!r}.")
     return arr
 
 
