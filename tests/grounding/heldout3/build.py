@@ -84,6 +84,11 @@ def meeting2(g: Geo) -> list:
              sorted(c for t in g.cat("table", "wood") for c in g.on(g.cat("cup"), t)))]),
         ("A", ["style", "closest-to", "window"], [
             ("Could you go to the four-legged chair closest to the window?", g.nearest(low, "window1"))]),
+        ("B", ["left-of", "anchor-by-content", "farther"], [
+            ("Go to the chair on the left side of the table with the cup.",
+             [c for c in g.within(chairs, "table3", 1.0) if g.lateral(c) > g.lateral("table3")]),
+            ("The one farther from you.", g.farthest_from_robot(
+                [c for c in g.within(chairs, "table3", 1.0) if g.lateral(c) > g.lateral("table3")]))]),
         ("A", ["near", "umbrella"], [
             ("Go to the chair near the umbrella.", g.nearest(chairs, "umbrella1"))]),
     ]
@@ -149,6 +154,28 @@ def lobby(g: Geo) -> list:
             ("I need to water a plant.", plants),
             ("The one at the back, in the corner.", ["pottedplant3"])]),
         ("A", ["time", "left"], [("In ten minutes, go to the suitcase on your left.", g.leftmost(g.cat("suitcase")))]),
+        ("A", ["right", "relative-clause", "farther"], [
+            ("Go to the armchair on the right that's farther from you.",
+             g.farthest_from_robot([a for a in arm if g.lateral(a) < 0]))]),
+        ("A", ["left-of", "door"], [("Go to the plant to the left of the door.",
+                                     [p for p in by_entrance if g.lateral(p) > g.lateral("door1")])]),
+        ("A", ["right-of", "synonym"], [("the potted plant right of the entrance",
+                                         [p for p in by_entrance if g.lateral(p) < g.lateral("door1")])]),
+        ("A", ["between", "multi-word-anchor"], [
+            ("Go to the suitcase between the door and the luggage cart.",
+             g.between(g.cat("suitcase"), "door1", "luggagecart1"))]),
+        ("A", ["behind", "front-known", "colour-anchor"], [
+            ("Go to the lamp behind the brown sofa.",
+             [f for f in g.cat("floor lamp") if g.dist(f, "sofa2") < 2.0 and g.xy(f)[0] > g.xy("sofa2")[0]])]),
+        ("A", ["behind", "front-known", "colour-anchor"], [
+            ("the floor lamp behind the gray couch",
+             [f for f in g.cat("floor lamp") if g.dist(f, "sofa1") < 2.0 and g.xy(f)[0] < g.xy("sofa1")[0]])]),
+        ("B", ["in-front", "front-known", "nearest"], [
+            ("Go to the armchair in front of the brown sofa.", [a for a in arm if g.xy(a)[0] < 10.0 and g.dist(a, "sofa2") < 3.0]),
+            ("The one nearer the reception desk.", g.nearest(
+                [a for a in arm if g.xy(a)[0] < 10.0 and g.dist(a, "sofa2") < 3.0], "receptiondesk1"))]),
+        ("A", ["typo", "colour"], [("Go to the gren armchair.", g.cat("armchair", "green"))]),
+        ("A", ["typo", "multi-word"], [("plz go to the recepton desk", g.cat("reception desk"))]),
         ("A", ["polite", "multi-word"], [("Hi robot! Could you go over to the luggage cart?", g.cat("luggage cart"))]),
         ("A", ["no-category", "on", "colour-anchor"], [
             ("Bring me whatever is on the black coffee table.", g.on(list(g.objs), "coffeetable2"))]),
@@ -215,6 +242,24 @@ def workshop(g: Geo) -> list:
         ("A", ["in-front", "colour-anchor"], [
             ("Go to the stool in front of the gray workbench.",
              [s for s in g.within(stools, "workbench2", 1.0) if g.ahead(s) < g.ahead("workbench2")])]),
+        ("A", ["nested", "at", "left"], [
+            ("Go to the stool at the wooden workbench on the left.",
+             g.nearest(stools, g.leftmost(g.cat("workbench", "wood"))[0]))]),
+        ("A", ["behind", "colour-anchor"], [
+            ("Go to the workbench behind the gray one.",
+             [w for w in wb if abs(g.lateral(w) - g.lateral("workbench2")) < 1.0 and g.ahead(w) > g.ahead("workbench2")])]),
+        ("B", ["on-floor", "colour"], [
+            ("go to the toolbox on the floor", [t for t in tb if g.objs[t]["center"][2] < 0.3]),
+            ("the blue one", g.cat("toolbox", "blue"))]),
+        ("A", ["corner", "multi-word"], [("Go to the fire extinguisher in the corner.", ["fireextinguisher2"])]),
+        ("A", ["farthest-from", "door"], [("the stool farthest from the door", g.farthest(stools, "door1"))]),
+        ("A", ["ordinal", "last", "right"], [("Go to the last stool on the right.", g.rightmost(stools))]),
+        ("A", ["negation", "behind", "colour"], [
+            ("Go to the red stool that is not behind the blue workbench.",
+             [s for s in g.cat("stool", "red") if g.ahead(s) < g.ahead("workbench4")])]),
+        ("A", ["closest-to", "multi-word-anchor"], [
+            ("Go to the workbench closest to the drill press.", g.nearest(wb, "drillpress1"))]),
+        ("A", ["on", "colour-anchor"], [("Go to the laptop on the white desk.", g.on(g.cat("laptop"), "desk1"))]),
         ("A", ["single", "ladder"], [("Can you go over to the ladder?", g.cat("ladder"))]),
         ("B", ["colour", "filler"], [
             ("um, go to the trash can", g.cat("trash can")),
@@ -278,6 +323,18 @@ def classroom(g: Geo) -> list:
         ("B", ["colour", "farthest-from-you"], [
             ("go to the blue backpack", g.cat("backpack", "blue")),
             ("the one farthest from you", g.farthest_from_robot(g.cat("backpack", "blue")))]),
+        ("B", ["on", "id-anchor", "colour"], [
+            ("go to the book on table15", g.on(books, "table15")),
+            ("the red one", sorted(set(g.on(books, "table15")) & set(g.cat("book", "red"))))]),
+        ("A", ["closest-to"], [("go to the chair closest to the cabinet", g.nearest(chairs, "cabinet1"))]),
+        ("A", ["farthest-from", "door"], [("Go to the window farthest from the door.", g.farthest(g.cat("window"), "door1"))]),
+        ("A", ["by", "plural-anchor"], [("Go to the backpack by the windows.",
+                                         g._best(bps, lambda b: abs(g.xy(b)[0]), 0.5, "by the windows"))]),
+        ("B", ["negation", "colour", "correction"], [
+            ("go to a backpack", bps),
+            ("not the black ones", sorted(set(bps) - set(black_bp))),
+            ("the orange one", g.cat("backpack", "orange")),
+            ("sorry, I meant the blue one closer to you", g.closest_to_robot(g.cat("backpack", "blue")))]),
         ("A", ["id-anchor", "on"], [("Go to the cup on table4.", g.on(cups, "table4"))]),
     ]
 
@@ -336,6 +393,15 @@ def cafeteria(g: Geo) -> list:
         ("B", ["colour", "closest-to-you", "terse"], [
             ("blue chair", g.cat("chair", "blue")),
             ("closest one", g.closest_to_robot(g.cat("chair", "blue")))]),
+        ("A", ["with", "colour-anchor"], [
+            ("Go to the counter with the red bottle on it.", g.supports(g.cat("counter"), g.cat("bottle", "red")[0]))]),
+        ("A", ["on", "shape-anchor"], [
+            ("Go to the mug on the round table.", sorted(m for t in round_t for m in g.on(mugs, t)))]),
+        ("A", ["closest-to", "tv"], [("go to the plant closest to the TV", g.nearest(g.cat("potted plant"), "tv1"))]),
+        ("A", ["colour", "closest-to", "tv"], [("Go to the red chair closest to the TV.", g.nearest(g.cat("chair", "red"), "tv1"))]),
+        ("B", ["colour", "closest-to-you"], [
+            ("Go to the black backpack", g.cat("backpack", "black")),
+            ("the one closest to you", g.closest_to_robot(g.cat("backpack", "black")))]),
         ("A", ["colour", "gray"], [("Go to the gray chair.", g.cat("chair", "gray"))]),
         ("B", ["negation", "colour"], [
             ("go to the trash can", g.cat("trash can")),
