@@ -225,26 +225,86 @@ def right_of(ix: MapIndex, P, A):
     return _side(ix, P, A, -1.0)
 
 
+FACING_DEG = 35.0  # the anchor's centre this far off an object's front still counts as faced
+FURNITURE_M2 = 0.3  # footprint from which a thing blocks a view or stops a front's ray
+FACING_REACH = 3.0  # m: how far a front's ray looks for what it meets
+
+
 def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
-    """P turned towards (or away from) some anchor: within 50 degrees, or with ``strict`` (for what
-    the robot says itself) pointing at the anchor as it spans P's view, give or take 15 degrees."""
+    """P turned towards (or away from) some anchor: the anchor's centre within FACING_DEG of P's
+    front with no furniture in between, or the anchor is the first furniture P's front runs into
+    (a chair at a long table faces it wherever along it it sits). ``strict`` (for what the robot
+    says itself) also wants the anchor within its apparent span of the front, give or take 15 degrees."""
     f = ix.front[P]
     known = ~np.isnan(f)
     if not known.any():
         raise Unsupported("the map does not say which way the objects face")
     d = ix.xy[A][None] - ix.xy[P][:, None]  # (p, a, 2)
     dist = np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-6)
-    f = np.nan_to_num(f)
-    c = (d[..., 0] * np.cos(f)[:, None] + d[..., 1] * np.sin(f)[:, None]) / dist  # cos of the bearing off the front
+    f = np.nan_to_num(f) + (np.pi if away else 0.0)
+    u = np.stack([np.cos(f), np.sin(f)], axis=-1)  # (p, 2) the direction looked in
+    c = (d[..., 0] * u[:, None, 0] + d[..., 1] * u[:, None, 1]) / dist  # cos of the bearing off the front
+    ok = c > np.cos(np.radians(FACING_DEG))
+    if ok.any():
+        pi, ai = np.nonzero(ok)
+        ok[pi, ai] = ~_blocked(ix, P[pi], A[ai])
+    first = _first_hit(ix, P, u)  # (p,) index into ix, -1 for none
+    ok |= first[:, None] == A[None]
     if strict:
         span = np.arctan2(ix.half[A].max(axis=1)[None], dist)
-        cos_tol = np.cos(np.minimum(span + np.radians(15), np.radians(50)))
-    else:
-        cos_tol = np.cos(np.radians(50))
-    ok = (c < -cos_tol) if away else (c > cos_tol)
+        ok &= c > np.cos(np.minimum(span + np.radians(15), np.radians(50)))
     ok &= known[:, None]
     ok[P[:, None] == A[None]] = False
     return ok.any(axis=1)
+
+
+def _ray_boxes(ix: MapIndex, O, U, B):
+    """Entry distance of rays from ``O (k, 2)`` along unit ``U (k, 2)`` into the footprints of ``B``:
+    ``(k, m)`` metres, inf where a ray misses (slab test in each box's frame; 0 when it starts inside)."""
+    lo = ix.to_local(O, B)  # (k, m, 2)
+    c, s = np.cos(ix.yaw[B]), np.sin(ix.yaw[B])
+    du = np.stack([c * U[:, None, 0] + s * U[:, None, 1], -s * U[:, None, 0] + c * U[:, None, 1]], axis=-1)
+    du = np.where(np.abs(du) < 1e-9, 1e-9, du)
+    h = ix.half[B][None]
+    t1, t2 = (-h - lo) / du, (h - lo) / du
+    t_in = np.minimum(t1, t2).max(axis=-1)
+    t_out = np.maximum(t1, t2).min(axis=-1)
+    t_in = np.maximum(t_in, 0.0)
+    return np.where(t_out >= t_in, t_in, np.inf)
+
+
+def _furniture(ix: MapIndex):
+    key = "furniture"
+    if key not in ix.memo:
+        ix.memo[key] = np.flatnonzero(ix.has_size & (ix.size[:, 0] * ix.size[:, 1] >= FURNITURE_M2)
+                                       & (ix.size[:, 2] >= 0.1))  # a rug stops no view
+    return ix.memo[key]
+
+
+def _blocked(ix: MapIndex, P, A):
+    """(k,) True where furniture other than P[i] and A[i] stands on the line between their centres."""
+    B = _furniture(ix)
+    if not len(B) or not len(P):
+        return np.zeros(len(P), bool)
+    d = ix.xy[A] - ix.xy[P]
+    L = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-6)
+    t = _ray_boxes(ix, ix.xy[P], d / L[:, None], B)
+    t[(B[None] == P[:, None]) | (B[None] == A[:, None])] = np.inf
+    # what is no lower than the anchor hides it (a table hides a coffee table, not the bookshelf beyond)
+    t[ix.top[B][None] < ix.top[A][:, None] - 0.05] = np.inf
+    return (t < 0.95 * L[:, None]).any(axis=1)
+
+
+def _first_hit(ix: MapIndex, P, U):
+    """(p,) the first furniture the ray from each of P along ``U (p, 2)`` meets within FACING_REACH, -1 for none."""
+    B = _furniture(ix)
+    if not len(B):
+        return np.full(len(P), -1)
+    t = _ray_boxes(ix, ix.xy[P], U, B)
+    t[B[None] == P[:, None]] = np.inf
+    k = t.argmin(axis=1)
+    hit = t[np.arange(len(P)), k] <= FACING_REACH
+    return np.where(hit, B[k], -1)
 
 
 def facing_point(ix: MapIndex, P, xy: np.ndarray, away: bool = False):

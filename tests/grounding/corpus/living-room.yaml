@@ -4,7 +4,9 @@
 map: living-room.json
 dialogues:
 - ["Go to the couch => sofa1 sofa2", "the grey one => sofa1"]
-- ["Go to the sofa facing the tv => sofa1 sofa2", "the brown one => sofa2"]
+# facing: within 35 degrees of the front (sofa2 turns 37 degrees from the tv), as both held-out corpora judge it
+- ["Go to the sofa facing the tv => sofa1"]
+- ["Go to the sofa facing the armchair => sofa2", "no, the grey one => sofa1"]
 - ["Go to the screen => tv1"]
 - ["Turn on the tv => tv1"]
 - ["Switch the television off at 9 pm => tv1"]

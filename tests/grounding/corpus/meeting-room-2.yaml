@@ -23,7 +23,7 @@ dialogues:
 - ["Go to the brown tables => t1 t3", "the one on the right => t3"]
 - ["Go to the table by the window => t1"]
 - ["the table between the brown tables => t2"]
-- ["Go to the chair facing the door => s4 s5 s10"]
+- ["Go to the chair facing the door => s5 s10"]  # s4 turns 45 degrees from it
 - ["Go to the high chair => s7 s10", "the one by the window => s7 s10", "the one farthest from you => s10"]
 - ["go to s4 => s4"]
 - ["Go to the chair => @chair", "not the black ones => s9"]
