@@ -2,9 +2,11 @@
 
     .venv/bin/python benchmarks/speech_wer.py                       # ~120 turns, 4 voices, clean/20/10 dB
     .venv/bin/python benchmarks/speech_wer.py --limit 40 --snr clean --json
+    .venv/bin/python benchmarks/speech_wer.py --corpus tests/grounding/heldout2/corpus.jsonl --snr clean
 
 The turns come from the grounding corpus (tests/grounding/corpus, read-only here; the domain model
-is built from the map and the parser's vocabulary, never from these dialogues). Each dialogue is
+is built from the map and the parser's vocabulary, never from these dialogues; its phrase weights
+were set while reading this corpus's errors, so the held-out corpora give the unbiased figure). Each dialogue is
 spoken by espeak-ng in one of several voices and speeds, white noise is added at each SNR, and
 every engine transcribes it. Reported per engine and SNR: word error rate (spoken-form
 normalisation, speech.wer), the share of turns with no speech found, and the share of dialogues
@@ -25,13 +27,36 @@ VOICES = ["en-us", "en-us+f2", "en-us+klatt", "en-us+f4", "en-us+m1"]  # US Engl
 SPEEDS = [150, 175, 130]
 
 
+def load_jsonl(path: Path) -> list[dict]:
+    """A held-out corpus file: one dialogue a line, ``map`` relative to the file, ``turns[].text``."""
+    from ambinav.geometry.camera import Pose2D
+    from ambinav.mapping.objectmap import ObjectMap
+
+    maps: dict[str, ObjectMap] = {}
+    out = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if not line.strip():
+            continue
+        item = json.loads(line)
+        if item["map"] not in maps:
+            maps[item["map"]] = ObjectMap.load(path.parent / item["map"])
+        omap = maps[item["map"]]
+        vp = item.get("viewpoint")
+        out.append({"file": item["map"], "map": omap, "turns": [(t["text"], None) for t in item["turns"]],
+                    "viewpoint": Pose2D.parse(vp) if vp else omap.viewpoint()})
+    return out
+
+
 def dialogues(folder: Path, limit: int) -> list[dict]:
-    """Corpus dialogues in English with spoken turns, spread over the files, up to ``limit`` turns."""
+    """Corpus dialogues in English with spoken turns, spread over the files, up to ``limit`` turns.
+
+    ``folder`` is a folder of corpus YAML files (ambinav.grounding.corpus) or a ``.jsonl`` file.
+    """
     from ambinav.grounding.corpus import load_corpus
     from ambinav.language.vocab import is_mostly_foreign
 
     by_file: dict[str, list[dict]] = {}
-    for d in load_corpus(folder):
+    for d in (load_jsonl(folder) if folder.suffix == ".jsonl" else load_corpus(folder)):
         texts = [t for t, _ in d["turns"]]
         if all(t.strip() and t.isascii() and not is_mostly_foreign(t) for t in texts):
             by_file.setdefault(d["file"], []).append(d)

@@ -70,6 +70,10 @@ TIMES = [("now", 3), ("right now", 1), ("tomorrow", 2), ("tomorrow morning", 2),
 # Determiners: people say "the"; "that window" is rare in a request and easily misheard for "the".
 DETS = [("the", 12), ("a", 2), ("that", 0.3), ("this", 0.3), ("my", 0.2)]
 ANCHOR_DETS = [("the", 20), ("a", 1), ("that", 0.2)]
+ONE_OF = [("one of the", 3), ("any of the", 1), ("either of the", 0.5)]
+COMPARATIVES = [("nearer", 2), ("closer", 2), ("farther", 1), ("further", 1), ("bigger", 1), ("smaller", 1),
+                ("taller", 1), ("higher", 1), ("lower", 1), ("longer", 0.5), ("left", 1), ("right", 1),
+                ("other", 2)]
 SIZES = ["high", "tall", "low", "short", "big", "large", "small", "little", "long", "wide", "narrow"]
 
 
@@ -138,7 +142,7 @@ class _Sampler:
 
     def noun(self, plural: bool = False) -> str:
         n = self.pick(self.nouns)
-        return lx.plural(n) if plural else n
+        return lx.plural(n) if plural and not n.endswith("s") else n
 
     def modifier(self) -> str:
         r = self.rng.random()
@@ -229,6 +233,35 @@ class _Sampler:
             body = f"{self.pick(['not', 'not the', 'no not the'])} {self.modifier()} {self.pick(['one', 'ones'])}"
         return f"{lead} {body}"
 
+    def answer(self) -> str:
+        """Short answers to the robot's question: "purple", "the mug please", "one of the blue ones"."""
+        r = self.rng.random()
+        if r < 0.2:
+            body = self.noun()
+        elif r < 0.35:
+            body = f"{self.pick(self.colours)} {self.noun()}" if self.p(0.6) else f"{self.pick(self.adjs)} {self.noun()}"
+        elif r < 0.5:
+            body = self.pick(self.colours) if self.p(0.7) else self.pick(self.adjs)
+        elif r < 0.6:
+            body = f"{self.pick(['the', 'a'])} {self.noun()}"
+        elif r < 0.72:
+            body = f"{self.pick(ONE_OF)} {self.modifier()} {self.pick([('ones', 3), (self.noun(plural=True), 1)])}"
+        elif r < 0.84:
+            body = (f"the {self.pick([('one', 3), (self.noun(), 1)])} {self.pick(['that is', 'thats', 'which is'])} "
+                    f"{self.pick(self.colours) if self.p(0.6) else self.pick(self.adjs)}")
+        elif r < 0.92:
+            body = f"the {self.pick(COMPARATIVES)} one"
+        else:
+            body = f"{self.pick(['whichever is', 'whichever', 'the one'])} {self.pick(self.supers)} to {self.anchor()}"
+        lead = self.pick([("", 10), ("um", 1), ("uh", 1), ("er", 0.5), ("oh", 0.5), ("i mean", 1), ("a", 1)])
+        return f"{lead} {body} {self.pick([('', 10), ('please', 2), ('thanks', 1), ('thank you', 0.5)])}"
+
+    def counted(self) -> str:
+        """Groups named by number: "between the two red ones", "the other two", "both tables"."""
+        group = f"{self.pick([('the two', 4), ('both', 1), ('the other two', 1), ('the three', 1)])} "
+        group += f"{self.modifier() + ' ' if self.p(0.5) else ''}{self.pick([('ones', 2), (self.noun(plural=True), 2)])}"
+        return f"{self.pick([('the one', 3), (self.np(), 2)])} {self.pick(['between', 'next to', 'near', 'in front of'])} {group}"
+
     def short(self) -> str:
         r = self.rng.random()
         if r < 0.45:
@@ -243,7 +276,7 @@ class _Sampler:
 def domain_corpus(omap: ObjectMap | None = None, n: int = 8000, seed: int = 0) -> list[str]:
     """Sentences a user could say to this robot about this map (lowercase words, no punctuation)."""
     s = _Sampler(omap, seed)
-    kinds = [s.command] * 45 + [s.follow_up] * 40 + [s.short] * 15
+    kinds = [s.command] * 42 + [s.follow_up] * 36 + [s.answer] * 6 + [s.counted] * 2 + [s.short] * 14
     out = []
     for _ in range(n):
         text = s.rng.choice(kinds)()
