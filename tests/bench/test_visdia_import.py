@@ -113,10 +113,24 @@ def test_bad_input_gets_one_sentence(tmp_path, visdia):
     with pytest.raises(InputError, match="line 2.*not numbers"):
         import_visdia(visdia / "Meeting_room_I", tmp_path / "out")
     bad.write_text("Objects,x-coordinate,y-coordinate\nchair_7,1,2\n")
-    (visdia / "Meeting_room_I" / "Type_B.csv").write_text(
-        "Question,First Dialogue Turn,Object Count (1st Turn)\n1,Go to the chair.,many\n")
-    with pytest.raises(InputError, match="not a whole number"):
-        import_visdia(visdia / "Meeting_room_I", tmp_path / "out")
+
+
+def test_a_bad_row_is_skipped_with_its_line_and_the_rest_imported(tmp_path, visdia):
+    space = visdia / "Meeting_room_I"
+    (space / "Type_B.csv").write_text(
+        "Question,First Dialogue Turn,Object Count (1st Turn),Second Dialogue Turn,Object Count (2dn Turn)\n"
+        "1,Go to the chair.,many,,\n"
+        "2,,,The one by the table.,1\n"
+        "3,Go to the chair.,2,The one by the whiteboard.,1\n")
+    with (space / "Type_A.csv").open("a") as f:
+        f.write("3,chair 99,Go to the chair.,,\n4,,Go to the chair.,,\n")
+    ds = import_visdia(space, tmp_path / "out")
+    assert sorted(it.id for it in ds.items) == ["meeting-room-1-a-1", "meeting-room-1-a-2", "meeting-room-1-b-3"]
+    warnings = ds.extra["warnings"]
+    assert any("Type_B.csv: line 2: object count 'many'" in w and w.endswith("skipped") for w in warnings)
+    assert any("Type_B.csv: line 3: a dialogue turn is empty before the last one; skipped" in w for w in warnings)
+    assert any("Type_A.csv: line 4: ground truth 'chair 99' is not in" in w for w in warnings)
+    assert any("Type_A.csv: line 5: the ground truth is empty; skipped" in w for w in warnings)
 
 
 def test_an_imported_dataset_runs_with_counts_marked(visdia, tmp_path):
@@ -130,3 +144,10 @@ def test_an_imported_dataset_runs_with_counts_marked(visdia, tmp_path):
     row = next(r for r in report["items"] if r["type"] == "B")
     assert row["truth"] is None and row["metrics"]["not_computable"] == ["AR", "NS", "T"]
     assert len(row["predictions"]) == 2
+
+
+def test_nothing_importable_is_an_error(tmp_path, visdia):
+    space = visdia / "Meeting_room_I"
+    (space / "Type_A.csv").write_text("Question,Ground Truth,First Dialogue Turn\n1,chair 42,Go to the chair.\n")
+    with pytest.raises(InputError, match=r"no dialogue could be imported \(.*'chair 42' is not in"):
+        import_visdia(space, tmp_path / "out")

@@ -86,6 +86,9 @@ def import_visdia(src: str | Path, out: str | Path, name: str = "visdia") -> Dat
         seen[it.id] = seen.get(it.id, 0) + 1
         if seen[it.id] > 1:
             it.id = f"{it.id}-{seen[it.id]}"
+    if not items:
+        raise InputError(f"{src}: no dialogue could be imported"
+                         + (f" ({'; '.join(warnings)})." if warnings else "."))
     ds = Dataset(name, items, 1, root, {"source": "visdia", "warnings": warnings} if warnings else {"source": "visdia"})
     save_dataset(ds, ds_path)
     return ds
@@ -255,17 +258,20 @@ def _dialogues(path: Path, space: str, map_rel: str, ids: set[str],
         n_turns = len(texts) - next((i for i, t in enumerate(reversed(texts)) if t), len(texts))
         if n_turns == 0:
             continue
+        # a bad row is skipped with a note naming its line; the other rows are still imported
         if any(not t for t in texts[:n_turns]):
-            raise InputError(f"{path}: line {line}: a dialogue turn is empty before the last one.")
+            notes.append(f"{path.name}: line {line}: a dialogue turn is empty before the last one; skipped")
+            continue
         qid = row[q_col].strip() if q_col is not None and row[q_col].strip() else str(line - 1)
         item_id = f"{prefix}-{object_id(qid) or line - 1}"
         if kind == "A":
             raw = row[gt_col].strip()
-            if not raw:
-                raise InputError(f"{path}: line {line}: the ground truth is empty.")
             target = object_id(raw)
-            if target not in ids:
-                notes.append(f"{path.name}: line {line}: ground truth {raw!r} is not in {COORDS_FILE}")
+            if not raw or target not in ids:
+                notes.append(f"{path.name}: line {line}: "
+                             + (f"ground truth {raw!r} is not in {COORDS_FILE}" if raw else "the ground truth is empty")
+                             + "; skipped")
+                continue
             turns = [Turn(t, [target]) for t in texts[:n_turns]]
         else:
             target = None
@@ -273,8 +279,12 @@ def _dialogues(path: Path, space: str, map_rel: str, ids: set[str],
             for t, c in zip(texts[:n_turns], count_cols[:n_turns], strict=True):
                 val = row[c].strip()
                 if not val.isdigit():
-                    raise InputError(f"{path}: line {line}: object count {val!r} of {t!r} is not a whole number.")
+                    notes.append(f"{path.name}: line {line}: object count {val!r} of {t!r} is not a whole number; "
+                                 "skipped")
+                    break
                 turns.append(Turn(t, None, int(val)))
+            if len(turns) < n_turns:
+                continue
         items.append(Item(item_id, space, kind, target, turns, snapshot_point="p1", map=map_rel,
                           extra={"question": qid, "source": path.name, "images": images}))
     return items, notes
