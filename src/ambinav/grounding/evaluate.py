@@ -358,6 +358,12 @@ class Evaluator:
     def _between(self, c, S):
         if not c.anchors:
             return None
+        if len(c.anchors) == 1 and c.anchors[0].one and not c.anchors[0].ids:
+            # "between the two red ones", "between the other two": of the candidates themselves
+            a = c.anchors[0]
+            A = self.apply(a.constraints, self.base(a, S), a)
+            if len(A) >= 2:
+                return rel.between(self.ix, S, A, A)
         if len(c.anchors) == 1:
             A, _ = self.anchor_set(c)
             if A is None:

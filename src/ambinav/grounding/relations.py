@@ -258,10 +258,10 @@ def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
     return ok.any(axis=1)
 
 
-def _ray_boxes(ix: MapIndex, O, U, B):
-    """Entry distance of rays from ``O (k, 2)`` along unit ``U (k, 2)`` into the footprints of ``B``:
+def _ray_boxes(ix: MapIndex, Q, U, B):
+    """Entry distance of rays from ``Q (k, 2)`` along unit ``U (k, 2)`` into the footprints of ``B``:
     ``(k, m)`` metres, inf where a ray misses (slab test in each box's frame; 0 when it starts inside)."""
-    lo = ix.to_local(O, B)  # (k, m, 2)
+    lo = ix.to_local(Q, B)  # (k, m, 2)
     c, s = np.cos(ix.yaw[B]), np.sin(ix.yaw[B])
     du = np.stack([c * U[:, None, 0] + s * U[:, None, 1], -s * U[:, None, 0] + c * U[:, None, 1]], axis=-1)
     du = np.where(np.abs(du) < 1e-9, 1e-9, du)

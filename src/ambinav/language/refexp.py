@@ -217,6 +217,10 @@ class _Parser:
         self.neg = "no" if t.text == "no" else "not"
 
     def on_corr(self, t: Token, i: int) -> None:
+        if self.open is not None and self.open.value == "between" and self.anchor is not None \
+                and not self.anchor.has_head:
+            self.anchor.one = self.anchor.plural = True  # "between the other two": the rest of them
+            return
         self.q.correction = t.value
         if t.value == "not_that":
             self.neg = None
@@ -444,6 +448,10 @@ class _Parser:
             return
         if np.has_head and np.categories:
             if self.prev_word == np.noun.split()[-1] if np.noun else False:
+                both = [c for c in cats if c in np.categories]
+                if both:  # "the computer screen": a screen that is a computer - the kinds both name
+                    np.categories, np.noun, np.plural = both, f"{np.noun} {noun}", plural
+                    return
                 # Noun-noun compound "the window seat": the first noun is a 'near' anchor.
                 first = NP(categories=np.categories, noun=np.noun, plural=np.plural)
                 np.categories, np.noun, np.plural = cats, noun, plural
