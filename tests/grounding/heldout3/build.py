@@ -89,6 +89,13 @@ def meeting2(g: Geo) -> list:
              [c for c in g.within(chairs, "table3", 1.0) if g.lateral(c) > g.lateral("table3")]),
             ("The one farther from you.", g.farthest_from_robot(
                 [c for c in g.within(chairs, "table3", 1.0) if g.lateral(c) > g.lateral("table3")]))]),
+        ("A", ["question", "on", "height"], [
+            ("Can you find me the laptop on the high table?", g.on(laptops, g.tallest(tables)[0]))]),
+        ("A", ["next-to", "colour-anchor"], [
+            ("Go to the bottle next to the black laptop.", g.nearest(bottles, g.cat("laptop", "black")[0]))]),
+        ("A", ["single", "grab"], [("go grab the umbrella", g.cat("umbrella"))]),
+        ("A", ["superlative", "longest"], [
+            ("Go to the longest table.", g._best(tables, lambda t: -max(g.objs[t]["size"][:2]), 0.3, "longest"))]),
         ("A", ["near", "umbrella"], [
             ("Go to the chair near the umbrella.", g.nearest(chairs, "umbrella1"))]),
     ]
@@ -174,6 +181,13 @@ def lobby(g: Geo) -> list:
             ("Go to the armchair in front of the brown sofa.", [a for a in arm if g.xy(a)[0] < 10.0 and g.dist(a, "sofa2") < 3.0]),
             ("The one nearer the reception desk.", g.nearest(
                 [a for a in arm if g.xy(a)[0] < 10.0 and g.dist(a, "sofa2") < 3.0], "receptiondesk1"))]),
+        ("A", ["beside", "colour-anchor"], [
+            ("Go to the armchair beside the green one.", g.nearest([a for a in arm if a != "armchair3"], "armchair3"))]),
+        ("A", ["polite", "single"], [("Would you mind heading to the TV?", g.cat("tv"))]),
+        ("B", ["right", "superlative-over-candidates"], [
+            ("go to an armchair", arm),
+            ("one of the two on the right", [a for a in arm if g.lateral(a) < 0]),
+            ("the closer of those", g.closest_to_robot([a for a in arm if g.lateral(a) < 0]))]),
         ("A", ["typo", "colour"], [("Go to the gren armchair.", g.cat("armchair", "green"))]),
         ("A", ["typo", "multi-word"], [("plz go to the recepton desk", g.cat("reception desk"))]),
         ("A", ["polite", "multi-word"], [("Hi robot! Could you go over to the luggage cart?", g.cat("luggage cart"))]),
@@ -260,6 +274,11 @@ def workshop(g: Geo) -> list:
         ("A", ["closest-to", "multi-word-anchor"], [
             ("Go to the workbench closest to the drill press.", g.nearest(wb, "drillpress1"))]),
         ("A", ["on", "colour-anchor"], [("Go to the laptop on the white desk.", g.on(g.cat("laptop"), "desk1"))]),
+        ("B", ["middle", "colour"], [
+            ("go to one of the black stools", black_stools),
+            ("the one in the middle", [g.left_to_right(black_stools)[1]])]),
+        ("A", ["indirect", "rambling"], [
+            ("I left my drill on one of the workbenches, could you go and get it", g.cat("drill"))]),
         ("A", ["single", "ladder"], [("Can you go over to the ladder?", g.cat("ladder"))]),
         ("B", ["colour", "filler"], [
             ("um, go to the trash can", g.cat("trash can")),
@@ -335,6 +354,11 @@ def classroom(g: Geo) -> list:
             ("not the black ones", sorted(set(bps) - set(black_bp))),
             ("the orange one", g.cat("backpack", "orange")),
             ("sorry, I meant the blue one closer to you", g.closest_to_robot(g.cat("backpack", "blue")))]),
+        ("A", ["question", "single"], [("Where's the laptop? Go there.", g.cat("laptop"))]),
+        ("A", ["beside", "colour-anchor"], [
+            ("go to the chair beside the wooden one", g.nearest([c for c in chairs if c != "chair4"], "chair4"))]),
+        ("A", ["next-to", "right-next-to"], [
+            ("Go to the table right next to the cabinet.", g.nearest(g.cat("table"), "cabinet1"))]),
         ("A", ["id-anchor", "on"], [("Go to the cup on table4.", g.on(cups, "table4"))]),
     ]
 
@@ -402,6 +426,13 @@ def cafeteria(g: Geo) -> list:
         ("B", ["colour", "closest-to-you"], [
             ("Go to the black backpack", g.cat("backpack", "black")),
             ("the one closest to you", g.closest_to_robot(g.cat("backpack", "black")))]),
+        ("B", ["looking-for", "colour", "on", "shape-anchor"], [
+            ("I'm looking for a mug.", mugs),
+            ("The red one on the round table.",
+             sorted(m for t in round_t for m in g.on(g.cat("mug", "red"), t)))]),
+        ("B", ["take", "colour", "on"], [
+            ("Take the yellow cup to the kitchen.", g.cat("cup", "yellow")),
+            ("The one on the counter.", sorted(c for k in g.cat("counter") for c in g.on(g.cat("cup", "yellow"), k)))]),
         ("A", ["colour", "gray"], [("Go to the gray chair.", g.cat("chair", "gray"))]),
         ("B", ["negation", "colour"], [
             ("go to the trash can", g.cat("trash can")),
