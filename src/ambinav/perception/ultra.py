@@ -13,6 +13,7 @@ names (a custom model's) are used as they are, lower-cased.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -52,6 +53,7 @@ def _weights(path: str | None, kind: str) -> str:
 def _first_line(e: Exception) -> str:
     """An exception as one short line (ultralytics' messages run to several, with advice)."""
     text = str(e).strip().splitlines()[0] if str(e).strip() else ""
+    text = re.sub(r"^(?:ERROR|WARNING)\s*[^\w\s/.~]*\s*", "", text)  # ultralytics' own "ERROR ❌" prefix
     return f"{type(e).__name__}: {text[:200].rstrip('. ')}" if text else type(e).__name__
 
 
@@ -126,6 +128,12 @@ class SamSegmenter:
             raise InputError(f"{self.path} is not a usable SAM model ({_first_line(e)}).") from None
         self.imgsz, self.iou = int(imgsz), float(iou)
         self.conf = float(conf if conf is not None else 0.25 if self.fast else 0.0)
+        self.predictor = None
+        if not self.fast:  # SAM's own predictor, so one image embedding serves every prompt
+            self.predictor = self.model.task_map["segment"]["predictor"](overrides={
+                "task": "segment", "mode": "predict", "imgsz": self.imgsz, "conf": self.conf,
+                "device": "cpu", "verbose": False, "save": False})
+            self.predictor.setup_model(model=self.model.model, verbose=False)
 
     def segment(self, view, detections: Detections) -> Detections:
         rgb = np.asarray(view.rgb)
@@ -162,26 +170,23 @@ class SamSegmenter:
         """SAM's mask (n, H, W) and quality (n,) for each box prompt (n, 4); none (NaN) for a box
         whose mask SAM dropped.
 
-        SAM returns the masks in prompt order but drops those whose quality is not above conf,
-        so a short answer does not say whose mask went missing: then each box is asked alone, on
-        the image embedding computed once (set_image)."""
+        The image is encoded once (set_image). SAM answers in prompt order but drops the masks
+        whose quality is not above conf, so a short answer does not say whose mask went
+        missing: then each box is asked alone, which runs only the small prompt decoder."""
         h, w = bgr.shape[:2]
-        res = self.model.predict(bgr, bboxes=boxes.tolist(), imgsz=self.imgsz, conf=self.conf,
-                                 device="cpu", verbose=False)[0]
-        got, quality = self._masks(res, h, w)
-        if len(got) == len(boxes):
-            return got, quality
-        masks, quality = np.zeros((len(boxes), h, w), bool), np.full(len(boxes), np.nan)
-        predictor = self.model.predictor  # set up by the call above, with its conf and imgsz
-        predictor.set_image(bgr)
+        self.predictor.set_image(bgr)
         try:
-            for i, box in enumerate(boxes.tolist()):  # the prompt decoder only, per box
-                one, q = self._masks(predictor(bboxes=[box])[0], h, w)
+            got, quality = self._masks(self.predictor(bboxes=boxes.tolist())[0], h, w)
+            if len(got) == len(boxes):
+                return got, quality
+            got, quality = np.zeros((len(boxes), h, w), bool), np.full(len(boxes), np.nan)
+            for i, box in enumerate(boxes.tolist()):
+                one, q = self._masks(self.predictor(bboxes=[box])[0], h, w)
                 if len(one):
-                    masks[i], quality[i] = one[0], q[0]
+                    got[i], quality[i] = one[0], q[0]
+            return got, quality
         finally:
-            predictor.reset_image()
-        return masks, quality
+            self.predictor.reset_image()
 
 
 def box_masks(xyxy: np.ndarray, height: int, width: int) -> np.ndarray:
