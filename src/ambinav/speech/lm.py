@@ -19,7 +19,7 @@ from ambinav.speech.pronounce import write_dictionary
 from ambinav.speech.vocab import domain_corpus
 
 DISCOUNT = 0.005
-MODEL_VERSION = 9  # bump when the corpus or the dictionary rules change
+MODEL_VERSION = 10  # bump when the corpus or the dictionary rules change
 
 
 def write_arpa(sentences: list[str], path: str | Path, discount: float = DISCOUNT) -> Path:

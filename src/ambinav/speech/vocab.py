@@ -126,7 +126,9 @@ class _Sampler:
         self.nouns = list(said.items())
         self.anchors = [(c, 3.0) for c in cats] + [(w, 2.0) for w in LANDMARKS if w not in said]
         colours = sorted({o.color for o in objs if o.color})
-        self.colours = [(c, 4.0) for c in colours] + [(c, 0.2) for c in lx.COLORS if c not in colours]
+        # other colour words stay possible but rare; phrases ("light colored") would crowd out nouns
+        self.colours = [(c, 4.0) for c in colours] + [(c, 0.2) for c in lx.COLORS
+                                                      if c not in colours and " " not in c]
         self.ids = [spoken_id(o.id) for o in objs]
         self.relations = _weighted(COMMON_RELATIONS, lx.RELATIONS)
         self.positions = _weighted(COMMON_POSITIONS, lx.POSITIONS)
