@@ -77,3 +77,27 @@ def test_text_depth_skips_the_view(sweep_dir):
     s = load_sweep(sweep_dir)
     assert [v.index for v in s.views] == [0, 2]
     assert s.warnings == ["view 1 skipped: depth_1.npy holds <U3 values, expected float32 metres"]
+
+
+def test_a_sweep_of_colour_images_only(tmp_path):
+    import cv2
+
+    from ambinav.mapping.objectmap import ObjectMap
+    from ambinav.mapping.sweep import image_sweep, map_image_sweeps
+
+    for i in range(4):
+        cv2.imwrite(str(tmp_path / f"color_image_{i}.jpg"), np.full((48, 64, 3), 40 * i, np.uint8))
+    s = image_sweep("p1", Pose2D(1.0, 2.0, 0.5), [tmp_path / f"color_image_{i}.jpg" for i in range(4)])
+    assert [v.index for v in s.views] == [0, 1, 2, 3] and s.views[0].rgb.shape == (48, 64, 3)
+    assert np.isnan(s.views[2].depth).all() and s.views[2].pose.yaw == pytest.approx(0.5 + np.pi)
+    assert s.views[0].intrinsics.hfov == pytest.approx(np.radians(70))
+    # an imported map names its images beside objects.json; they become its sweep from anywhere
+    (tmp_path / "objects.json").write_text(json.dumps({
+        "images": [f"color_image_{i}.jpg" for i in range(4)], "snapshot_points": [{"id": "p1", "pose": [1, 2, 0]}],
+        "objects": [{"id": "chair1", "category": "chair", "center": [1, 3],
+                     "views": [{"sweep": "p1", "view": 2, "bbox": [1, 1, 20, 20]}]}]}))
+    (sweep,) = map_image_sweeps(ObjectMap.load(tmp_path / "objects.json"))
+    assert sweep.id == "p1" and len(sweep.views) == 4
+    with pytest.raises(InputError, match="not a readable image"):
+        image_sweep("p1", Pose2D(0, 0), [tmp_path / "objects.json"])
+    assert map_image_sweeps(ObjectMap.from_dict({"objects": []})) == []

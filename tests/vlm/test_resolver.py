@@ -378,3 +378,26 @@ def test_png_parts_and_a_vllm_model_string(chat, room, kit):
     parts = image_parts(script.requests[1])
     assert len(parts) == 8 and all(decoded(p)[:3] == ("data:image/png;base64", "PNG", (320, 240)) for p in parts)
     assert all(p["image_url"]["detail"] == "low" for p in parts) and r.usage["image_tokens"] == 8 * 85
+
+
+def test_an_imported_map_shows_its_colour_images(chat, kit, tmp_path):
+    """Published data (bench import-visdia) has images and boxes but no sweep directories."""
+    import cv2
+    import numpy as np
+
+    from ambinav.mapping.objectmap import ObjectMap
+
+    script, model = chat
+    for i in range(8):
+        cv2.imwrite(str(tmp_path / f"color_image_{i}.jpg"), np.full((120, 160, 3), 25 * i, np.uint8))
+    (tmp_path / "objects.json").write_text(json.dumps({
+        "images": [f"color_image_{i}.jpg" for i in range(8)], "snapshot_points": [{"id": "p1", "pose": [0, 0, 0]}],
+        "objects": [{"id": f"chair{k}", "category": "chair", "center": [1, k],
+                     "views": [{"sweep": "p1", "view": k, "bbox": [10, 10, 60, 90]}]} for k in (1, 2)]}))
+    omap = ObjectMap.load(tmp_path / "objects.json")
+    script.add(MISSION, "The chair is labeled as chair2 in the third image.")
+    r = VLMResolver(model, **kit.FAST).resolve("Please go to the chair.", DialogueContext(omap, None))
+    assert not r.failed, r.error
+    assert r.candidates == ["chair2"]
+    parts = image_parts(script.requests[-1])
+    assert len(parts) == 8 and decoded(parts[0])[2] == (160, 120)

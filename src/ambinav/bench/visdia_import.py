@@ -141,7 +141,9 @@ def _space_map(folder: Path, out_dir: Path) -> tuple[ObjectMap, list[str], list[
     if pose_note:
         notes.append(pose_note)
     sps = [SnapshotPoint("p1", pose)] if pose is not None else []
-    omap = ObjectMap(list(objects.values()), sps, extra={"images": images} if images else {})
+    # the map names its images relative to its own file (as "sweeps"), the items relative to the dataset
+    beside = [f"images/{Path(p).name}" for p in images]
+    omap = ObjectMap(list(objects.values()), sps, extra={"images": beside} if images else {})
     return omap, images, notes
 
 

@@ -220,18 +220,21 @@ class ObjectMap:
         omap = cls.from_dict(data, str(path))
         if "sweeps" in omap.extra:
             omap.extra["sweeps"] = _resolve_sweeps(omap.extra["sweeps"], path.parent)
+        if "images" in omap.extra:  # an imported map's views (colour images only), beside it
+            omap.extra["images"] = _resolve_sweeps(omap.extra["images"], path.parent, Path.is_file)
         return omap
 
 
-def _resolve_sweeps(sweeps, base: Path):
+def _resolve_sweeps(sweeps, base: Path, exists=Path.is_dir):
     """The map's ``"sweeps"`` (sweep directories, written relative to objects.json by ``ambinav
-    map``) as paths usable from any working directory; entries not found there are kept as given."""
+    map``) or ``"images"`` as paths usable from any working directory; entries not found there
+    are kept as given."""
     if not isinstance(sweeps, list):
         return sweeps
     out = []
     for s in sweeps:
         p = Path(s) if isinstance(s, str) else None
-        out.append(str(base / p) if p is not None and not p.is_absolute() and (base / p).is_dir() else s)
+        out.append(str(base / p) if p is not None and not p.is_absolute() and exists(base / p) else s)
     return out
 
 

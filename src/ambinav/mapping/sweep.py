@@ -206,3 +206,34 @@ def clean_depth(depth: np.ndarray, max_range: float = 10.0) -> np.ndarray:
     d = depth.astype(np.float32, copy=True)
     d[~np.isfinite(d) | (d <= 0) | (d > max_range)] = np.nan
     return d
+
+
+def image_sweep(sweep_id: str, pose: Pose2D, images: list[str | Path], hfov: float = math.radians(70.0)) -> Sweep:
+    """A sweep of colour images only (published datasets such as VisDia): view i is ``images[i]``,
+    turned 360/ω degrees from ``pose``, with no depth reading (NaN) and intrinsics from ``hfov``.
+
+    Enough to show the marked views to a VLM; Level-1 mapping needs depth and cannot use it.
+    """
+    views = []
+    for i, p in enumerate(images):
+        bgr = cv2.imread(str(p), cv2.IMREAD_COLOR)
+        if bgr is None:
+            raise InputError(f"{p}: not a readable image.")
+        h, w = bgr.shape[:2]
+        K = CameraIntrinsics.from_fov(w, h, hfov)
+        yaw = view_yaws(pose.yaw, len(images))[i]
+        views.append(View(i, cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB), np.full((h, w), np.nan, np.float32), K,
+                          Pose2D(pose.x, pose.y, yaw), CameraMount()))
+    if not views:
+        raise InputError(f"snapshot point {sweep_id}: no images.")
+    return Sweep(sweep_id, pose, views, extra={"source": "images"})
+
+
+def map_image_sweeps(omap) -> list[Sweep]:
+    """The sweep an object map's ``"images"`` make (imported data): the views of its first
+    snapshot point; none when the map lists no images."""
+    images = omap.extra.get("images")
+    if not images or not isinstance(images, list) or not omap.snapshot_points:
+        return []
+    sp = omap.snapshot_points[0]
+    return [image_sweep(sp.id, sp.pose, images)]

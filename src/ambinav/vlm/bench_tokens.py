@@ -24,7 +24,7 @@ from pathlib import Path
 
 from ambinav.dialogue.base import DialogueContext
 from ambinav.errors import InputError
-from ambinav.mapping.sweep import load_sweep
+from ambinav.mapping.sweep import load_sweep, map_image_sweeps
 from ambinav.vlm.client import Completion
 from ambinav.vlm.prompts import answer_sentences
 from ambinav.vlm.resolver import VLMResolver
@@ -118,7 +118,7 @@ def token_report(dataset: str | Path, cache: str | Path | None = None, strategie
         key = item.map or item.render or item.scene
         if key not in spaces:
             space = load_space(ds, item, cfg, cache)
-            sweeps = [load_sweep(p) for p in _sweep_paths(ds, item, space.omap)]
+            sweeps = [load_sweep(p) for p in _sweep_paths(ds, item, space.omap)] or map_image_sweeps(space.omap)
             if not sweeps:
                 raise InputError(f"item {item.id!r}: its object map names no sweeps to show a VLM.")
             spaces[key] = (space, {s: replay_resolver(space.omap, sweeps, s, d) for s, d in plan.items()})

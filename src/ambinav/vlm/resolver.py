@@ -44,7 +44,7 @@ from ambinav.dialogue.base import (
 )
 from ambinav.errors import AmbinavError, InputError, NotFoundError
 from ambinav.mapping.objectmap import ObjectMap
-from ambinav.mapping.sweep import Sweep, load_sweep
+from ambinav.mapping.sweep import Sweep, load_sweep, map_image_sweeps
 from ambinav.vlm.client import ChatClient
 from ambinav.vlm.images import image_part
 from ambinav.vlm.models import parse_model
@@ -265,6 +265,8 @@ class VLMResolver:
             arg = self._sweep_arg if self._sweep_arg is not None else omap.extra.get("sweeps")
             if arg is None and os.environ.get(SWEEPS_ENV):
                 arg = [p for p in os.environ[SWEEPS_ENV].split(os.pathsep) if p]
+            if arg is None:  # imported data: the map's colour images are the views
+                arg = map_image_sweeps(omap)
             self._sweeps = {s.id: s for s in _sweeps_from(arg)}
         return self._sweeps
 
