@@ -248,8 +248,8 @@ def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
     if ok.any():
         pi, ai = np.nonzero(ok)
         ok[pi, ai] = ~_blocked(ix, P[pi], A[ai])
-    first = _first_hit(ix, P, u)  # (p,) index into ix, -1 for none
-    ok |= first[:, None] == A[None]
+    if not away:  # what a front's ray meets first is what it faces
+        ok |= _first_hit(ix, P)[:, None] == A[None]
     if strict:
         span = np.arctan2(ix.half[A].max(axis=1)[None], dist)
         ok &= c > np.cos(np.minimum(span + np.radians(15), np.radians(50)))
@@ -259,17 +259,18 @@ def facing(ix: MapIndex, P, A, away: bool = False, strict: bool = False):
 
 
 def _ray_boxes(ix: MapIndex, Q, U, B):
-    """Entry distance of rays from ``Q (k, 2)`` along unit ``U (k, 2)`` into the footprints of ``B``:
-    ``(k, m)`` metres, inf where a ray misses (slab test in each box's frame; 0 when it starts inside)."""
-    lo = ix.to_local(Q, B)  # (k, m, 2)
+    """Entry distance of rays from ``Q (k, 2)`` along unit ``U (k, 2)`` into the footprints of
+    ``B (k,)``, pairwise: ``(k,)`` metres, inf where a ray misses (slab test in the box's frame;
+    0 when it starts inside)."""
     c, s = np.cos(ix.yaw[B]), np.sin(ix.yaw[B])
-    du = np.stack([c * U[:, None, 0] + s * U[:, None, 1], -s * U[:, None, 0] + c * U[:, None, 1]], axis=-1)
+    d = Q - ix.xy[B]
+    lo = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=-1)
+    du = np.stack([c * U[:, 0] + s * U[:, 1], -s * U[:, 0] + c * U[:, 1]], axis=-1)
     du = np.where(np.abs(du) < 1e-9, 1e-9, du)
-    h = ix.half[B][None]
+    h = ix.half[B]
     t1, t2 = (-h - lo) / du, (h - lo) / du
-    t_in = np.minimum(t1, t2).max(axis=-1)
+    t_in = np.maximum(np.minimum(t1, t2).max(axis=-1), 0.0)
     t_out = np.maximum(t1, t2).min(axis=-1)
-    t_in = np.maximum(t_in, 0.0)
     return np.where(t_out >= t_in, t_in, np.inf)
 
 
@@ -282,29 +283,59 @@ def _furniture(ix: MapIndex):
 
 
 def _blocked(ix: MapIndex, P, A):
-    """(k,) True where furniture other than P[i] and A[i] stands on the line between their centres."""
+    """(k,) True where furniture hides A[i] from P[i] (see ``_blocked_now``); remembered per pair."""
+    if ix.n > 2000:
+        return _blocked_now(ix, P, A)
+    memo = ix.memo.get("blocked")
+    if memo is None:
+        memo = ix.memo["blocked"] = np.full((ix.n, ix.n), -1, np.int8)
+    got = memo[P, A]
+    todo = got < 0
+    if todo.any():
+        got[todo] = _blocked_now(ix, P[todo], A[todo])
+        memo[P[todo], A[todo]] = got[todo]
+    return got.astype(bool)
+
+
+def _blocked_now(ix: MapIndex, P, A):
+    """(k,) True where furniture other than P[i] and A[i], no lower than A[i], stands on the line
+    between their centres (a table hides a coffee table, not the bookshelf beyond it)."""
     B = _furniture(ix)
+    out = np.zeros(len(P), bool)
     if not len(B) or not len(P):
-        return np.zeros(len(P), bool)
+        return out
     d = ix.xy[A] - ix.xy[P]
     L = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-6)
-    t = _ray_boxes(ix, ix.xy[P], d / L[:, None], B)
-    t[(B[None] == P[:, None]) | (B[None] == A[:, None])] = np.inf
-    # what is no lower than the anchor hides it (a table hides a coffee table, not the bookshelf beyond)
-    t[ix.top[B][None] < ix.top[A][:, None] - 0.05] = np.inf
-    return (t < 0.95 * L[:, None]).any(axis=1)
+    # only furniture within the circle round the segment can cross it
+    mid = (ix.xy[A] + ix.xy[P]) / 2
+    reach = np.hypot(*(ix.xy[B][None] - mid[:, None]).transpose(2, 0, 1)) <= L[:, None] / 2 + ix.half[B].sum(axis=1)[None]
+    reach &= (B[None] != P[:, None]) & (B[None] != A[:, None]) & (ix.top[B][None] >= ix.top[A][:, None] - 0.05)
+    k, j = np.nonzero(reach)
+    if len(k):
+        t = _ray_boxes(ix, ix.xy[P[k]], d[k] / L[k, None], B[j])
+        np.logical_or.at(out, k, t < 0.95 * L[k])
+    return out
 
 
-def _first_hit(ix: MapIndex, P, U):
-    """(p,) the first furniture the ray from each of P along ``U (p, 2)`` meets within FACING_REACH, -1 for none."""
-    B = _furniture(ix)
-    if not len(B):
-        return np.full(len(P), -1)
-    t = _ray_boxes(ix, ix.xy[P], U, B)
-    t[B[None] == P[:, None]] = np.inf
-    k = t.argmin(axis=1)
-    hit = t[np.arange(len(P)), k] <= FACING_REACH
-    return np.where(hit, B[k], -1)
+def _first_hit(ix: MapIndex, P):
+    """(p,) the first furniture the ray along each of P's front meets within FACING_REACH, -1 for
+    none (computed once per map for every object with a front)."""
+    if "first_hit" not in ix.memo:
+        hit = np.full(ix.n, -1)
+        F, B = np.flatnonzero(~np.isnan(ix.front)), _furniture(ix)
+        if len(F) and len(B):
+            near_ = np.hypot(*(ix.xy[B][None] - ix.xy[F][:, None]).transpose(2, 0, 1)) \
+                <= FACING_REACH + ix.half[B].sum(axis=1)[None]
+            near_ &= B[None] != F[:, None]
+            k, j = np.nonzero(near_)
+            u = np.stack([np.cos(ix.front[F[k]]), np.sin(ix.front[F[k]])], axis=-1)
+            t = np.full(near_.shape, np.inf)
+            t[k, j] = _ray_boxes(ix, ix.xy[F[k]], u, B[j])
+            best = t.argmin(axis=1)
+            ok = t[np.arange(len(F)), best] <= FACING_REACH
+            hit[F[ok]] = B[best[ok]]
+        ix.memo["first_hit"] = hit
+    return ix.memo["first_hit"][P]
 
 
 def facing_point(ix: MapIndex, P, xy: np.ndarray, away: bool = False):
