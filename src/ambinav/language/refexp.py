@@ -289,7 +289,11 @@ class _Parser:
             last.order = t.text if t.text != "rear" else "back"
             return
         if self.next_kind(i) in ("cat", "one", "color", "adj", "style"):
-            self.add(Constraint("pos", {"rear": "back"}.get(t.text, t.text), text=t.text))
+            c = Constraint("pos", {"rear": "back"}.get(t.text, t.text), text=t.text)
+            if self.anchor is not None and not self.anchor.has_head:
+                self.pending.append(c)  # "nearest the right table": the side picks the anchor
+                return
+            self.add(c)
 
     def _last_unanchored(self) -> Constraint | None:
         np = self.cur()
@@ -335,7 +339,7 @@ class _Parser:
 
     def _maybe_anchor(self, c: Constraint, i: int) -> None:
         k = next((j for j in range(i + 1, len(self.toks)) if self.toks[j].kind != "filler"), None)
-        if k is not None and self.toks[k].kind == "pos" and k + 1 < len(self.toks) and self.toks[k + 1].kind == "cat":
+        if k is not None and self.toks[k].kind in ("pos", "side") and k + 1 < len(self.toks) and self.toks[k + 1].kind == "cat":
             self.open_anchor(c, ordinal=True)  # "nearest the middle microscope"
             return
         if self.next_kind(i) in ("cat", "noun", "id", "viewer", "pron", "place", "color", "adj", "style", "filler"):

@@ -1,0 +1,215 @@
+"""The general causes behind the held-out corpora's misses, one small room each (issue 4, round 3).
+
+    .venv/bin/pytest -q tests/grounding/test_causes.py
+
+Each room is laid out here with the robot's pose; the sentences are this file's own.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from ambinav.dialogue.session import DialogueSession
+from ambinav.mapping.objectmap import ObjectMap
+
+NORTH = math.pi / 2
+
+
+def room(*objs, pose=(0.0, 0.0, NORTH)) -> ObjectMap:
+    """A map of ``(id, category, centre, size, extra)`` tuples, seen from ``pose`` (x, y, yaw)."""
+    out = []
+    for oid, cat, center, size, *extra in objs:
+        o = {"id": oid, "category": cat, "center": list(center), "size": list(size)}
+        o.update(extra[0] if extra else {})
+        out.append(o)
+    return ObjectMap.from_dict({"objects": out, "snapshot_points": [{"id": "p1", "pose": list(pose)}]})
+
+
+def play(omap: ObjectMap, *turns: str) -> list[str]:
+    s = DialogueSession(omap)
+    for t in turns:
+        res = s.turn(t)
+    return sorted(res.candidates)
+
+
+CHAIR = (0.5, 0.5, 0.9)
+
+
+@pytest.fixture(scope="module")
+def lounge():
+    return room(("door1", "door", (0, 5, 1), (1, 0.06, 2)),
+                ("a", "chair", (0.9, 4.5, 0.45), CHAIR, {"color": "black"}),
+                ("b", "chair", (-0.9, 4.5, 0.45), CHAIR, {"color": "orange"}),
+                ("c", "chair", (4, 1, 0.45), CHAIR, {"color": "orange"}),
+                ("d", "chair", (3, 1.5, 0.45), CHAIR, {"color": "red"}),
+                ("e", "chair", (5, 6, 0.45), CHAIR, {"color": "red"}))
+
+
+def test_a_correction_after_one_target_reopens_the_kind(lounge):
+    assert play(lounge, "the black chair") == ["a"]
+    assert play(lounge, "the black chair", "sorry, I meant the orange one") == ["b", "c"]
+    assert play(lounge, "the black chair", "oops, an orange chair") == ["b", "c"]
+    # the rest of the earlier description still holds: the orange chair by the door
+    assert play(lounge, "the black chair by the door", "my bad, the orange one") == ["b"]
+    # a selection replaces the earlier selection
+    assert play(lounge, "the black chair", "actually the red one nearest you") == ["d"]
+
+
+@pytest.fixture(scope="module")
+def cups():
+    return room(("t1", "table", (0, 3, 0.375), (2.0, 0.8, 0.75)),
+                ("t2", "table", (3, 3, 0.375), (0.8, 0.8, 0.75)),
+                ("u1", "cup", (0.2, 3, 0.8), (0.08, 0.08, 0.1)),
+                ("u2", "cup", (3, 3, 0.8), (0.08, 0.08, 0.1)),
+                ("u3", "cup", (1.5, 1.5, 0.05), (0.08, 0.08, 0.1)),
+                ("door1", "door", (4.5, 1.5, 1), (0.06, 1, 2)),
+                pose=(1.5, 0, NORTH))
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("on the small table", ["u2"]), ("um, on the long table", ["u1"]), ("nearer the door", ["u2"]),
+    ("whichever is closest the door", ["u2"]), ("the one on the left table", ["u1"]),
+    ("the one nearest the right table", ["u2"]),
+])
+def test_a_reply_opening_with_a_preposition_describes_the_candidates(cups, reply, want):
+    assert play(cups, "a cup", reply) == want
+
+
+def test_a_landmark_named_as_the_head_is_still_the_target(cups):
+    assert play(cups, "a cup", "the small table") == ["t2"]
+
+
+@pytest.fixture(scope="module")
+def bins():
+    return room(*[(f"bin{k}", "trash can", (k, 3, 0.25), (0.3, 0.3, 0.5)) for k in range(4)], pose=(1.5, 0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the bin furthest to the left", ["bin0"]), ("the trash can farthest on the right", ["bin3"]),
+    ("the last bin on the right", ["bin3"]), ("the last one on the left", ["bin0"]),
+    ("the second bin from the left", ["bin1"]),
+])
+def test_extremes_of_a_row(bins, text, want):
+    assert play(bins, text) == want
+
+
+def test_left_and_right_do_not_wrap_behind_the_viewer():
+    # one door straight behind the robot (a hair to its right), one 40 degrees to its right ahead
+    omap = room(("d1", "door", (0.1, -3, 1), (1, 0.06, 2)), ("d2", "door", (2.0, 2.4, 1), (1, 0.06, 2)))
+    assert play(omap, "a door", "the one on your right") == ["d2"]
+    assert play(omap, "a door", "the one on the left") == ["d1"]
+
+
+@pytest.fixture(scope="module")
+def bag():
+    return room(("bag1", "backpack", (0, 0, 0.2), (0.3, 0.3, 0.4)),
+                ("c1", "chair", (0.5, 0, 0.45), CHAIR), ("c2", "chair", (0, 1.15, 0.45), CHAIR),
+                ("t1", "table", (5, 5, 0.375), (1, 1, 0.75)),
+                ("c3", "chair", (5, 5.85, 0.45), CHAIR), ("c4", "chair", (5.55, 4.2, 0.45), CHAIR),
+                pose=(2, -3, NORTH))
+
+
+def test_the_one_next_to_is_the_clearly_closest(bag):
+    assert play(bag, "the chair next to the backpack") == ["c1"]
+    assert play(bag, "go to the chair by the bag") == ["c1"]
+    assert play(bag, "a chair near the backpack") == ["c1", "c2"]  # any of them
+
+
+def test_chairs_round_a_table_all_stand_by_it(bag):
+    assert play(bag, "the chair next to the table") == ["c3", "c4"]
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    return room(("counter1", "counter", (0, 0, 0.45), (3, 0.6, 0.9)),
+                ("shelf1", "shelf", (0, 0.1, 1.6), (2, 0.3, 0.04)),
+                ("cup1", "cup", (0.5, 0.1, 1.67), (0.08, 0.08, 0.1)),
+                ("cup2", "cup", (-0.5, 0.1, 0.95), (0.08, 0.08, 0.1)),
+                ("table1", "table", (3, 0, 0.375), (1, 1, 0.75)),
+                ("bowl1", "bowl", (3, 0, 0.035), (0.15, 0.15, 0.07)),
+                ("bowl2", "bowl", (3.2, 0, 0.785), (0.15, 0.15, 0.07)),
+                pose=(1.5, -3, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the cup on the shelf", ["cup1"]), ("the cup on the counter", ["cup2"]),
+    ("the bowl on the table", ["bowl2"]), ("fetch the bowl from the table", ["bowl2"]),
+    ("the bowl under the table", ["bowl1"]),
+])
+def test_on_means_resting_on_its_top(kitchen, text, want):
+    assert play(kitchen, text) == want
+
+
+@pytest.fixture(scope="module")
+def vases():
+    return room(("v1", "vase", (0, 3, 0.2), (0.2, 0.2, 0.4), {"color": "red"}),
+                ("v2", "vase", (1, 3, 0.2), (0.2, 0.2, 0.4), {"color": "blue"}),
+                ("v3", "vase", (2, 3, 0.2), (0.2, 0.2, 0.4), {"color": "red"}), pose=(1, 0, NORTH))
+
+
+@pytest.mark.parametrize("reply", ["the one between the two red ones", "the one between the other two",
+                                   "the vase in between the red ones"])
+def test_between_a_group_of_the_candidates(vases, reply):
+    assert play(vases, "a vase", reply) == ["v2"]
+
+
+@pytest.fixture(scope="module")
+def desk():
+    return room(("t1", "table", (0, 3, 0.375), (1.6, 0.8, 0.75)),
+                ("near", "chair", (0, 2.3, 0.45), CHAIR), ("far", "chair", (0, 3.7, 0.45), CHAIR))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair on the far side of the table", ["far"]), ("the chair on the other side of the table", ["far"]),
+    ("the chair on this side of the table", ["near"]), ("the chair on the near side of the table", ["near"]),
+])
+def test_far_and_this_side(desk, text, want):
+    assert play(desk, text) == want
+
+
+@pytest.fixture(scope="module")
+def facing_room():
+    return room(("sofa1", "sofa", (5, 0, 0.425), (0.9, 2.0, 0.85)),
+                ("f1", "chair", (0, 0, 0.45), CHAIR, {"front": 0.0}),
+                ("f2", "chair", (0, 4, 0.45), CHAIR, {"front": 0.0}),  # the sofa 39 degrees off its front
+                ("t1", "table", (0, 6, 0.375), (3, 0.8, 0.75)),
+                ("f3", "chair", (1.3, 5.3, 0.45), CHAIR, {"front": NORTH}),  # at the table's long side
+                ("f4", "chair", (0, -5, 0.45), CHAIR, {"front": 0.0}),
+                ("cab1", "cabinet", (2.5, -5, 0.9), (0.6, 0.6, 1.8)),
+                ("bin1", "trash can", (5, -5, 0.25), (0.3, 0.3, 0.5)),
+                pose=(2, -8, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair facing the sofa", ["f1"]),
+    ("the chair that faces the table", ["f3"]),  # the first thing its front runs into
+    ("the chair facing the cabinet", ["f4"]),
+])
+def test_facing_within_a_tight_angle(facing_room, text, want):
+    assert play(facing_room, text) == want
+
+
+def test_facing_something_hidden_behind_taller_furniture(facing_room):
+    s = DialogueSession(facing_room)
+    res = s.turn("the chair facing the trash can")
+    assert len(res.candidates) == 4 and "found nothing" in res.reply
+
+
+def test_slips_and_short_selections():
+    omap = room(("c1", "chair", (0, 2, 0.45), CHAIR, {"color": "blue"}),
+                ("c2", "chair", (1, 5, 0.45), CHAIR, {"color": "red"}),
+                ("x1", "fire extinguisher", (-1, 1, 0.3), (0.2, 0.2, 0.6)),
+                ("x2", "fire extinguisher", (2, 6, 0.3), (0.2, 0.2, 0.6)),
+                ("w1", "whiteboard", (0, 8, 1.4), (2.0, 0.05, 1.2)),
+                ("w2", "whiteboard", (3, 8, 1.4), (1.2, 0.05, 1.0)),
+                ("tv1", "tv", (-3, 8, 1.4), (1.2, 0.08, 0.7)),
+                ("m1", "monitor", (-3, 4, 1.0), (0.5, 0.15, 0.4)),
+                ("k1", "counter", (-3, 4, 0.45), (1.6, 0.6, 0.9)))
+    assert play(omap, "the blu chair") == ["c1"]
+    assert play(omap, "a fire extinguisher", "the far one") == ["x2"]
+    assert play(omap, "a whiteboard", "the narrowest one") == ["w2"]
+    assert play(omap, "the whiteboard", "the wider one") == ["w1"]
+    assert play(omap, "a chair", "the closer of the two") == ["c1"]
+    assert play(omap, "the computer screen on the counter") == ["m1"]
