@@ -191,6 +191,8 @@ class Evaluator:
 
     def gradable(self, S: np.ndarray, dim: str) -> np.ndarray:
         ix = self.ix
+        if dim == "aspect":
+            return ix.length[S] / np.maximum(ix.size[S, :2].min(axis=1), 1e-3)
         return {"size": ix.volume, "height": ix.top, "length": ix.length, "width": ix.width}[dim][S]
 
     def classes(self, S: np.ndarray, dim: str) -> np.ndarray | None:
@@ -200,7 +202,7 @@ class Evaluator:
         for a chair); the split is the widest gap between sorted values, when it is clear.
         """
         ix = self.ix
-        if dim in ("size", "length", "width", "height") and not ix.has_size[S].any() and dim != "height":
+        if dim in ("size", "length", "width", "height", "aspect") and not ix.has_size[S].any() and dim != "height":
             return None
         if dim == "height" and ix.flat:
             return None

@@ -203,8 +203,12 @@ def behind(ix: MapIndex, P, A):
 
 def _side(ix: MapIndex, P, A, sign: float):
     if ix.viewpoint is not None:
-        bp, ba = ix.side_bearing(P), ix.side_bearing(A)
+        # an anchor ahead: as seen turned towards it (bearings apart, wrapped: a table just past
+        # 90 degrees is left of a door just before it); one behind: by the robot's own sides
+        bp, ba = ix.bearing(P), ix.bearing(A)
         d = (bp[:, None] - ba[None] + np.pi) % (2 * np.pi) - np.pi
+        fp, fa = ix.side_bearing(P), ix.side_bearing(A)
+        d = np.where(np.abs(ba)[None] <= np.pi / 2, d, fp[:, None] - fa[None])
         out = sign * d > 0.03
     else:
         if np.isnan(ix.front[A]).all():

@@ -172,6 +172,9 @@ ADJECTIVES = {
     "short": ("height", -1), "shorter": ("height", -1), "low": ("height", -1), "lower": ("height", -1),
     "high": ("height", 1), "tall": ("height", 1), "higher": ("height", 1), "taller": ("height", 1),
     "wide": ("width", 1), "wider": ("width", 1), "narrow": ("width", -1), "narrower": ("width", -1),
+    # the footprint's length over its width: a long top against a square one (round needs a shape)
+    "rectangular": ("aspect", 1), "oblong": ("aspect", 1), "elongated": ("aspect", 1),
+    "square": ("aspect", -1), "squared": ("aspect", -1),
 }
 SUPERLATIVES = {
     "biggest": ("size", 1), "largest": ("size", 1), "smallest": ("size", -1), "tiniest": ("size", -1),
@@ -208,8 +211,8 @@ RELATIONS = {
     "between": "between", "in between": "between", "in the middle of": "middle_of",
     "betwixt": "between",
     "on": "on", "on top of": "on", "upon": "on", "atop": "on", "resting on": "on", "lying on": "on",
-    "sitting on": "on", "standing on": "on", "placed on": "on", "that is on": "on", "onto": "on",
-    "sits on": "on", "is on": "on", "in": "in",
+    "sitting on": "on", "standing on": "on", "placed on": "on", "onto": "on",
+    "sits on": "on", "is on": "on", "that is on": "on", "in": "in",
     "under": "under", "underneath": "under", "beneath": "under", "below": "below", "under neath": "under",
     "above": "above", "over": "above", "up above": "above",
     "supporting": "supports", "holding": "supports", "carrying": "supports", "with": "with",

@@ -24,6 +24,7 @@ _INVERSE = {"on": "supports", "near": "near", "under": "above", "above": "below"
 _OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well", "actually", "so", "and",
             "maybe", "probably", "perhaps", "i", "think", "guess", "mean", "meant", "just", "its", "it", "thats",
             "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
+_MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
@@ -180,7 +181,8 @@ class _Parser:
             self.prev_word = t.text
             if k != "filler":
                 self.prev_sig = t.text
-                self.prep = None
+                if k not in _MODIFIERS:  # "the closest one to the blue bin": 'to' waits for the noun
+                    self.prep = None
             elif t.text in ("to", "from"):
                 self.prep = t.text
         target = self.head
@@ -233,12 +235,15 @@ class _Parser:
             else:
                 self.on_noun(Token("noun", t.text, ("light", False)), i)
             return
+        self._prep_anchor()
         self.add(Constraint("color", t.value, text=t.text))
 
     def on_adj(self, t: Token, i: int) -> None:
+        self._prep_anchor()
         self.add(Constraint("adj", t.value, text=t.text))
 
     def on_style(self, t: Token, i: int) -> None:
+        self._prep_anchor()
         self.add(Constraint("style", t.value, text=t.text))
 
     def on_ord(self, t: Token, i: int) -> None:
@@ -440,11 +445,15 @@ class _Parser:
             np = self.head
         return np
 
-    def on_cat(self, t: Token, i: int) -> None:
-        cats, noun, plural = t.value
+    def _prep_anchor(self) -> None:
+        """'the closest one to the door': the noun after 'to' anchors the selection said before."""
         if self.prep is not None and self.anchor is None and \
                 (c := self._last_unanchored()) is not None and (c.kind == "ord" or c.value[0] == "distance"):
-            self.open_anchor(c)  # "the closest one to the door"
+            self.open_anchor(c)
+
+    def on_cat(self, t: Token, i: int) -> None:
+        cats, noun, plural = t.value
+        self._prep_anchor()
         np = self.target_for_head()
         if np.has_head and (np.one or np.pronoun) and not np.categories and np.ref is None:
             np.categories, np.noun, np.plural = cats, noun, plural or np.plural

@@ -99,6 +99,11 @@ class Vocabulary:
         i = 0
         while i < len(words):
             tok, n = self._longest(words, i)
+            if n > 1 and tok.kind == "rel" and words[i] in lx.FILLERS:
+                # "is on the left side of": a phrase from the next word that reaches further wins
+                nxt, m = self._longest(words, i + 1)
+                if m > 1 and 1 + m > n and nxt.kind in ("rel", "pos"):
+                    tok, n = self._longest(words[:i + 1], i)
             if words[i:i + n] != said[i:i + n]:
                 tok = Token(tok.kind, tok.text, tok.value, said=" ".join(said[i:i + n]))
             out.append(tok)
