@@ -120,7 +120,7 @@ def test_a_file_that_is_no_model_is_a_clear_error(tmp_path, big_view):
     bad.write_bytes(b"not a flatbuffer" * 64)
     (tmp_path / LABELS_FILE).write_text("\n".join(OIDV4_LABELS))
     with pytest.raises(InputError, match="not a usable TFLite model"):
-        make_detector(f"ssd:{bad}").detect(big_view)
+        make_detector(f"ssd:{bad}")  # when it is made: not as a skipped view per view (a run of 0 objects)
 
 
 def test_bad_rgb_is_a_clear_error(ssd, big_view):

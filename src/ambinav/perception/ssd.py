@@ -189,6 +189,13 @@ class SSDDetector:
         # One NMS group per scene category, so synonyms suppress each other.
         names = sorted({c for c in cats if c})
         self.class_group = np.array([names.index(c) if c else -1 for c in cats])
+        # load now: a wrong model file is one error here, not a skipped view per view later
+        it = _interpreter(str(self.model_path), self.threads)
+        shapes = sorted(tuple(int(v) for v in d["shape"]) for d in it.get_output_details())
+        want = sorted([(1, len(self.anchors), 4), (1, len(self.anchors), len(self.labels))])
+        if tuple(it.get_input_details()[0]["shape"]) != (1, INPUT_SIZE, INPUT_SIZE, 3) or shapes != want:
+            raise InputError(f"{self.model_path} is not the MobileNetV2-SSD Open Images model this "
+                             f"detector decodes (outputs {shapes}, expected {want}).")
 
     def _run(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         it = _interpreter(str(self.model_path), self.threads)
