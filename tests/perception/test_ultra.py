@@ -32,18 +32,13 @@ ROOT = Path(__file__).resolve().parents[2]
 WORKER = Path(__file__).with_name("ultra_worker.py")
 
 
-def _has_ultralytics(python: str) -> bool:
-    code = "import torchvision, ultralytics"
-    return subprocess.run([python, "-c", code], capture_output=True, timeout=300,
-                          env={**os.environ, "YOLO_OFFLINE": "true"}).returncode == 0
-
-
 def ultra_python() -> str | None:
-    """An interpreter that imports torchvision and ultralytics, or None."""
-    if importlib.util.find_spec("ultralytics") is not None and _has_ultralytics(sys.executable):
+    """This interpreter when it has ultralytics, else $AMBINAV_ULTRA_PYTHON or .venv-ultra's (a
+    broken one fails the tests below with its error, rather than skipping them)."""
+    if importlib.util.find_spec("ultralytics") is not None:
         return sys.executable
     for cand in (os.environ.get("AMBINAV_ULTRA_PYTHON"), str(ROOT / ".venv-ultra" / "bin" / "python")):
-        if cand and Path(cand).is_file() and _has_ultralytics(cand):
+        if cand and Path(cand).is_file():
             return cand
     return None
 
@@ -53,8 +48,8 @@ def ultra(tmp_path_factory, big_view):
     """(interpreter, work dir, sweep dir, the worker's figures) — one run for all the tests below."""
     python = ultra_python()
     if python is None:
-        why = ("no interpreter here imports torchvision and ultralytics: run `make ultra` "
-               "(.venv-ultra; `make test` builds it) or set AMBINAV_ULTRA_PYTHON")
+        why = ("no interpreter with ultralytics here: run `make ultra` (.venv-ultra; `make test` "
+               "builds it) or set AMBINAV_ULTRA_PYTHON")
         if os.environ.get("CI"):  # make test builds .venv-ultra first, so CI must have one
             pytest.fail(why)
         pytest.skip(why)
