@@ -14,6 +14,7 @@ next to the fixed dialogues.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import time
@@ -60,12 +61,35 @@ class RunConfig:
             raise InputError(f"--max-turns must be at least 1, got {self.max_turns}.")
 
     def map_key(self) -> str:
-        return f"{self.detector}-{self.segmenter}-{self.projection}-c".replace(":", "_").replace("/", "_")
+        """Names a cached object map: the perception settings and the Level-1 code that made it."""
+        name = f"{self.detector}-{self.segmenter}-{self.projection}".replace(":", "_").replace("/", "_")
+        return f"{name}-{code_stamp(LEVEL1_CODE)}"
 
     def item_key(self) -> str:
-        """What an item's cached result depends on (the weights do not: they are applied later)."""
-        d = {"resolver": self.resolver, "map": self.map_key(), "mode": self.mode, "max_turns": self.max_turns}
+        """What an item's cached result depends on (the weights do not: they are applied later),
+        the code that plays it included, so a resumed run never mixes results of older code."""
+        d = {"resolver": self.resolver, "map": self.map_key(), "mode": self.mode, "max_turns": self.max_turns,
+             "code": code_stamp(DIALOGUE_CODE)}
         return hashlib.sha1(json.dumps(d, sort_keys=True).encode()).hexdigest()[:12]
+
+
+# The packages whose code a cached map or a cached item result comes from.
+LEVEL1_CODE = ("geometry", "perception", "mapping")
+DIALOGUE_CODE = ("language", "grounding", "dialogue", "vlm")
+
+
+@functools.cache
+def code_stamp(packages: tuple[str, ...]) -> str:
+    """A short hash of the Python sources of ``ambinav.<package>`` for each package."""
+    import ambinav
+
+    h = hashlib.sha1()
+    root = Path(ambinav.__file__).parent
+    for pkg in packages:
+        for f in sorted((root / pkg).rglob("*.py")):
+            h.update(f.relative_to(root).as_posix().encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:8]
 
 
 # --- id mapping ----------------------------------------------------------------------------
