@@ -213,3 +213,45 @@ def test_slips_and_short_selections():
     assert play(omap, "the whiteboard", "the wider one") == ["w1"]
     assert play(omap, "a chair", "the closer of the two") == ["c1"]
     assert play(omap, "the computer screen on the counter") == ["m1"]
+
+
+def test_is_before_a_longer_relation_is_a_filler():
+    # the robot looks north; the table at (-1, 8) is just past its left, the lamp just before
+    omap = room(("t1", "table", (-2, 6, 0.375), (1, 1, 0.75)), ("t2", "table", (1.5, 6, 0.375), (1, 1, 0.75)),
+                ("lamp1", "lamp", (-0.5, 8, 0.8), (0.3, 0.3, 1.6)), pose=(0, 0, NORTH))
+    assert play(omap, "a table", "the table I need is on the left side of the lamp") == ["t1"]
+    assert play(omap, "a table", "it is to the right of the lamp") == ["t2"]
+
+
+def test_the_closest_one_to_a_coloured_landmark(lounge):
+    omap = room(("k1", "chair", (0, 2, 0.45), CHAIR, {"color": "gray"}),
+                ("k2", "chair", (4, 2, 0.45), CHAIR, {"color": "gray"}),
+                ("bin1", "trash can", (0.8, 2.5, 0.25), (0.3, 0.3, 0.5), {"color": "green"}),
+                ("bin2", "trash can", (4.8, 6, 0.25), (0.3, 0.3, 0.5), {"color": "yellow"}))
+    assert play(omap, "a grey chair", "it must be the nearest one to the green bin") == ["k1"]
+
+
+def test_rectangular_and_square_by_footprint():
+    omap = room(*[(f"t{k}", "table", (3 * k, 4, 0.375), s + (0.75,)) for k, s in
+                  enumerate([(2.0, 0.8), (0.9, 0.9), (1.8, 0.9), (1.0, 1.0)])])
+    assert play(omap, "an oblong table") == ["t0", "t2"]
+    assert play(omap, "a square table") == ["t1", "t3"]
+
+
+def test_what_was_turned_down_stays_turned_down():
+    omap = room(*[(f"s{k}", "stool", (k - 2.0, 3, 0.35), (0.4, 0.4, 0.7), {"color": "brown"}) for k in range(4)])
+    s = DialogueSession(omap)
+    s.turn("a stool")
+    named = [s.turn("the one on the right").candidates]
+    for _ in range(3):
+        named.append(s.turn("no, not that one, a brown stool on the right").candidates)
+    assert all(len(n) == 1 for n in named) and len({n[0] for n in named}) == 4
+
+
+def test_two_tight_groups_of_heights_split():
+    stools = [(f"b{k}", "chair", (k, 1, 0.52), (0.45, 0.45, 1.05)) for k in range(3)]
+    chairs = [(f"c{k}", "chair", (k, -1, 0.45 + 0.005 * (k % 3)), (0.55, 0.55, 0.9 + 0.01 * (k % 3)))
+              for k in range(6)]
+    omap = room(*stools, *chairs, pose=(-3, 0, 0.0))
+    assert play(omap, "a chair", "hmm, a high chair") == ["b0", "b1", "b2"]
+    assert play(omap, "a low chair") == [f"c{k}" for k in range(6)]

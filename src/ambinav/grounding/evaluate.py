@@ -233,8 +233,12 @@ class Evaluator:
             if len(v) >= 2:
                 gaps = np.diff(v)
                 k = int(np.argmax(gaps))
-                if gaps[k] >= max(0.15 * max(abs(v[-1]), 1e-6), 0.04 if dim != "size" else 0.0) \
-                        and v[-1] - v[0] > 0:
+                rest = np.delete(gaps, k)
+                floor = 0.04 if dim != "size" else 0.0
+                wide = gaps[k] >= max(0.15 * max(abs(v[-1]), 1e-6), floor)
+                # or two tight groups: bar stools 0.15 m above chairs whose tops differ by 0.01 m
+                tight = gaps[k] >= max(floor, 1e-6) and len(rest) > 0 and gaps[k] >= 4 * rest.max()
+                if (wide or tight) and v[-1] - v[0] > 0:
                     thr = float((v[k] + v[k + 1]) / 2)
             ix.memo[key] = thr
         return ix.memo[key]

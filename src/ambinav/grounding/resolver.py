@@ -57,6 +57,8 @@ class MapResolver:
     def resolve(self, text: str, ctx: DialogueContext) -> Resolution:
         t0 = time.perf_counter()
         res = self._resolve(text if isinstance(text, str) else str(text), ctx)
+        if not hasattr(res, "rejected"):  # a turn that changed nothing forgets nothing
+            res.rejected = list(getattr(ctx.resolutions[-1], "rejected", [])) if ctx.resolutions else []
         res.usage["ms"] = round(1000 * (time.perf_counter() - t0), 3)
         return res
 
@@ -107,6 +109,9 @@ class MapResolver:
         cur_idx = np.array([ix.pos[i] for i in keep if i in ix.pos], int)
         prev = ctx.resolutions[-2].candidates if len(ctx.resolutions) >= 2 else None
         correction = q.correction or ("not_that" if q.leading_no and len(keep) == 1 else None)
+        rejected = list(getattr(ctx.resolutions[-1], "rejected", [])) if ctx.resolutions else []
+        if correction and not first and len(keep) == 1:
+            rejected = [*rejected, *keep]
         if correction and not first:
             before = np.array([ix.pos[i] for i in (prev or []) if i in ix.pos], int)
             alt = getattr(ctx.resolutions[-1], "alternatives", None) if ctx.resolutions else None
@@ -118,7 +123,11 @@ class MapResolver:
             if len(before) == 0 or np.isin(before, cur_idx).all():
                 cats = sorted(set(ix.cat[cur_idx].tolist()))
                 before = ix.where(cats)
-            pool = before[~np.isin(before, cur_idx)]
+            # what the user turned down before stays turned down ("no, not that one" twice)
+            refused = [ix.pos[i] for i in rejected if i in ix.pos]
+            pool = before[~np.isin(before, cur_idx) & ~np.isin(before, refused)]
+            if len(pool) == 0 and len(refused):
+                pool = before[~np.isin(before, cur_idx)]
             if len(pool) == 0:
                 return self._unchanged(ix, keep, "There is no other one to choose; "
                                                  + self._lines(ix, cur_idx, ctx), q.unknown)
@@ -182,6 +191,7 @@ class MapResolver:
         res.last_np = np_ if np_.categories else earlier  # what "same but red" restates
         if ev.before_selection is not None and len(ev.before_selection) > len(got):
             res.alternatives = [ix.ids[i] for i in ev.before_selection]
+        res.rejected = [i for i in rejected if i not in res.candidates]
         res.not_understood = list(q.unknown)
         res.confidence = q.confidence * (0.8 if ev.notes else 1.0) * (0.9 if q.corrected else 1.0)
         return res
