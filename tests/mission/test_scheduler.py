@@ -71,6 +71,14 @@ def test_past_time_and_unknown_ids_are_clear_errors(tmp_path):
         parse_when("at blorp o'clock")
 
 
+@pytest.mark.parametrize("poll", [0.0, -1.0, float("nan")])
+def test_a_poll_that_would_spin_is_refused(tmp_path, poll):
+    s = Scheduler(tmp_path / "m.db")
+    s.add(Mission(target="chair1", time=_later(3600)))
+    with pytest.raises(InputError, match="poll must be a positive number of seconds"):
+        s.run(lambda m, cancel: Outcome(Status.SUCCEEDED), poll=poll, until_idle=True)
+
+
 def test_validate_failure_stores_a_failed_mission(tmp_path):
     s = Scheduler(tmp_path / "m.db")
 

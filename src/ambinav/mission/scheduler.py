@@ -323,6 +323,8 @@ class Scheduler:
         """Run due missions one at a time until ``stop`` is set (or, with ``until_idle``, until
         nothing is scheduled any more). An executor that raises fails its mission with the
         error as the reason; the loop keeps running. Returns the number of missions run."""
+        if not 0 < poll < float("inf"):  # 0 or less spun the CPU while waiting for a scheduled time
+            raise InputError(f"poll must be a positive number of seconds, got {poll}.")
         stop = stop or threading.Event()
         ran = 0
         while not stop.is_set():
