@@ -40,12 +40,22 @@ def _play(omap: ObjectMap, turns: list[str]) -> list[list[str]]:
 
 def high_chairs() -> tuple[list[str], list[str]]:
     """meeting-room-2: three bar stools (top 1.05 m, seat 0.76 m) at a bar table among seven
-    office chairs (top 0.90 m). 'A high chair' keeps all ten: the resolver splits a category
-    only on a gap of 15 % of the largest value (0.15 m of 1.05 m is 14.3 %), although the ten
-    tops form two tight groups 0.15 m apart."""
+    office chairs (top 0.90 m). 'A high chair' kept all ten while the resolver split a
+    category only on a gap of 15 % of the largest value (0.15 m of 1.05 m is 14.3 %),
+    although the ten tops form two tight groups 0.15 m apart."""
     objs = [_chair(i, 2.0 + 0.7 * i, -1.0, 0.9 + 0.01 * (i % 3)) for i in range(1, 8)]
     objs += [_chair(i, 2.0 + 0.7 * (i - 7), 1.0, 1.05, side=0.45) for i in range(8, 11)]
     got = _play(_map(objs), ["Please go to the chair.", "Hmm, I mean a high chair."])[-1]
+    return got, ["chair10", "chair8", "chair9"]
+
+
+def taller_than_the_others() -> tuple[list[str], list[str]]:
+    """meeting-room-2: the same chairs; 'It should be taller than the others.' keeps all ten
+    ("There is no other one to choose"): 'the others' is read as a correction ('another one'),
+    not as the comparison class of 'taller'."""
+    objs = [_chair(i, 2.0 + 0.7 * i, -1.0, 0.9 + 0.01 * (i % 3)) for i in range(1, 8)]
+    objs += [_chair(i, 2.0 + 0.7 * (i - 7), 1.0, 1.05, side=0.45) for i in range(8, 11)]
+    got = _play(_map(objs), ["Please go to the chair.", "It should be taller than the others."])[-1]
     return got, ["chair10", "chair8", "chair9"]
 
 
@@ -132,7 +142,7 @@ def black_laptop_screen() -> tuple[list[str], list[str]]:
     return [o.color or "-" for o in omap.objects if o.category == "laptop"], ["black"]
 
 
-CASES = {"high_chairs": ("b", high_chairs), "furthest_to_the_right": ("b", furthest_to_the_right),
+CASES = {"high_chairs": ("b", high_chairs), "taller_than_the_others": ("b", taller_than_the_others), "furthest_to_the_right": ("b", furthest_to_the_right),
          "rectangular_table": ("b", rectangular_table), "closest_one_to": ("b", closest_one_to),
          "is_on_the_left_side_of": ("b", is_on_the_left_side_of),
          "not_that_one": ("b", not_that_one), "black_laptop_screen": ("a", black_laptop_screen)}
