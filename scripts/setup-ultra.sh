@@ -35,7 +35,9 @@ printf '#!%s\nimport sys\nfrom ambinav.cli import main\nsys.exit(main())\n' \
   "$(cd "$ULTRA/bin" && pwd)/python" > "$ULTRA/bin/ambinav"
 chmod +x "$ULTRA/bin/ambinav"
 
-YOLO_OFFLINE=true YOLO_VERBOSE=false "$py" -c 'import sys, torch, torchvision, ultralytics, ambinav.perception.ultra
+cfg=$(mktemp -d)  # ultralytics writes a settings file at import: not into $HOME for this check
+trap 'rm -rf "$cfg"' EXIT
+YOLO_CONFIG_DIR=$cfg YOLO_OFFLINE=true YOLO_VERBOSE=false "$py" -c 'import sys, torch, torchvision, ultralytics, ambinav.perception.ultra
 torchvision.ops.nms(torch.zeros(1, 4), torch.zeros(1), 0.5)  # the op that fails on a mismatched pair
 print(sys.prefix, "torch", torch.__version__, "torchvision", torchvision.__version__,
       "ultralytics", ultralytics.__version__)'
