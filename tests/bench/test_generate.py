@@ -197,3 +197,18 @@ def test_a_round_top_is_as_big_as_it_looks():
     ids = [f"table-{i}" for i in range(1, 6)]
     assert g.filter_set(Constraint("big"), ids) is None
     assert g.area[0] == pytest.approx(math.pi / 4 * 1.21)
+
+
+def test_left_right_of_an_anchor_to_the_side_only_where_both_readings_agree():
+    # the door is off to the speaker's left (60 degrees): turned towards it, a table behind the
+    # speaker's left shoulder (135 degrees) is left of it; by the speaker's own sides (folded:
+    # 45 degrees from straight back) it is right of it, so neither is said
+    objs = [{"id": "door-1", "category": "door", "position": [2.85, 4.95], "yaw": -math.pi / 2},
+            {"id": "table-1", "category": "table", "position": [-1.5, 1.5], "size": [0.8, 0.8, 0.75]},
+            {"id": "table-2", "category": "table", "position": [4.0, 1.0], "size": [0.8, 0.8, 0.75]},
+            {"id": "table-3", "category": "table", "position": [0.5, 4.0], "size": [0.8, 0.8, 0.75]}]
+    g = SceneGeometry.from_scene(_room(objs), viewpoint=(0, 0, 0))
+    left = Constraint("left_of", anchor="door-1")
+    assert g.filter_set(left, ["table-1", "table-2"]) is None
+    # ahead of the speaker, both readings agree
+    assert g.filter_set(left, ["table-2", "table-3"]) == ["table-3"]

@@ -254,9 +254,22 @@ class SceneGeometry:
         delta = np.degrees(_wrap(np.arctan2(d[:, 1], d[:, 0]) - math.atan2(to_anchor[1], to_anchor[0])))
         lateral = (to_anchor[0] * d[:, 1] - to_anchor[1] * d[:, 0]) / rng  # signed offset from the sight line
         clear = (np.abs(delta) >= SIDE_MIN_DEG) & (np.abs(delta) <= SIDE_MAX_DEG) & (np.abs(lateral) >= SIDE_MIN_LATERAL)
+        # The other reading: by the speaker's own left and right, without turning to the anchor
+        # (an anchor off to the side or behind); the side is said only where both agree.
+        own = np.degrees(self._side_bearings(ids) - self._side_bearings([anchor])[0])
+        clear &= (np.sign(own) == np.sign(delta)) & (np.abs(own) >= SIDE_MIN_DEG)
         if not np.all(clear):
             return None
         return np.sign(delta)
+
+    def _side_bearings(self, ids) -> np.ndarray:
+        """(m,) how far left of the speaker's heading each object is, folded so that things behind
+        count by their side: atan2(left, |forward|) in the viewpoint's frame, rad."""
+        v = self.viewpoint
+        d = self.xy[self.rows(ids)] - v[:2]
+        c, s = math.cos(v[2]), math.sin(v[2])
+        forward, left = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+        return np.arctan2(left, np.abs(forward))
 
     def _left_to_right(self, ids) -> list[str] | None:
         """``ids`` ordered from the viewer's left to right, or None when the order is unclear."""
