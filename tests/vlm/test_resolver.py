@@ -302,6 +302,15 @@ def test_a_wrong_sweeps_path_fails_at_once(chat, room, kit, tmp_path, make):
     assert VLMResolver(model, sweeps=[room[1]], **kit.FAST)._sweep_arg == [room[1]]
 
 
+def test_a_wrong_sweeps_variable_fails_at_once(chat, kit, tmp_path, monkeypatch):
+    from ambinav.errors import NotFoundError
+
+    _, model = chat
+    monkeypatch.setenv("AMBINAV_VLM_SWEEPS", str(tmp_path / "nowhere"))
+    with pytest.raises(NotFoundError, match="nowhere: neither a sweep directory"):
+        VLMResolver(model, **kit.FAST)
+
+
 def test_registered_by_name(chat, room, kit):
     _, model = chat
     assert isinstance(make_resolver(f"vlm:{model}", sweeps=[room[1]]), VLMResolver)

@@ -84,7 +84,8 @@ class VLMResolver:
                                  f"{self.name}:openai:gpt-4o, or {MODEL_ENV} in the environment.")
             client = ChatClient(parse_model(model), timeout=timeout, retries=retries, backoff=backoff)
         self.client = client
-        _check_sweeps(sweeps)  # a wrong --sweeps path fails here, not as a failed answer every turn
+        # a wrong --sweeps (or AMBINAV_VLM_SWEEPS) path fails here, not as a failed answer every turn
+        _check_sweeps(sweeps if sweeps is not None else _env_sweeps())
         self._sweep_arg = sweeps
         self._sweeps: dict[str, Sweep] | None = None
         self._parts: dict[tuple, dict] = {}  # encoded image parts, reused across the turns of a run
@@ -263,8 +264,8 @@ class VLMResolver:
     def _load_sweeps(self, omap: ObjectMap) -> dict[str, Sweep]:
         if self._sweeps is None:
             arg = self._sweep_arg if self._sweep_arg is not None else omap.extra.get("sweeps")
-            if arg is None and os.environ.get(SWEEPS_ENV):
-                arg = [p for p in os.environ[SWEEPS_ENV].split(os.pathsep) if p]
+            if arg is None:
+                arg = _env_sweeps()
             if arg is None:  # imported data: the map's colour images are the views
                 arg = map_image_sweeps(omap)
             self._sweeps = {s.id: s for s in _sweeps_from(arg)}
@@ -396,6 +397,12 @@ def _category_in(text: str, omap: ObjectMap) -> str | None:
     low = text.lower()
     found = [c for c in omap.categories if re.search(rf"\b{re.escape(c)}s?\b", low)]
     return max(found, key=len) if found else None
+
+
+def _env_sweeps() -> list[str] | None:
+    """The sweep directories named in AMBINAV_VLM_SWEEPS (``:``-separated), None when unset."""
+    paths = [p for p in os.environ.get(SWEEPS_ENV, "").split(os.pathsep) if p]
+    return paths or None
 
 
 def _check_sweeps(arg) -> None:
