@@ -84,3 +84,17 @@ def test_map_records_its_sweeps_relative_to_objects_json(render_dir, tmp_path, c
     (path,) = omap.extra["sweeps"]  # as the vlm resolver reads them
     sweep = load_sweep(path)
     assert sweep.id == "p1" and len(sweep.views) == 8
+
+
+def test_map_error_refuses_unknown_categories_and_bad_radius(render_dir, tmp_path, capsys):
+    out = tmp_path / "map"
+    run(["map", str(render_dir), "--out", str(out)], capsys)
+    args = ["map-error", str(out / "objects.json"), str(render_dir / "scene.json")]
+    code, _, err = run([*args, "--categories", "chair,piano"], capsys)
+    assert code == 2 and err.startswith("error: ") and "piano" in err and "chair" in err.split(";")[1]
+    assert len(err.strip().splitlines()) == 1
+    for r in ("-1", "0", "nan"):
+        code, _, err = run([*args, "--radius", r], capsys)
+        assert code == 2 and "--radius" in err and len(err.strip().splitlines()) == 1
+    code, stdout, _ = run([*args, "--categories", "Chair", "--json"], capsys)
+    assert code in (0, None) and set(json.loads(stdout)["by_category"]) == {"chair"}

@@ -99,6 +99,8 @@ def register(app: typer.Typer) -> None:
         from ambinav.mapping.error import format_table, level1_error, load_truth
         from ambinav.mapping.objectmap import ObjectMap
 
+        if not (radius > 0 and radius < float("inf")):
+            raise InputError(f"--radius must be a positive number of metres, got {radius}.")
         cats = [c for c in categories.split(",") if c.strip()] or None
         res = level1_error(ObjectMap.load(objects), load_truth(scene), cats, radius)
         print(json.dumps(res) if as_json else format_table(res))

@@ -96,8 +96,15 @@ def level1_error(omap: ObjectMap, truth: list[TruthObject], categories=None, rad
     """``{"mean", "std", "min", "max", "found", "n", "by_category"}``: 2D centre error (m) over
     the matched scene objects, ``found`` = matched share of the scene objects (of ``categories``
     when given), ``n`` = matched count; the same per scene category in ``by_category``."""
+    if not (np.isfinite(radius) and radius > 0):
+        raise InputError(f"the match radius must be a positive number of metres, got {radius}.")
     if categories:
         wanted = {c.strip().lower() for c in categories}
+        unknown = sorted(wanted - {t.category for t in truth})
+        if unknown:
+            known = ", ".join(sorted({t.category for t in truth}))
+            raise InputError(f"the scene has no object of categor{'ies' if len(unknown) > 1 else 'y'} "
+                             f"{', '.join(unknown)}; it has: {known}.")
         truth = [t for t in truth if t.category in wanted]
         omap = ObjectMap([o for o in omap.objects if o.category in wanted or
                           o.extra.get("scene_id") in {t.id for t in truth}], omap.snapshot_points)
