@@ -79,13 +79,36 @@ def test_ground_command(tmp_path):
     assert "question" in got[0]["turns"][0] and got[1]["target"] == "oc3"
 
 
-def test_ground_command_bad_line(tmp_path):
+def test_ground_command_bad_lines_do_not_stop_the_batch(tmp_path, capsys):
     q = tmp_path / "q.jsonl"
-    q.write_text('{"id": "a", "turns": ["go"]}\n{not json\n')
+    q.write_text('{"id": "a", "turns": ["Please go to the chair."]}\n{not json\n'
+                 '{"id": "b", "turns": "text"}\n{"id": "c", "map": "nowhere.json", "turns": ["go"]}\n'
+                 '\n{"id": "d", "turns": ["the sofa"]}\n')
+    out = tmp_path / "r.jsonl"
+    from ambinav.cli import main
+    with pytest.raises(SystemExit) as e:
+        main(["ground", "--map", str(CORPUS / "flat.json"), "--queries", str(q), "--out", str(out)])
+    assert e.value.code == 1
+    got = [json.loads(x) for x in out.read_text().splitlines()]
+    assert [g["id"] for g in got] == ["a", "line2", "b", "c", "d"]
+    assert "turns" in got[0] and "turns" in got[4] and "error" not in got[4]
+    assert got[1]["error"] == f"{q}:2: not valid JSON (Expecting property name enclosed in double quotes)."
+    assert got[2]["error"] == f"{q}:3: expected an object with 'turns', a list of strings."
+    assert got[3]["error"].startswith(f"{q}:4: ") and "nowhere.json: no such object map file." in got[3]["error"]
+    err = capsys.readouterr().err.splitlines()
+    assert [x for x in err if x.startswith("error: ")] == [f"error: {g['error']}" for g in got[1:4]]
+    assert err[-1].startswith("5 dialogues, 3 failed, ")
+
+
+def test_ground_command_empty_queries(tmp_path, capsys):
+    q = tmp_path / "q.jsonl"
+    q.write_text("\n  \n")
     from ambinav.cli import main
     with pytest.raises(SystemExit) as e:
         main(["ground", "--map", str(CORPUS / "flat.json"), "--queries", str(q), "--out", str(tmp_path / "o")])
     assert e.value.code == 2
+    assert capsys.readouterr().err == f"error: {q}: no dialogues (the file has no non-empty lines).\n"
+    assert not (tmp_path / "o").exists()
 
 
 def test_chat_command(tmp_path):

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import typer
 
-from ambinav.errors import InputError, NotFoundError
+from ambinav.errors import AmbinavError, InputError, NotFoundError
 
 
 def register(app: typer.Typer) -> None:
@@ -80,48 +80,99 @@ def ground(
     detail: str = typer.Option(None, "--detail", help=_DETAIL_HELP),
     sweeps: list[Path] = typer.Option(None, "--sweeps", help=_SWEEPS_HELP),
 ) -> None:
-    """Resolve every dialogue of a batch (DESIGN.md format); turns are cumulative."""
-    from ambinav.dialogue.session import DialogueSession
-    from ambinav.geometry.camera import Pose2D
+    """Resolve every dialogue of a batch (DESIGN.md format); turns are cumulative.
+
+    A bad line (not JSON, no list of turns, a missing map...) is reported on stderr and as an
+    ``{"id", "error"}`` record in its place; the other lines are still resolved, and the
+    command exits 1 at the end when any line failed.
+    """
     from ambinav.mapping.objectmap import ObjectMap
 
     if not queries.is_file():
         raise NotFoundError(f"{queries}: no such queries file.")
     items = read_batch(queries)
-    maps: dict[Path, ObjectMap] = {}
+    if not items:
+        raise InputError(f"{queries}: no dialogues (the file has no non-empty lines).")
     default = ObjectMap.load(map_path) if map_path is not None else None
     make = resolver_factory(resolver, strategy, detail, sweeps)
-    per_map: dict[int, object] = {}  # one resolver per map: a VLM resolver keeps its map's views
+    batch = _Batch(queries, default, make)
     out.parent.mkdir(parents=True, exist_ok=True)
-    n_target = 0
+    n_target = n_failed = 0
     with out.open("w", encoding="utf-8") as f:
         show = sys.stderr.isatty()  # a VLM batch takes minutes: say how far it got
-        for k, (lineno, item) in enumerate(items, 1):
+        for k, (lineno, item, error) in enumerate(items, 1):
             if show:
                 print(f"\r{k}/{len(items)} dialogues", end="", file=sys.stderr, flush=True)
             where = f"{queries}:{lineno}"
-            if item.get("map") is not None:
-                p = (queries.parent / str(item["map"])).resolve()
-                if p not in maps:
-                    maps[p] = ObjectMap.load(p)
-                omap = maps[p]
-            elif default is not None:
-                omap = default
+            record = None
+            if error is None:
+                try:
+                    record = batch.resolve(item, where)
+                except AmbinavError as e:
+                    error = str(e)
+            if record is None:
+                n_failed += 1
+                # a line-wide complaint already names the line; others (a map's) get it in front
+                msg = error if error.startswith(where + ":") else f"{where}: {error}"
+                print(("\r" if show else "") + f"error: {msg}", file=sys.stderr)
+                record = {"id": item["id"], "error": msg}
             else:
+                n_target += record["target"] is not None
+            f.write(json.dumps(record) + "\n")
+            f.flush()  # a long batch stopped half-way keeps the lines done
+    failed = f", {n_failed} failed" if n_failed else ""
+    print(("\r" if show else "") + f"{_count(len(items), 'dialogue')}{failed}, {n_target} resolved to one "
+          f"object -> {out}", file=sys.stderr)
+    if n_failed:
+        raise typer.Exit(1)
+
+
+class _Batch:
+    """The maps (loaded once each, failures remembered) and one resolver per map of a batch."""
+
+    def __init__(self, queries: Path, default, make):
+        self.queries, self.default, self.make = queries, default, make
+        self.maps: dict[Path, object] = {}  # path -> ObjectMap, or the AmbinavError loading it
+        self.per_map: dict[int, object] = {}  # one resolver per map: a VLM resolver keeps its map's views
+
+    def omap(self, item: dict, where: str):
+        from ambinav.mapping.objectmap import ObjectMap
+
+        if item.get("map") is None:
+            if self.default is None:
                 raise InputError(f"{where}: no 'map' on the line and no --map given.")
-            vp = Pose2D.parse(item["viewpoint"], f"{where}.viewpoint") if item.get("viewpoint") is not None else None
-            if id(omap) not in per_map:
-                per_map[id(omap)] = make()
-            session = DialogueSession(omap, per_map[id(omap)], viewpoint=vp)
-            turns = [session.turn(t).to_dict() for t in item["turns"]]
-            n_target += session.target is not None
-            f.write(json.dumps({"id": item["id"], "turns": turns, "target": session.target}) + "\n")
-    print(("\r" if show else "") + f"{len(items)} dialogues, {n_target} resolved to one object -> {out}",
-          file=sys.stderr)
+            return self.default
+        p = (self.queries.parent / str(item["map"])).resolve()
+        if p not in self.maps:
+            try:
+                self.maps[p] = ObjectMap.load(p)
+            except AmbinavError as e:
+                self.maps[p] = e
+        if isinstance(self.maps[p], AmbinavError):
+            raise self.maps[p]
+        return self.maps[p]
+
+    def resolve(self, item: dict, where: str) -> dict:
+        """The result record of one dialogue; AmbinavError for a bad map, viewpoint or turn."""
+        from ambinav.dialogue.session import DialogueSession
+        from ambinav.geometry.camera import Pose2D
+
+        omap = self.omap(item, where)
+        vp = Pose2D.parse(item["viewpoint"], f"{where}.viewpoint") if item.get("viewpoint") is not None else None
+        if id(omap) not in self.per_map:
+            self.per_map[id(omap)] = self.make()
+        session = DialogueSession(omap, self.per_map[id(omap)], viewpoint=vp)
+        turns = [session.turn(t).to_dict() for t in item["turns"]]
+        return {"id": item["id"], "turns": turns, "target": session.target}
 
 
-def read_batch(path: Path) -> list[tuple[int, dict]]:
-    """(line number, item) for each non-empty line; a clear error naming the line otherwise."""
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" + ("" if n == 1 else "s")
+
+
+def read_batch(path: Path) -> list[tuple[int, dict, str | None]]:
+    """(line number, item, error) for each non-empty line; ``error`` is one sentence naming the
+    line when it is not a dialogue (the item then holds just its id, for the error record)."""
     items = []
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
@@ -130,16 +181,19 @@ def read_batch(path: Path) -> list[tuple[int, dict]]:
     for i, line in enumerate(lines, 1):
         if not line.strip():
             continue
+        error = None
         try:
             item = json.loads(line)
         except json.JSONDecodeError as e:
-            raise InputError(f"{path}:{i}: not valid JSON ({e.msg}).") from None
-        if not isinstance(item, dict) or not isinstance(item.get("turns"), list) or \
-                not all(isinstance(t, str) for t in item["turns"]):
-            raise InputError(f"{path}:{i}: expected an object with 'turns', a list of strings.")
-        item.setdefault("id", f"line{i}")
-        item["id"] = str(item["id"])
-        items.append((i, item))
+            item, error = {}, f"{path}:{i}: not valid JSON ({e.msg})."
+        if error is None and (not isinstance(item, dict) or not isinstance(item.get("turns"), list)
+                              or not all(isinstance(t, str) for t in item["turns"])):
+            error = f"{path}:{i}: expected an object with 'turns', a list of strings."
+        if not isinstance(item, dict):
+            item = {}
+        item = dict(item) if error is None else {"id": item.get("id")}
+        item["id"] = f"line{i}" if item.get("id") is None else str(item["id"])
+        items.append((i, item, error))
     return items
 
 
