@@ -121,6 +121,70 @@ def test_chat_command(tmp_path):
     assert len(t["turns"]) == 3 and t["target"] in ("c8", "c9")
 
 
+def test_chat_saves_on_end_of_input(tmp_path):
+    save = tmp_path / "t.json"
+    r = CliRunner().invoke(app, ["chat", "--map", str(CORPUS / "meeting-room-1.json"), "--save", str(save)],
+                           input="Please go to the chair.\n")
+    assert r.exit_code == 0, r.output
+    assert [t["text"] for t in json.loads(save.read_text())["turns"]] == ["Please go to the chair."]
+
+
+def _read_until(proc, text: str, timeout: float = 60.0) -> str:
+    """The subprocess's stdout until ``text`` shows up (or it ends, or time runs out)."""
+    import os
+    import select
+    import time
+
+    got, end = b"", time.monotonic() + timeout
+    while text.encode() not in got and time.monotonic() < end:
+        ready, _, _ = select.select([proc.stdout], [], [], 0.5)
+        if ready:
+            chunk = os.read(proc.stdout.fileno(), 4096)
+            if not chunk:
+                break
+            got += chunk
+    return got.decode()
+
+
+def test_chat_saves_on_ctrl_c(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    save = tmp_path / "sub" / "t.json"
+    env = dict(os.environ, PYTHONUNBUFFERED="1", COLUMNS="200")
+    proc = subprocess.Popen([sys.executable, "-m", "ambinav.cli", "chat", "--map",
+                             str(CORPUS / "meeting-room-1.json"), "--save", str(save)],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    try:
+        proc.stdin.write(b"Please go to the chair.\n")
+        proc.stdin.flush()
+        seen = _read_until(proc, "robot asks:")
+        seen += _read_until(proc, "you> ", timeout=10)
+        assert "robot asks:" in seen and seen.rstrip().endswith("you>"), seen
+        proc.send_signal(signal.SIGINT)  # at the prompt, as a person pressing Ctrl-C would
+        out, err = proc.communicate(timeout=30)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130 and err.decode() == "error: interrupted.\n"
+    assert f"transcript -> {save}" in out.decode()
+    assert [t["text"] for t in json.loads(save.read_text())["turns"]] == ["Please go to the chair."]
+
+
+def test_chat_unwritable_save_fails_at_start(tmp_path, capsys):
+    from ambinav.cli import main
+
+    (tmp_path / "afile").write_text("x")
+    for save, want in [(tmp_path, f"error: --save: {tmp_path} is a directory, not a file.\n"),
+                       (tmp_path / "afile" / "t.json", f"error: {tmp_path / 'afile'}: exists and is not a "
+                                                       "directory.\n")]:
+        with pytest.raises(SystemExit) as e:  # stdin is not read: the check comes before the first turn
+            main(["chat", "--map", str(CORPUS / "meeting-room-1.json"), "--save", str(save)])
+        assert e.value.code == 2
+        assert capsys.readouterr().err == want
+
+
 def test_no_wait_looks_beyond_the_candidates(rooms):
     s = DialogueSession(rooms["meeting-room-1"])
     assert s.turn("Go to the black chair").candidates == ["c1", "c3", "c4", "c6", "c7", "c8"]

@@ -12,6 +12,7 @@ AMBINAV_VLM_STRATEGY, AMBINAV_VLM_DETAIL, the map's ``sweeps`` or AMBINAV_VLM_SW
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -197,10 +198,19 @@ def read_batch(path: Path) -> list[tuple[int, dict, str | None]]:
     return items
 
 
+def _check_writable(path: Path, flag: str) -> None:
+    """Fail now, not after a long chat, when ``path`` cannot be written (its folder is made)."""
+    if path.is_dir():
+        raise InputError(f"{flag}: {path} is a directory, not a file.")
+    path.parent.mkdir(parents=True, exist_ok=True)  # a file on the way is the CLI's one-line error
+    if not os.access(path.parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise InputError(f"{flag}: {path} cannot be written (permission denied).")
+
+
 def chat(
     map_path: Path = typer.Option(..., "--map", help="objects.json"),
     viewpoint: str = typer.Option(None, "--viewpoint", help="x,y,yaw of the viewer (default: first snapshot point)."),
-    save: Path = typer.Option(None, "--save", help="Write the transcript as JSON here at the end."),
+    save: Path = typer.Option(None, "--save", help="Write the transcript as JSON here at the end (also on Ctrl-C or Ctrl-D)."),
     resolver: str = typer.Option("map", "--resolver", help=_RESOLVER_HELP),
     strategy: str = typer.Option(None, "--strategy", help=_STRATEGY_HELP),
     detail: str = typer.Option(None, "--detail", help=_DETAIL_HELP),
@@ -223,6 +233,8 @@ def chat(
     from ambinav.mapping.objectmap import ObjectMap
 
     console = Console(highlight=False)
+    if save is not None:
+        _check_writable(save, "--save")
     omap = ObjectMap.load(map_path)
     vp = _pose(viewpoint, "--viewpoint")
     make = resolver_factory(resolver, strategy, detail, sweeps)
@@ -232,53 +244,60 @@ def chat(
     console.print(f"[bold]{len(omap.objects)} objects[/bold] in {map_path}. Say what you want, e.g. "
                   "'Please go to the chair.' ('quit' to stop)")
     choices: list[dict] = []
+    interrupted = False
     read, say = input, None
     if voice or wav:
         from ambinav.speech.voice import VoiceTurns
 
         turns = VoiceTurns(omap, stt=stt, wavs=wav, tts=tts, echo=lambda t: console.print(t, markup=False))
         read, say = turns.read, turns.say
-    while True:
-        try:
-            text = read("you> ")
-        except EOFError:
-            break
-        cmd = text.strip().lower()
-        if cmd in ("quit", "exit", "bye", "q"):
-            break
-        if cmd in ("new", "reset", "start over"):
-            transcripts.append(session.transcript())
-            session = DialogueSession(omap, res, viewpoint=vp, max_turns=max_turns)
-            choices = []
-            console.print("[dim]New request.[/dim]")
-            continue
-        if cmd.isdigit() and choices and 1 <= int(cmd) <= len(choices):
-            text = choices[int(cmd) - 1]["label"]
-            console.print(f"[dim]you chose: {text}[/dim]")
-        r = session.turn(text)
-        choices = r.choices
-        show = r.reply.replace(r.question, "").strip() if r.question else r.reply
-        console.print(f"robot> {show}", markup=False)
-        if r.failed and r.error:
-            console.print(f"[red]failed:[/red] {escape(r.error)}")
-        console.print(f"[cyan]candidates ({len(r.candidates)}):[/cyan] {', '.join(r.candidates[:20])}"
-                      + (" ..." if len(r.candidates) > 20 else ""))
-        if r.question:
-            console.print(f"[yellow]robot asks:[/yellow] {r.question}")
-            for i, c in enumerate(choices, 1):
-                console.print(f"  [{i}] {c['label']}")
-        if say is not None:
-            say(f"{show} {r.question or ''}")
-        if session.target is not None and session.mission is not None:
-            m = session.mission
-            console.print(f"[green]mission:[/green] action={m.action} target={session.target} "
-                          f"time={m.time or 'now'}" + (f" destination={m.destination}" if m.destination else ""))
-        if session.done:
-            console.print("[red]No turns left.[/red]")
-            break
-    transcripts.append(session.transcript())
-    if save is not None:
-        save.parent.mkdir(parents=True, exist_ok=True)
-        data = transcripts[0] if len(transcripts) == 1 else {"dialogues": transcripts}
-        save.write_text(json.dumps(data, indent=1), encoding="utf-8")
-        console.print(f"transcript -> {save}")
+    try:
+        while True:
+            try:
+                text = read("you> ")
+            except EOFError:
+                break
+            cmd = text.strip().lower()
+            if cmd in ("quit", "exit", "bye", "q"):
+                break
+            if cmd in ("new", "reset", "start over"):
+                transcripts.append(session.transcript())
+                session = DialogueSession(omap, res, viewpoint=vp, max_turns=max_turns)
+                choices = []
+                console.print("[dim]New request.[/dim]")
+                continue
+            if cmd.isdigit() and choices and 1 <= int(cmd) <= len(choices):
+                text = choices[int(cmd) - 1]["label"]
+                console.print(f"[dim]you chose: {text}[/dim]")
+            r = session.turn(text)
+            choices = r.choices
+            show = r.reply.replace(r.question, "").strip() if r.question else r.reply
+            console.print(f"robot> {show}", markup=False)
+            if r.failed and r.error:
+                console.print(f"[red]failed:[/red] {escape(r.error)}")
+            console.print(f"[cyan]candidates ({len(r.candidates)}):[/cyan] {', '.join(r.candidates[:20])}"
+                          + (" ..." if len(r.candidates) > 20 else ""))
+            if r.question:
+                console.print(f"[yellow]robot asks:[/yellow] {r.question}")
+                for i, c in enumerate(choices, 1):
+                    console.print(f"  [{i}] {c['label']}")
+            if say is not None:
+                say(f"{show} {r.question or ''}")
+            if session.target is not None and session.mission is not None:
+                m = session.mission
+                console.print(f"[green]mission:[/green] action={m.action} target={session.target} "
+                              f"time={m.time or 'now'}" + (f" destination={m.destination}" if m.destination else ""))
+            if session.done:
+                console.print("[red]No turns left.[/red]")
+                break
+    except KeyboardInterrupt:  # Ctrl-C: keep what was said so far, then stop as interrupted
+        console.print()
+        interrupted = True
+    finally:  # also when a turn fails (e.g. a VLM server drops the connection)
+        transcripts.append(session.transcript())
+        if save is not None:
+            data = transcripts[0] if len(transcripts) == 1 else {"dialogues": transcripts}
+            save.write_text(json.dumps(data, indent=1), encoding="utf-8")
+            console.print(f"transcript -> {save}")
+    if interrupted:
+        raise typer.Exit(130)
