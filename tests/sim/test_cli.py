@@ -134,3 +134,40 @@ def test_generate_command_writes_a_valid_scene(tmp_path, capsys):
     assert len(scene.snapshot_points) == 3
     code, _, err = _run(["sim", "generate", "--space", "moon-base", "--out", str(tmp_path)], capsys)
     assert code == 2 and "moon-base" in err
+
+
+def test_render_over_an_old_folder_and_map_refuses_mixed_scenes(tmp_path, room_dict, capsys):
+    import shutil
+
+    out = tmp_path / "render"
+    first = tmp_path / "first.json"
+    first.write_text(json.dumps(room_dict))  # points p1, p2
+    small = ["--width", "48", "--height", "36", "--omega", "2", "--no-noise"]
+    assert _run(["sim", "render", str(first), "--out", str(out), *small], capsys)[0] == 0
+    assert (out / "p2" / "sweep.json").is_file()
+    kept = tmp_path / "old_p2"
+    shutil.copytree(out / "p2", kept)
+    other = dict(room_dict, name="other-room", snapshot_points=room_dict["snapshot_points"][:1])
+    second = tmp_path / "second.json"
+    second.write_text(json.dumps(other))
+    assert _run(["sim", "render", str(second), "--out", str(out), *small], capsys)[0] == 0
+    # the earlier scene's p2 is gone, and p1 says which scene it shows
+    assert not (out / "p2").exists() and not (out / "contact_p2.png").exists()
+    meta = json.loads((out / "p1" / "sweep.json").read_text())
+    assert meta["scene"] == "other-room" and len(meta["scene_hash"]) == 12
+    shutil.copytree(kept, out / "p2")  # a leftover the user put back by hand
+    code, _, err = _run(["map", str(out), "--out", str(tmp_path / "map")], capsys)
+    assert code == 2 and err.startswith("error: ") and len(err.strip().splitlines()) == 1
+    assert "'other-room'" in err and "'test-room'" in err and "--allow-mixed" in err
+    code, stdout, _ = _run(["map", str(out), "--out", str(tmp_path / "map"), "--allow-mixed"], capsys)
+    assert code == 0 and "from 2 sweep(s)" in stdout
+    # same name, another version of the scene (moved chair): refused too
+    shutil.rmtree(out / "p2")
+    room_dict["objects"][1]["position"] = [2.6, 2.4]
+    room_dict["name"] = "other-room"
+    third = tmp_path / "third.json"
+    third.write_text(json.dumps(room_dict))
+    assert _run(["sim", "render", str(third), "--out", str(tmp_path / "v2"), *small], capsys)[0] == 0
+    code, _, err = _run(["map", str(out / "p1"), str(tmp_path / "v2" / "p2"), "--out", str(tmp_path / "m2")],
+                        capsys)
+    assert code == 2 and "different versions of scene 'other-room'" in err

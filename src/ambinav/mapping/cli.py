@@ -33,7 +33,27 @@ def find_sweep_dirs(paths: list[Path]) -> list[Path]:
     return out
 
 
-def run_map(sweep_dirs: list[Path], detector: str, segmenter: str, projection: str, out: Path) -> dict:
+def check_one_scene(sweeps) -> None:
+    """Refuse sweeps whose sweep.json names different scenes (``scene`` and ``scene_hash``, written
+    by ``sim render``); sweeps that name none (a real robot's) are not checked."""
+    groups: dict[tuple, list[str]] = {}
+    for s in sweeps:
+        if "scene" in s.extra:
+            groups.setdefault((str(s.extra["scene"]), s.extra.get("scene_hash")), []).append(s.id)
+    if len(groups) < 2:
+        return
+    names = {name for name, _ in groups}
+    if len(names) == 1:
+        parts = [f"{', '.join(ids)} (version {h})" for (_, h), ids in groups.items()]
+        what = f"different versions of scene {next(iter(names))!r}: {'; '.join(parts)}"
+    else:
+        what = "different scenes: " + "; ".join(f"{', '.join(ids)} from {n!r}" for (n, _), ids in groups.items())
+    raise InputError(f"these sweeps are from {what}; map one scene's sweeps (re-render into an empty "
+                     "folder) or pass --allow-mixed.")
+
+
+def run_map(sweep_dirs: list[Path], detector: str, segmenter: str, projection: str, out: Path,
+            allow_mixed: bool = False) -> dict:
     """The ``map`` command's work; returns a summary."""
     import cv2
 
@@ -43,6 +63,8 @@ def run_map(sweep_dirs: list[Path], detector: str, segmenter: str, projection: s
     from ambinav.mapping.sweep import load_sweep
 
     sweeps = [load_sweep(p) for p in find_sweep_dirs(sweep_dirs)]
+    if not allow_mixed:
+        check_one_scene(sweeps)
     seg = None if segmenter.lower() == "none" else segmenter
     omap = build_object_map(sweeps, detector=detector, segmenter=seg, projection=projection)
     out.mkdir(parents=True, exist_ok=True)
@@ -73,6 +95,8 @@ def register(app: typer.Typer) -> None:
         segmenter: str = typer.Option("sim", help="Segmenter backend: sim, depth, sam:PATH, none."),
         projection: str = typer.Option("pinhole", help="Projection model: pinhole or paper (Eq. 1)."),
         out: Path = typer.Option(..., help="Output directory."),
+        allow_mixed: bool = typer.Option(False, "--allow-mixed",
+                                         help="Fuse sweeps even when their sweep.json name different scenes."),
     ) -> None:
         """Level-1 mapping: objects.json, marked_<sweep>_<i>.png and map_objects.png."""
         from ambinav.geometry.projection import PROJECTIONS
@@ -80,7 +104,7 @@ def register(app: typer.Typer) -> None:
         if projection not in PROJECTIONS:
             raise InputError(f"--projection {projection!r}: choose one of {', '.join(PROJECTIONS)}.")
         t0 = time.perf_counter()
-        s = run_map(sweep_dirs, detector, segmenter, projection, out)
+        s = run_map(sweep_dirs, detector, segmenter, projection, out, allow_mixed)
         for w in s["warnings"]:
             print(f"warning: {w}", file=sys.stderr)
         print(f"{s['objects']} objects from {s['sweeps']} sweep(s), {s['views']} views, in "

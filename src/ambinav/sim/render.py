@@ -8,13 +8,17 @@ contact sheets.
 
 Output (DESIGN.md): ``<out>/<point id>/`` sweep directories (rgb, z-depth, instances +
 instances.json), ``map.yaml|pgm`` (LiDAR log-odds map), ``map_gt.yaml|pgm`` (ground truth),
-``contact_<point>.png`` and ``contact.png`` (all points), and a copy of ``scene.json``.
+``contact_<point>.png`` and ``contact.png`` (all points), and a copy of ``scene.json``. Each
+sweep.json records the scene's name and ``scene_hash``; sweep directories an earlier render left
+in ``<out>`` for points this scene does not have are removed.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
+import shutil
 import zlib
 from collections.abc import Callable
 from pathlib import Path
@@ -25,7 +29,7 @@ import numpy as np
 
 from ambinav.errors import InputError
 from ambinav.geometry.camera import CameraIntrinsics, CameraMount, Pose2D, T_map_cam_from
-from ambinav.mapping.sweep import Sweep, View, save_sweep, view_yaws
+from ambinav.mapping.sweep import SWEEP_FILE, Sweep, View, save_sweep, view_yaws
 from ambinav.sim.contact import contact_sheet
 from ambinav.sim.lidar import ground_truth_map, lidar_map
 from ambinav.sim.noise import add_depth_noise, add_rgb_noise
@@ -206,7 +210,11 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: exists and is not a directory; --out needs a directory.")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "scene.json").write_text(json.dumps(scene.to_dict(), indent=1), encoding="utf-8")
+    _remove_stale_sweeps(out, {p.id for p in scene.snapshot_points})
+    spec_text = json.dumps(scene.to_dict(), indent=1)
+    (out / "scene.json").write_text(spec_text, encoding="utf-8")
+    # Which scene the sweeps show, so `ambinav map` can refuse to fuse sweeps of different scenes.
+    scene_hash = hashlib.sha1(json.dumps(scene.to_dict(), sort_keys=True).encode()).hexdigest()[:12]
     K = intrinsics or CameraIntrinsics.from_fov(width, height, hfov)
     total = omega * len(scene.snapshot_points)
     paths, sheets = [], []
@@ -227,7 +235,7 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
                 if progress:
                     progress(pi * omega + i + 1, total, point.id)
             sweep = Sweep(point.id, Pose2D(x, y, yaw), views, dict(sim.world.instance_ids),
-                          extra={"scene": scene.name, "noise": noise})
+                          extra={"scene": scene.name, "scene_hash": scene_hash, "noise": noise})
             paths.append(save_sweep(sweep, out / point.id))
             sheet = contact_sheet([v.rgb for v in views], title=f"{scene.name} / {point.id}")
             cv2.imwrite(str(out / f"contact_{point.id}.png"), cv2.cvtColor(sheet, cv2.COLOR_RGB2BGR))
@@ -238,3 +246,12 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
     ground_truth_map(scene).save(out / "map_gt.yaml")
     cv2.imwrite(str(out / "contact.png"), cv2.cvtColor(np.concatenate(sheets, axis=0), cv2.COLOR_RGB2BGR))
     return paths
+
+
+def _remove_stale_sweeps(out: Path, point_ids: set[str]) -> None:
+    """Delete the sweep directories (and contact sheets) of an earlier render in ``out`` whose
+    point is not one of this scene's, so the folder holds only this scene's sweeps."""
+    for d in sorted(out.iterdir()):
+        if d.is_dir() and d.name not in point_ids and (d / SWEEP_FILE).is_file():
+            shutil.rmtree(d)
+            (out / f"contact_{d.name}.png").unlink(missing_ok=True)
