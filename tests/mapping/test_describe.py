@@ -68,3 +68,22 @@ def test_too_few_or_too_mixed_pixels_get_no_colour():
     mixed = np.array([(190, 30, 30), (35, 75, 190), (40, 140, 50), (240, 240, 235)] * 10, np.uint8)
     assert color_name(mixed) is None  # each word names a quarter, less than MIN_SHARE
     assert color_name(np.zeros((0, 3), np.uint8)) is None
+
+
+@pytest.mark.parametrize("yaw", [math.pi, math.pi / 2])
+def test_a_display_is_named_by_its_casing_not_its_picture(tmp_path, yaw):
+    # a black laptop and monitor with their lit (blue) screens turned to the camera, or aside
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.render import render_scene
+
+    def device(i, cat, y, color):
+        return {"id": f"{cat}-{i}", "category": cat, "position": [1.6, y], "yaw": yaw, "color": color, "on": "table-1"}
+
+    scene = {"name": "displays", "seed": 0, "room": {"polygon": [[-1, -2], [4, -2], [4, 2], [-1, 2]], "height": 2.6},
+             "objects": [{"id": "table-1", "category": "table", "position": [1.6, 0.0], "yaw": 0.0,
+                          "size": [0.8, 1.2, 0.75], "color": "white"},
+                         device(1, "laptop", -0.3, "black"), device(1, "monitor", 0.3, "black")],
+             "snapshot_points": [{"id": "p1", "pose": [0.0, 0.0, 0.0]}]}
+    render_scene(scene, tmp_path, width=320, height=240, omega=8)
+    omap = build_object_map([load_sweep(tmp_path / "p1")])
+    assert {o.category: o.color for o in omap.objects} == {"laptop": "black", "monitor": "black", "table": "white"}

@@ -46,6 +46,10 @@ BASIC = {**{w: b for w, (_, b) in PALETTE.items()}, **GRAYS}
 
 # A window's pixels show what lies outside it, not its frame: it gets no colour.
 NO_COLOR = {"window"}
+# A display shows its picture, which outvotes a black casing seen from the front: these are
+# named by their rim (bezel, base, stand), the pixels just inside the mask's outline.
+RIMMED = {"laptop", "monitor", "tv"}
+RIM = 0.12  # the rim's width, as a share of the shorter side of the detection's box (at least 2 px)
 CHROMA_MIN = 12.0  # CIELAB chroma below this is a gray
 BLACK_BELOW = 16.0  # CIELAB lightness, after white balance
 WHITE_ABOVE = 67.0

@@ -309,7 +309,7 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
               cams: Cameras) -> None:
     """Colour and front of each object (``objects[k]`` is cluster k) from its detections' points:
     those lying in the object's box, grown by ``BOX_MARGIN``."""
-    from ambinav.mapping.colornames import NO_COLOR
+    from ambinav.mapping.colornames import NO_COLOR, RIMMED
     from ambinav.mapping.facing import fronts
 
     m = len(objects)
@@ -328,7 +328,8 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
     inside = ((owner >= 0) & (np.abs(c * d[:, 0] + s * d[:, 1]) <= half[:, 0])
               & (np.abs(c * d[:, 1] - s * d[:, 0]) <= half[:, 1]) & (points[:, 2] > FLOOR_CUT)
               & (np.abs(points[:, 2] - centers[k, 2]) <= half[:, 2]))
-    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks)
+    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks,
+                    rimmed=np.array([ob.category in RIMMED for ob in objects]))
     viewers = np.array([cams.centers[obs.view[labels == i], :2].mean(axis=0) for i in range(m)])
     front = fronts([ob.category for ob in objects], centers, sizes, yaws, points[inside], owner[inside],
                    viewers)
@@ -341,11 +342,12 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
             ob.footprint = footprint(ob.center, ob.size, ob.yaw)
 
 
-def _colors(owner, m: int, px, table, flat, masks) -> list[str | None]:
+def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | None]:
     """The colour word of each of m objects from the pixels ``owner`` (n,) assigns them (-1:
     none), those at least ``ERODE`` pixels inside their mask each way (edges mix in the
-    background), scaled by their view's exposure gain."""
-    from ambinav.mapping.colornames import exposure_gain, name_pixels, vote
+    background), scaled by their view's exposure gain. Objects marked in ``rimmed`` (m,) bool
+    (displays) count only their rim where a detection has a mask (see ``_rim``)."""
+    from ambinav.mapping.colornames import MIN_PIXELS, exposure_gain, name_pixels, vote
 
     det_j = np.array([t[1] for t in table], int).reshape(-1)
     keep = np.zeros(len(owner), bool)
@@ -361,9 +363,43 @@ def _colors(owner, m: int, px, table, flat, masks) -> list[str | None]:
             h, w = stack.shape[1:]
             for du, dv in ((ERODE, 0), (-ERODE, 0), (0, ERODE), (0, -ERODE)):
                 ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
+            if rimmed is not None and rimmed[owner[sel]].any():
+                # a display's bezel is thinner than the erosion: its rim is measured from the outline
+                rim = rimmed[owner[sel]]
+                ok = np.where(rim, _rim(stack, j, u, v, rim), ok)
         keep[sel] = ok
         rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
-    return vote(owner[keep], name_pixels(rgb[keep]), m)
+    own, named = owner[keep], name_pixels(rgb[keep])
+    if rimmed is not None and rimmed.any():
+        # casings are black, gray or white; colour on a display's rim is its picture reaching the
+        # edge, so it counts only when the rim shows too little casing to name
+        casing = named < 3  # words() starts with black, gray, white
+        enough = np.bincount(own[casing], minlength=m) >= MIN_PIXELS
+        drop = rimmed[own] & ~casing & enough[own]
+        own, named = own[~drop], named[~drop]
+    return vote(own, named, m)
+
+
+def _rim(stack: np.ndarray, j: np.ndarray, u: np.ndarray, v: np.ndarray, rimmed: np.ndarray) -> np.ndarray:
+    """(n,) bool: pixel (u, v) of detection j's mask (``stack`` (d, H, W)) is kept for its colour —
+    always where ``rimmed`` is False, else only within the rim: ``RIM`` of the shorter side of the
+    mask's box from its outline, the outermost pixel (mixed with the background) left out: a
+    display's bezel and casing, not its picture."""
+    import cv2
+
+    from ambinav.mapping.colornames import RIM
+
+    keep = np.ones(len(u), bool)
+    for d in np.unique(j[rimmed]):
+        at = np.flatnonzero(rimmed & (j == d))
+        rows, cols = np.flatnonzero(stack[d].any(axis=1)), np.flatnonzero(stack[d].any(axis=0))
+        y0, x0 = rows[0], cols[0]
+        crop = np.pad(stack[d, y0:rows[-1] + 1, x0:cols[-1] + 1], 1).astype(np.uint8)
+        inward = cv2.distanceTransform(crop, cv2.DIST_L2, 3)  # pixels to the outline
+        width = max(2.0, RIM * (min(crop.shape) - 2))
+        dist = inward[v[at] - y0 + 1, u[at] - x0 + 1]
+        keep[at] = (dist > 1.0) & (dist <= 1.0 + width)
+    return keep
 
 
 def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
