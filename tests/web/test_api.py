@@ -261,15 +261,13 @@ def test_ros_backends_through_rosbridge(rendered_room, tmp_path, serve, backend)
                                 map_path=tmp_path / "objects.json", grid=rendered_room / "render" / "map.yaml",
                                 sweeps=[rendered_room / "render" / "p1"]))
         st = s.wait_ready()
-        assert st["backend"] == backend and not st["sweeps"]
+        assert st["backend"] == backend and st["sweeps"]  # a new sweep: tests/web/test_ros_sweep.py
         assert len(s.client.get("/api/views").json()) == 8  # the robot's sweep, for the marked views
         target = next(o.id for o in omap.objects if o.category == "chair")
         m = s.client.post("/api/missions", json={"target": target}, headers=s.auth).json()
         done = s.wait_mission(m["id"])
         assert done["status"] == "succeeded", done["reason"]
         assert bridge.goals, "no goal reached the fake rosbridge"
-        r = s.client.post("/api/sweeps", headers=s.auth)
-        assert r.status_code == 409 and "robot's cameras" in r.json()["error"]
 
 
 def test_config_errors_are_sentences():

@@ -74,6 +74,9 @@ class ConsoleConfig:
     seed: int = 0
     width: int = 640
     height: int = 480
+    omega: int = 8  # views per new sweep
+    # ROS backends: keyword arguments of RosbridgeSweepRobot for a new sweep (camera topics, turn="spin")
+    capture: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.data = Path(self.data)
@@ -136,6 +139,7 @@ class Console:
         self._stop = threading.Event()
         self._runner: threading.Thread | None = None
         self._job_seq = 0
+        self._drive = threading.Lock()  # a mission and a robot's sweep never move the base at once
 
     # -- life cycle ------------------------------------------------------------------------------
 
@@ -239,7 +243,7 @@ class Console:
         try:
             return map_room(sweeps, self.cfg.perception)
         except NotFoundError as e:
-            if self.cfg.perception != "ssd":
+            if self.cfg.perception != "ssd" or self.cfg.backend != "sim":  # a robot's views have no masks
                 raise
             omap, notes = map_room(sweeps, "sim")
             return omap, [f"The offline detector is not available ({e}) so the simulator's masks were used."] + notes
@@ -286,7 +290,19 @@ class Console:
     # -- missions ------------------------------------------------------------------------------
 
     def _run_missions(self) -> None:
-        run = mission_executor(self.robot, self._cache)
+        drive = mission_executor(self.robot, self._cache)
+
+        def run(mission, cancel):
+            while not self._drive.acquire(timeout=0.1):  # a sweep is turning the robot
+                if cancel.is_set() or self._stop.is_set():
+                    break
+            else:
+                try:
+                    return drive(mission, cancel)
+                finally:
+                    self._drive.release()
+            return drive(mission, cancel)  # cancelled while waiting: the executor reports it
+
         while not self._stop.is_set():
             try:
                 self.sched.run(run, stop=self._stop, poll=0.2)
@@ -410,9 +426,11 @@ class Console:
     # -- sweeps --------------------------------------------------------------------------------
 
     def start_sweep(self) -> Job:
-        if self.cfg.backend != "sim":
-            raise ConflictError(f"taking a sweep needs the robot's cameras; with --backend {self.cfg.backend} "
-                                "record it on the robot and start the console with --map.")
+        """sim: render a sweep where the robot stands; ROS: turn the robot in ω steps and record
+        its camera (``ambinav.navigation.capture``). Then Level-1 over all the map's sweeps."""
+        if self.cfg.backend != "sim" and self.cfg.perception == "sim":
+            raise ConflictError("a robot's camera has no simulator masks: start the console with "
+                                "--perception ssd to map a new sweep.")
         rec = self._need_map()
         if self.robot is None or self.robot.moving:
             raise ConflictError("the robot is driving; take the sweep when it stands still.")
@@ -426,13 +444,20 @@ class Console:
         from ambinav.mapping.sweep import load_sweep
         from ambinav.web.pipeline import take_sweep
 
-        pose = self.robot.current_pose()
         sid = f"s{len(rec.sweeps) + 1}"
         while sid in rec.sweeps:
             sid += "b"
         out = (self.cfg.data / "sweeps" / f"{rec.id}-{sid}").resolve()
-        take_sweep(rec.scene, pose, sid, out, width=self.cfg.width, height=self.cfg.height,
-                   progress=lambda f, msg: _progress(job, 0.05 + 0.55 * f, msg))
+        if self.cfg.backend == "sim":
+            pose = self.robot.current_pose()
+            take_sweep(rec.scene, pose, sid, out, width=self.cfg.width, height=self.cfg.height,
+                       progress=lambda f, msg: _progress(job, 0.05 + 0.55 * f, msg))
+        else:
+            missing = {r.sweep for o in rec.omap.objects for r in o.views} - set(rec.sweeps)
+            if missing:  # Level-1 fuses all sweeps again: without these the map would lose their objects
+                raise ConflictError(f"the current map was made from sweeps {', '.join(sorted(missing))} whose "
+                                    "directories the console does not have; start it with --sweeps DIR for each.")
+            pose = self._capture(job, sid, out)
         _progress(job, 0.62, f"Level-1 mapping of {len(rec.sweeps) + 1} sweeps ({self.cfg.perception})")
         dirs = {**rec.sweeps, sid: str(out)}
         sweeps = [load_sweep(p) for p in dirs.values()]
@@ -442,6 +467,25 @@ class Console:
         with self.lock:
             self._set_map(self.store.get_map(mid))
         job.message = f"map {mid}: {len(omap.objects)} objects from {len(sweeps)} sweeps"
+
+    def _capture(self, job: Job, sid: str, out: Path) -> Pose2D:
+        """Record a sweep with the robot's camera over rosbridge (its own connection, so the
+        navigator's subscriptions are untouched); returns the pose it was taken at."""
+        from ambinav.navigation.capture import RosbridgeSweepRobot, capture_sweep
+
+        cfg = self.cfg
+        u = urlparse(cfg.rosbridge)
+        _progress(job, 0.02, "connecting to the robot's camera")
+        with self._drive:
+            cam = RosbridgeSweepRobot(u.hostname or "127.0.0.1", u.port or 9090, **cfg.capture)
+            try:
+                sweep = capture_sweep(_Counted(cam, lambda i: _progress(
+                    job, 0.05 + 0.55 * i / cfg.omega, f"recorded view {i} of {cfg.omega}")), out,
+                    sweep_id=sid, omega=cfg.omega)
+            finally:
+                cam.close()
+                cam.bridge.close()
+        return sweep.pose
 
     # -- views ---------------------------------------------------------------------------------
 
@@ -526,7 +570,7 @@ class Console:
         running = [j.to_dict() for j in jobs if j.state == "running"]
         last = max(jobs, key=lambda j: j.started).to_dict() if jobs else None
         return {"backend": self.cfg.backend, "ready": self.robot is not None and rec is not None,
-                "sweeps": self.cfg.backend == "sim",
+                "sweeps": True,  # sim renders a sweep, a ROS robot records one with its camera
                 "map": None if rec is None else {"id": rec.id, "label": rec.label, "objects": len(rec.omap.objects)},
                 "robot": None if self.robot is None else self.robot.to_dict(),
                 "job": running[0] if running else last,
@@ -557,6 +601,22 @@ class Console:
             LOG.error("job %s: %s", job.kind, traceback.format_exc())
             job.state, job.error = "failed", f"internal error: {e.__class__.__name__}: {e}"
         job.finished = time.time()
+
+
+class _Counted:
+    """A SweepRobot that reports each grabbed view (1, 2, ...) to ``on_view``."""
+
+    def __init__(self, robot, on_view):
+        self._robot, self._on_view, self._n = robot, on_view, 0
+
+    def __getattr__(self, name):  # current_pose, heading, turn and (Nav2) rotate
+        return getattr(self._robot, name)
+
+    def grab(self, timeout: float):
+        frame = self._robot.grab(timeout)
+        self._n += 1
+        self._on_view(self._n)
+        return frame
 
 
 def _progress(job: Job, fraction: float, message: str) -> None:

@@ -507,9 +507,7 @@ async function refreshState() {
   try {
     const st = await api("GET", "/api/state");
     $("backend").textContent = st.backend;
-    if (!st.sweeps) {
-      $("sweep-btn").hidden = true;  // a robot's sweeps are recorded on the robot
-    }
+    $("sweep-btn").hidden = !st.sweeps;  // sim renders a sweep; a ROS robot turns and records one
     renderJob(st.job);
     S.robot = st.robot;
     const rs = $("robot-status");
