@@ -23,7 +23,7 @@ def rooms():
 def test_paper_type_b_dialogue(rooms):
     s = DialogueSession(rooms["meeting-room-2"], max_turns=3)
     assert len(s.turn("Please go to the chair.").candidates) == 10
-    assert s.turn("Hmm, I mean a high chair.").candidates == ["s10", "s7"]
+    assert s.turn("Hmm, I mean a high chair.").candidates == ["s7", "s10"]
     res = s.turn("I think the high chair I need is left of the door and closest to it.")
     assert s.target == "s7" and res.question is None and "Mission: go to s7 now." in res.reply
     assert s.done and s.turn("one more").failed

@@ -13,6 +13,7 @@ from typing import Protocol
 
 from ambinav.errors import InputError
 from ambinav.geometry.camera import Pose2D
+from ambinav.language.lexicon import natural_sorted
 from ambinav.mapping.objectmap import ObjectMap
 
 
@@ -34,7 +35,8 @@ class MissionSpec:
 
 @dataclass
 class Resolution:
-    """What one turn left: candidate ids (sorted), reply text, optional question and choices."""
+    """What one turn left: candidate ids (in natural order: chair2 before chair10), reply text,
+    optional question and choices."""
 
     candidates: list[str]
     reply: str
@@ -46,6 +48,9 @@ class Resolution:
     failed: bool = False  # the turn could not be processed (model error, ...): candidates unchanged
     error: str | None = None
     usage: dict = field(default_factory=dict)  # tokens, requests, timings
+
+    def __post_init__(self):
+        self.candidates = natural_sorted(self.candidates)  # the order people read, whichever resolver
 
     @property
     def target(self) -> str | None:

@@ -16,6 +16,7 @@ import datetime as dt
 from ambinav.dialogue.base import DialogueContext, MissionSpec, Resolution, Resolver, make_resolver
 from ambinav.errors import InputError
 from ambinav.geometry.camera import Pose2D
+from ambinav.language.lexicon import count
 from ambinav.mapping.objectmap import ObjectMap
 
 
@@ -53,9 +54,9 @@ class DialogueSession:
     def turn(self, text: str) -> Resolution:
         """Resolve one user turn in the context of the earlier ones."""
         if self.done:
-            return Resolution(self.candidates, f"We have used all {self.max_turns} turns; "
-                              "please start a new request.", failed=True,
-                              error=f"more than {self.max_turns} turns")
+            used = "the one turn" if self.max_turns == 1 else f"all {self.max_turns} turns"
+            return Resolution(self.candidates, f"We have used {used}; please start a new request.", failed=True,
+                              error=f"more than {count(self.max_turns, 'turn')}")
         res = self.resolver.resolve(text, self.ctx)
         self.ctx.turns.append(text if isinstance(text, str) else str(text))
         self.ctx.resolutions.append(res)

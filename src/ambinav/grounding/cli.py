@@ -19,6 +19,7 @@ from pathlib import Path
 import typer
 
 from ambinav.errors import AmbinavError, InputError, NotFoundError
+from ambinav.language.lexicon import count
 
 
 def register(app: typer.Typer) -> None:
@@ -122,7 +123,7 @@ def ground(
             f.write(json.dumps(record) + "\n")
             f.flush()  # a long batch stopped half-way keeps the lines done
     failed = f", {n_failed} failed" if n_failed else ""
-    print(("\r" if show else "") + f"{_count(len(items), 'dialogue')}{failed}, {n_target} resolved to one "
+    print(("\r" if show else "") + f"{count(len(items), 'dialogue')}{failed}, {n_target} resolved to one "
           f"object -> {out}", file=sys.stderr)
     if n_failed:
         raise typer.Exit(1)
@@ -165,10 +166,6 @@ class _Batch:
         session = DialogueSession(omap, self.per_map[id(omap)], viewpoint=vp)
         turns = [session.turn(t).to_dict() for t in item["turns"]]
         return {"id": item["id"], "turns": turns, "target": session.target}
-
-
-def _count(n: int, noun: str) -> str:
-    return f"{n} {noun}" + ("" if n == 1 else "s")
 
 
 def read_batch(path: Path) -> list[tuple[int, dict, str | None]]:
@@ -241,7 +238,7 @@ def chat(
     res = make()  # one resolver for the whole chat: a VLM resolver keeps its encoded views
     session = DialogueSession(omap, res, viewpoint=vp, max_turns=max_turns)
     transcripts = []
-    console.print(f"[bold]{len(omap.objects)} objects[/bold] in {map_path}. Say what you want, e.g. "
+    console.print(f"[bold]{count(len(omap.objects), 'object')}[/bold] in {map_path}. Say what you want, e.g. "
                   "'Please go to the chair.' ('quit' to stop)")
     choices: list[dict] = []
     interrupted = False
@@ -275,7 +272,7 @@ def chat(
             console.print(f"robot> {show}", markup=False)
             if r.failed and r.error:
                 console.print(f"[red]failed:[/red] {escape(r.error)}")
-            console.print(f"[cyan]candidates ({len(r.candidates)}):[/cyan] {', '.join(r.candidates[:20])}"
+            console.print(f"[cyan]{count(len(r.candidates), 'candidate')}:[/cyan] {', '.join(r.candidates[:20])}"
                           + (" ..." if len(r.candidates) > 20 else ""))
             if r.question:
                 console.print(f"[yellow]robot asks:[/yellow] {r.question}")

@@ -17,6 +17,7 @@ import yaml
 from ambinav.dialogue.session import DialogueSession
 from ambinav.errors import InputError
 from ambinav.geometry.camera import Pose2D
+from ambinav.language.lexicon import natural_sorted
 from ambinav.mapping.objectmap import ObjectMap
 
 
@@ -37,7 +38,7 @@ def expand(spec: str, omap: ObjectMap, where: str) -> list[str]:
             if tok not in omap.by_id:
                 raise InputError(f"{where}: unknown id {tok!r}.")
             ids.append(tok)
-    return sorted(set(ids))
+    return natural_sorted(set(ids))
 
 
 def load_corpus(folder: Path) -> list[dict]:
@@ -70,11 +71,11 @@ def score_corpus(folder: Path, resolver: str = "map", verbose: bool = False) -> 
         for text, want in d["turns"]:
             got = s.turn(text).candidates
             n_turns += 1
-            if sorted(got) == want:
+            if natural_sorted(got) == want:
                 ok_turns += 1
             else:
                 failures.append({"file": d["file"], "dialogue": d["index"], "text": text,
-                                 "want": want, "got": sorted(got)})
+                                 "want": want, "got": natural_sorted(got)})
         final = d["turns"][-1][1]
         if len(final) == 1:
             n_targets += 1

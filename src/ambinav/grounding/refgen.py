@@ -214,7 +214,7 @@ def clarifying_question(ev: Evaluator, S: np.ndarray, voc: Vocabulary) -> tuple[
     if not groups:
         return ("Which one do you mean? You can say where it is, like 'the second from the left', "
                 "or its label."), []
-    choices = [{"id": ix.ids[g[0]] if len(g) == 1 else None, "ids": sorted(ix.ids[i] for i in g), "label": label}
+    choices = [{"id": ix.ids[g[0]] if len(g) == 1 else None, "ids": lx.natural_sorted(ix.ids[i] for i in g), "label": label}
                for label, g in groups]
     noun = _cat_phrase(ix.cat[S])
     many = lx.plural(noun) if noun != "one" else "of them"
@@ -226,7 +226,7 @@ def _listing_order(ev: Evaluator, S: np.ndarray) -> list[int]:
     """Candidates left to right as the robot sees them (by id without a viewer)."""
     b = ev.ix.side_bearing(S)
     if b is None:
-        return sorted(S.tolist(), key=lambda i: ev.ix.ids[i])
+        return sorted(S.tolist(), key=lambda i: lx.natural_key(ev.ix.ids[i]))
     return [int(i) for i in S[np.argsort(-b, kind="stable")]]
 
 
@@ -307,7 +307,7 @@ def _by_instance(ev: Evaluator, S: np.ndarray) -> list[tuple[str, np.ndarray]]:
         return []
     members, own, at = best
     sizes = np.bincount(own[at], minlength=len(members))
-    top = sorted(np.flatnonzero(sizes), key=lambda j: (-sizes[j], ix.ids[members[j]]))[:MAX_LIST]
+    top = sorted(np.flatnonzero(sizes), key=lambda j: (-sizes[j], lx.natural_key(ix.ids[members[j]])))[:MAX_LIST]
     return [(f"one by {ix.ids[members[j]]}", S[at & (own == j)]) for j in top]
 
 

@@ -177,7 +177,7 @@ class MapResolver:
                     notes.append(f"None of the candidates is {said}, so I kept "
                                  f"{'them' if len(cur_idx) > 1 else 'it'}.")
             got = kept
-        got = np.array(sorted(set(got.tolist()), key=lambda i: ix.ids[i]), int)
+        got = np.array(sorted(set(got.tolist()), key=lambda i: lx.natural_key(ix.ids[i])), int)
         if first and bad_time:
             notes.append(f"I could not read the time '{bad_time}', so the mission is for now.")
         if q.corrected:
@@ -230,7 +230,8 @@ class MapResolver:
         sweep = _viewpoint_sweep(ctx)
         parts = [paper_line(ix.objects[i], sweep) for i in S[:MAX_LINES]]
         if len(S) > MAX_LINES:
-            parts.append(f"There are {len(S) - MAX_LINES} more.")
+            n = len(S) - MAX_LINES
+            parts.append("There is 1 more." if n == 1 else f"There are {n} more.")
         return " ".join(parts)
 
     def _unchanged(self, ix: MapIndex, keep: list[str], msg: str, unknown=None, mission=None) -> Resolution:

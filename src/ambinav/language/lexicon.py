@@ -93,6 +93,21 @@ def singular(word: str) -> str:
     return w[:-1]
 
 
+def natural_key(text: str) -> tuple:
+    """Sort key reading digit runs as numbers: chair1, chair2, ..., chair10 (not chair1, chair10, chair2)."""
+    return tuple((0, int(p), p) if p.isdigit() else (1, 0, p) for p in re.split(r"(\d+)", str(text)) if p)
+
+
+def natural_sorted(ids) -> list[str]:
+    """Ids in the order people count them (see natural_key)."""
+    return sorted(ids, key=natural_key)
+
+
+def count(n: int, noun: str) -> str:
+    """'1 chair', '2 chairs', '0 chairs'."""
+    return f"{n} {noun if n == 1 else plural(noun)}"
+
+
 def plural(word: str) -> str:
     """The plural of a (possibly multi-word) category name: 'trash can' -> 'trash cans'."""
     head, _, last = word.rpartition(" ")
