@@ -68,8 +68,16 @@ def test_new_sweep_turns_the_robot_records_and_maps_again(rendered_room, robot_m
         assert r.status_code == 202, r.text
         again = s.client.post("/api/sweeps", headers=s.auth)
         assert again.status_code == 409 and "already running" in again.json()["error"]
+        target = next(o["id"] for o in s.client.get("/api/map").json()["objects"])
+        m = s.client.post("/api/missions", json={"target": target}, headers=s.auth).json()
         job, seen = _wait_job(s, r.json()["id"])
         assert job["state"] == "done", job["error"]
+        assert s.wait_mission(m["id"])["status"] == "succeeded"
+        ops = [(x.get("op"), x.get("topic") or x.get("action")) for x in bridge.received]
+        last_turn = max(i for i, o in enumerate(ops) if o == ("publish", "/cmd_vel"))
+        first_goal = min(i for i, (op, name) in enumerate(ops)
+                         if op == "send_action_goal" or name == "/move_base/goal")
+        assert first_goal > last_turn  # the mission waited until the robot had finished turning
         assert any(0 < p < 1 for p in seen) and seen == sorted(seen)  # progress went up while it ran
         st = s.client.get("/api/state").json()
         assert st["map"]["id"] != before
