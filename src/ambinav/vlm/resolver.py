@@ -43,6 +43,7 @@ from ambinav.dialogue.base import (
     register_resolver,
 )
 from ambinav.errors import AmbinavError, InputError, NotFoundError
+from ambinav.language.lexicon import natural_sorted
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.mapping.sweep import Sweep, load_sweep, map_image_sweeps
 from ambinav.vlm.client import ChatClient
@@ -195,12 +196,12 @@ class VLMResolver:
         lines = [f'The person says: "{t.strip()}"']
         if last and self.strategy == "focused":
             lines.append("Marked objects still in question: "
-                         f"{', '.join(sorted(set().union(*shown.marked)))}.")
+                         f"{', '.join(natural_sorted(set().union(*shown.marked)))}.")
             if shown.hidden:
                 more = f" and {len(shown.hidden) - 20} more" if len(shown.hidden) > 20 else ""
                 lines.append(f"Also in question but not visible from here: {', '.join(shown.hidden[:20])}{more}.")
         if last and allowed is not None:
-            lines.append(f"Only these objects can be meant: {', '.join(sorted(allowed))}. "
+            lines.append(f"Only these objects can be meant: {', '.join(natural_sorted(allowed))}. "
                          "Name those among them that fit.")
         if last and expect_one:
             lines.append("Name exactly one object.")
@@ -341,7 +342,7 @@ def _picks_a_choice(text: str, ctx: DialogueContext) -> bool:
 
 def _resolution(omap: ObjectMap, answer: Answer, mission, usage) -> Resolution:
     by_id = omap.by_id
-    cands = sorted(answer.ids)
+    cands = natural_sorted(answer.ids)
     reply = answer_sentences([(by_id[oid].category, oid, img) for _, oid, img in answer.picks])
     question, choices = None, []
     if len(cands) > 1:
