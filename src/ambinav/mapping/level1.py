@@ -150,7 +150,11 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
         c1, r1 = np.ceil(boxes[:, 2]).astype(int), np.ceil(boxes[:, 3]).astype(int)
         stride = np.full(len(d), min_stride)
         if max_points:
+            # The mask's own pixel count, not its box's: a table half hidden by chairs keeps
+            # only a thin top, and sampled by its box that top falls apart into range gaps.
             area = np.maximum(c1 - c0, 0) * np.maximum(r1 - r0, 0)
+            if d.mask is not None:
+                area = np.minimum(area, np.count_nonzero(d.mask.reshape(len(d), -1), axis=1))
             stride = np.maximum(stride, np.ceil(np.sqrt(area / max_points)).astype(int))
         # Start on the stride lattice so pixels from overlapping boxes coincide.
         r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride

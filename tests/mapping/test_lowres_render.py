@@ -1,0 +1,50 @@
+"""``sim render`` at 320x240 then ``ambinav map`` through the command line, on a frozen
+meeting-room-1 scene (tests/mapping/data): colours and fronts are named, the long table is
+placed, the sofa against the wall faces the room."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from ambinav.cli import main
+from ambinav.mapping.colornames import NO_COLOR
+from ambinav.mapping.error import level1_error, load_truth
+from ambinav.mapping.objectmap import ObjectMap
+
+SCENE = Path(__file__).parent / "data" / "meeting_room_1.json"
+
+
+def _run(argv) -> None:
+    try:
+        main(argv)
+    except SystemExit as e:
+        assert e.code in (0, None), argv
+
+
+@pytest.fixture(scope="module")
+def lowres_map(tmp_path_factory):
+    root = tmp_path_factory.mktemp("mr1-320")
+    _run(["sim", "render", str(SCENE), "--out", str(root / "render"), "--width", "320", "--height", "240"])
+    _run(["map", str(root / "render"), "--out", str(root / "map")])
+    return ObjectMap.load(root / "map" / "objects.json"), json.loads((root / "map" / "objects.json").read_text())
+
+
+def test_map_command_names_colours_and_fronts(lowres_map):
+    omap, raw = lowres_map
+    coloured = [o for o in raw["objects"] if o["category"] not in NO_COLOR]
+    named = [o for o in coloured if o.get("color")]
+    assert len(named) >= 0.8 * len(coloured)
+    assert any(o["category"] == "chair" and o["color"] == "red" for o in raw["objects"])
+    chairs = [o for o in raw["objects"] if o["category"] == "chair"]
+    assert sum(o.get("front") is not None for o in chairs) >= 0.8 * len(chairs)
+
+
+def test_long_table_at_320x240(lowres_map):
+    omap, _ = lowres_map
+    res = level1_error(omap, load_truth(SCENE))
+    assert res["by_category"]["table"]["max"] < 0.3  # was 0.67 m: the far half of the top was cut off
+    assert res["mean"] < 0.08
+
