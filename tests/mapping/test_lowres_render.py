@@ -5,6 +5,7 @@ placed, the sofa against the wall faces the room."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -48,3 +49,10 @@ def test_long_table_at_320x240(lowres_map):
     assert res["by_category"]["table"]["max"] < 0.3  # was 0.67 m: the far half of the top was cut off
     assert res["mean"] < 0.08
 
+
+def test_sofa_against_the_wall_faces_the_room_at_320x240(lowres_map):
+    omap, _ = lowres_map
+    scene = json.loads(SCENE.read_text())
+    sofa_yaw = next(o["yaw"] for o in scene["objects"] if o["category"] == "sofa")
+    sofa = next(o for o in omap.objects if o.category == "sofa")
+    assert sofa.front is not None and abs(math.remainder(sofa.front - sofa_yaw, 2 * math.pi)) < math.pi / 4

@@ -6,7 +6,7 @@ How a category's front is found (``FRONT_FROM``):
 
 - ``back``: the tall part is at the back — a chair's or sofa's backrest, a laptop's screen. The
   front points from the centroid of the object's high points (above ``HIGH`` of its height)
-  to its centre.
+  to its centre, along the box axis where that offset is the larger share of the half extent.
 - ``viewer``: objects on or in a wall and furniture that stands against one (whiteboards, TVs,
   doors, windows, cabinets, shelves, counters) face away from the wall, towards the free side:
   the side of their thin (depth) axis the cameras that saw them stand on.
@@ -55,8 +55,14 @@ def fronts(categories, centers: np.ndarray, sizes: np.ndarray, yaws: np.ndarray,
         hy = np.bincount(o[high], p[high, 1], minlength=m) / n_high
     back = np.c_[centers[:, 0] - hx, centers[:, 1] - hy]
     use_back = (how == "back") & (n_high >= MIN_HIGH) & (np.hypot(back[:, 0], back[:, 1]) >= MIN_OFFSET)
-    ang = np.arctan2(back[:, 1], back[:, 0])
-    quarter = np.round((ang - yaws) / (np.pi / 2))
+    # The offset in the box's own axes, as a share of its half extent there: a sofa's backrest
+    # lies at one end of its short axis, and seen from one end only the near half of it shows,
+    # which pulls the centroid along the long axis by more metres but a smaller share.
+    c, s = np.cos(yaws), np.sin(yaws)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        nx = (c * back[:, 0] + s * back[:, 1]) / np.maximum(sizes[:, 0] / 2, 1e-3)
+        ny = (c * back[:, 1] - s * back[:, 0]) / np.maximum(sizes[:, 1] / 2, 1e-3)
+    quarter = np.where(np.abs(nx) >= np.abs(ny), np.where(nx >= 0, 0, 2), np.where(ny >= 0, 1, -1))
     out = np.where(use_back, wrap_angle(yaws + quarter * np.pi / 2), out)
     view = viewers - centers[:, :2]
     use_view = (how == "viewer") & np.all(np.isfinite(viewers), axis=1)
