@@ -116,3 +116,18 @@ def test_robot_sweep_with_sim_perception_is_refused(rendered_room, robot_map, tm
         s.wait_ready()
         r = s.client.post("/api/sweeps", headers=s.auth)
         assert r.status_code == 409 and "--perception ssd" in r.json()["error"]
+
+
+def test_restart_keeps_the_map_of_the_new_sweep(rendered_room, robot_map, tmp_path, serve):
+    with FAKE.FakeRosbridge() as bridge:
+        cfg = _config(tmp_path, rendered_room, robot_map, bridge.port, omega=2)
+        s = serve(cfg)
+        s.wait_ready()
+        job, _ = _wait_job(s, s.client.post("/api/sweeps", headers=s.auth).json()["id"])
+        assert job["state"] == "done", job["error"]
+        swept = s.client.get("/api/state").json()["map"]
+        s.close()
+        again = serve(cfg)  # the same command line
+        st = again.wait_ready()
+        assert st["map"] == swept
+        assert len(again.client.get("/api/views").json()) == 10

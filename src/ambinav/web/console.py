@@ -186,8 +186,12 @@ class Console:
         cfg = self.cfg
         omap = ObjectMap.load(cfg.map_path)
         OccupancyGrid.load(cfg.grid)  # a clear error now rather than at the first mission
-        if latest is not None and self.store.find_map(omap) == latest.id:
-            return latest
+        known = self.store.find_map(omap)
+        if latest is not None and known is not None:
+            given = self.store.get_map(known)
+            # the latest map is the given one, or was made from it by new sweeps: a restart keeps it
+            if known == latest.id or (latest.grid == given.grid and set(given.sweeps) < set(latest.sweeps)):
+                return latest
         dirs = list(cfg.sweeps) or [cfg.map_path.parent / str(s) for s in omap.extra.get("sweeps", [])]
         sweeps = {}
         for d in dirs:
