@@ -56,3 +56,16 @@ def test_sofa_against_the_wall_faces_the_room_at_320x240(lowres_map):
     sofa_yaw = next(o["yaw"] for o in scene["objects"] if o["category"] == "sofa")
     sofa = next(o for o in omap.objects if o.category == "sofa")
     assert sofa.front is not None and abs(math.remainder(sofa.front - sofa_yaw, 2 * math.pi)) < math.pi / 4
+
+
+def test_long_table_cut_in_every_view_keeps_its_length_at_160x120(tmp_path):
+    from ambinav.mapping.level1 import build_object_map
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.render import render_scene
+
+    (p1,) = render_scene(SCENE, tmp_path, width=160, height=120, noise=False)
+    omap = build_object_map([load_sweep(p1)])
+    table = next(o for o in json.loads(SCENE.read_text())["objects"] if o["category"] == "table")
+    fused = [o for o in omap.objects if o.extra.get("scene_id") == table["id"]]
+    longest = max(float(max(o.size[:2])) for o in fused)
+    assert abs(longest - max(table["size"][:2])) < 0.2  # was 2.67 m of 2.95: a mean of lower bounds

@@ -467,7 +467,7 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     Untruncated views are trusted over views cut by the image border when there are any. An
     object too large for any one view (a long table across three views, cut in each) shows
     more of itself in the union of the views' seen footprints: when that union's rectangle is
-    larger than the best single estimate, its footprint is used.
+    longer than the weighted estimate, its footprint is used (each side at least the estimate's).
     """
     full = idx[~obs.truncated[idx]]
     use = full if len(full) else idx
@@ -478,9 +478,11 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     yaw = float(obs.yaw[best])
     if len(idx) > 1 and not len(full):
         (cx, cy), (a, b), ang = cv2.minAreaRect(obs.visible[idx].reshape(-1, 2).astype(np.float32))
-        if a * b > 1.2 * size[0] * size[1] and max(a, b) > 1.1 * max(size[0], size[1]):
+        if max(a, b) > 1.02 * max(size[0], size[1]):
             long_x = (size[0] >= size[1]) == (a >= b)  # keep the object's own x on its longer side
             yaw = float(wrap_angle(2 * (math.radians(ang) + (0 if long_x else math.pi / 2))) / 2)
             center = np.array([cx, cy, center[2]])
-            size = np.array([a, b, size[2]] if long_x else [b, a, size[2]])
+            # Every view's extent is only a bound: the union's, or the estimate's where larger
+            # (the unseen depth the size prior filled in).
+            size = np.maximum(np.array([a, b, size[2]] if long_x else [b, a, size[2]]), size)
     return center, size, yaw, float(obs.score[idx].max())
