@@ -150,9 +150,13 @@ def test_render_over_an_old_folder_and_map_refuses_mixed_scenes(tmp_path, room_d
     other = dict(room_dict, name="other-room", snapshot_points=room_dict["snapshot_points"][:1])
     second = tmp_path / "second.json"
     second.write_text(json.dumps(other))
+    (out / "robot").mkdir()
+    (out / "robot" / "sweep.json").write_text(json.dumps({"id": "robot"}))  # not rendered: not ours
     assert _run(["sim", "render", str(second), "--out", str(out), *small], capsys)[0] == 0
     # the earlier scene's p2 is gone, and p1 says which scene it shows
     assert not (out / "p2").exists() and not (out / "contact_p2.png").exists()
+    assert (out / "robot" / "sweep.json").is_file()
+    shutil.rmtree(out / "robot")
     meta = json.loads((out / "p1" / "sweep.json").read_text())
     assert meta["scene"] == "other-room" and len(meta["scene_hash"]) == 12
     shutil.copytree(kept, out / "p2")  # a leftover the user put back by hand

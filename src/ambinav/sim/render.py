@@ -250,8 +250,15 @@ def render_scene(scene: SceneSpec | dict | str | Path, out_dir: str | Path, *, n
 
 def _remove_stale_sweeps(out: Path, point_ids: set[str]) -> None:
     """Delete the sweep directories (and contact sheets) of an earlier render in ``out`` whose
-    point is not one of this scene's, so the folder holds only this scene's sweeps."""
+    point is not one of this scene's, so the folder holds only this scene's sweeps. Only
+    rendered sweeps (their sweep.json names a scene) are touched; a robot's stay."""
     for d in sorted(out.iterdir()):
-        if d.is_dir() and d.name not in point_ids and (d / SWEEP_FILE).is_file():
+        if not (d.is_dir() and d.name not in point_ids and (d / SWEEP_FILE).is_file()):
+            continue
+        try:
+            rendered = "scene" in json.loads((d / SWEEP_FILE).read_text(encoding="utf-8"))
+        except (ValueError, TypeError, OSError):
+            rendered = False
+        if rendered:
             shutil.rmtree(d)
             (out / f"contact_{d.name}.png").unlink(missing_ok=True)
