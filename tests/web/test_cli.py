@@ -60,9 +60,24 @@ def test_serve_prints_a_token_and_never_logs_it(rendered_room, tmp_path):
 
 def test_serve_refuses_bad_options_in_one_line(tmp_path):
     for args, words in ((["--backend", "ros3"], "--backend"), (["--backend", "ros2"], "--map"),
-                        (["--speed", "-1"], "--speed"), (["--port", "70000"], "--port")):
+                        (["--speed", "-1"], "--speed"), (["--port", "70000"], "--port"),
+                        (["--port", "99999"], "--port"), (["--port", "0"], "--port"),
+                        (["--host", "no.such.host.invalid"], "--host"), (["--host", "10.255.255.254"], "--host")):
         p = subprocess.run([sys.executable, "-m", "ambinav.cli", "serve", "--data", str(tmp_path), *args],
                            capture_output=True, text=True, timeout=60)
         assert p.returncode == 2, p.stderr
         last = p.stderr.strip().splitlines()[-1]
         assert last.startswith("error: ") and words in last and "Traceback" not in p.stderr
+
+
+def test_serve_refuses_a_port_in_use_in_one_line(tmp_path):
+    with socket.socket() as held:
+        held.bind(("127.0.0.1", 0))
+        held.listen()
+        port = held.getsockname()[1]
+        p = subprocess.run([sys.executable, "-m", "ambinav.cli", "serve", "--data", str(tmp_path), "--port", str(port)],
+                           capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2, p.stderr
+    last = p.stderr.strip().splitlines()[-1]
+    assert last.startswith("error: ") and "already in use" in last and str(port) in last
+    assert "Traceback" not in p.stderr and "token" not in p.stderr

@@ -7,6 +7,8 @@
 
 from __future__ import annotations
 
+import errno
+import socket
 import sys
 from pathlib import Path
 
@@ -69,12 +71,10 @@ def serve(
     """The operator console and the robot's JSON API (OpenAPI at /openapi.json)."""
     import uvicorn
 
-    from ambinav.errors import InputError
     from ambinav.web.app import create_app
     from ambinav.web.console import ConsoleConfig, is_loopback, make_token
 
-    if not 1 <= port <= 65535:
-        raise InputError(f"--port {port}: choose a TCP port between 1 and 65535.")
+    check_bind(host, port)
     token, generated = make_token()
     cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
                         grid=grid, sweeps=list(sweeps), perception=perception, resolver=resolver, speed=speed, host=host)
@@ -90,6 +90,36 @@ def serve(
     else:
         print(f"ambinav console: open {url} (token from AMBINAV_TOKEN)", file=sys.stderr)
     uvicorn.run(app, host=host, port=port, log_level="warning", access_log=False)
+
+
+def check_bind(host: str, port: int) -> None:
+    """Raise one InputError line unless ``host:port`` can be bound now (checked before the slow
+    start, so a typo or a port in use is not a server's traceback after it)."""
+    from ambinav.errors import InputError
+
+    if not 1 <= port <= 65535:
+        raise InputError(f"--port {port}: choose a TCP port between 1 and 65535.")
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
+    except (socket.gaierror, UnicodeError) as e:
+        raise InputError(f"--host {host}: not an address or host name this machine knows "
+                         f"({getattr(e, 'strerror', None) or e}).") from None
+    family, kind, proto, _, addr = infos[0]
+    with socket.socket(family, kind, proto) as s:
+        # as uvicorn binds: SO_REUSEADDR lets a port in TIME_WAIT through, not one a server holds
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind(addr)
+        except OSError as e:
+            if e.errno == errno.EADDRINUSE:
+                raise InputError(f"--port {port}: already in use on {host}; stop the program using it "
+                                 "or choose another port.") from None
+            if e.errno == errno.EACCES:
+                raise InputError(f"--port {port}: this user may not bind it (ports below 1024 need "
+                                 "privileges); choose a port from 1024 up.") from None
+            if e.errno == errno.EADDRNOTAVAIL:
+                raise InputError(f"--host {host}: not an address of this machine.") from None
+            raise InputError(f"--host {host} --port {port}: cannot bind ({e.strerror}).") from None
 
 
 def register(app: typer.Typer) -> None:
