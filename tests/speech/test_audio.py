@@ -56,7 +56,9 @@ def test_empty_upload():
 
 
 def test_not_audio():
-    assert "not audio I can read" in _message(b"this is a text file, not a recording\n" * 10)
+    msg = _message(b"this is a text file, not a recording\n" * 10)
+    assert "not audio I can read" in msg
+    assert msg.endswith(").") and ".)" not in msg and ".." not in msg  # libsndfile's own full stop dropped
 
 
 def test_raw_pcm_without_header():

@@ -63,6 +63,19 @@ def test_transcribe_command(spoken, tmp_path):
     assert bad.stderr.strip() == "error: I did not catch that: the recording is silent."
 
 
+def test_transcribe_checks_the_backend_before_the_files(tmp_path):
+    (tmp_path / "notes.wav").write_text("not a recording\n" * 20)
+    for f in (tmp_path / "notes.wav", tmp_path / "missing.wav"):
+        p = subprocess.run(AMBINAV + ["transcribe", "--stt", "nope", str(f)],
+                           capture_output=True, text=True, cwd=ROOT, timeout=60)
+        assert p.returncode == 2, p.stderr
+        assert p.stderr.strip().startswith("error: unknown speech-to-text backend 'nope'"), p.stderr
+    p = subprocess.run(AMBINAV + ["transcribe", str(tmp_path / "notes.wav")],
+                       capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert p.returncode == 2 and "not audio I can read" in p.stderr
+    assert p.stderr.strip().endswith(").") and ".)." not in p.stderr
+
+
 def _silence() -> bytes:
     buf = io.BytesIO()
     sf.write(buf, np.zeros(16000, np.float32), 16000, format="WAV")

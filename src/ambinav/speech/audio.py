@@ -176,4 +176,6 @@ def add_noise(audio: Audio, snr_db: float, seed: int = 0) -> Audio:
 def _first_line(e: Exception) -> str:
     text = re.sub(r"<[^>]*>:?\s*", "", str(e)).strip()  # drop reprs such as <_io.BytesIO object ...>
     text = re.sub(r"^Error opening\s*", "", text).strip()
-    return text.splitlines()[0][:160] if text else e.__class__.__name__
+    # no closing full stop: the message goes inside "(...)." of a sentence of ours
+    text = text.splitlines()[0][:160].rstrip(" .") if text else ""
+    return text or e.__class__.__name__

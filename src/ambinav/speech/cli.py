@@ -31,13 +31,16 @@ def transcribe(
 ) -> None:
     """Print what was said in each recording, as the dialogue would read it."""
     from ambinav.mapping.objectmap import ObjectMap
-    from ambinav.speech.service import transcribe_for_dialogue
+    from ambinav.speech.service import engine, transcribe_for_dialogue
 
-    omap = ObjectMap.load(map_path) if map_path is not None else None
-    failed = 0
+    # the cheap checks first (backend name, files), before a map is read or a model loaded
+    engine(stt)  # an unknown --stt is an InputError here
     for f in files:
         if not f.is_file():
             raise NotFoundError(f"{f}: no such audio file.")
+    omap = ObjectMap.load(map_path) if map_path is not None else None
+    failed = 0
+    for f in files:
         out = transcribe_for_dialogue(f.read_bytes(), omap, stt, str(f))
         failed += not out["ok"]
         if not out["ok"] and len(files) == 1 and not as_json:

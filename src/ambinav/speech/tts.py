@@ -50,7 +50,7 @@ def espeak(text: str, voice: str = "en-us", speed: int = 165, pitch: int | None 
     if out.returncode != 0 or not out.stdout.startswith(b"RIFF"):
         err = out.stderr.decode("utf-8", "replace").strip().splitlines()
         raise InputError(f"espeak-ng could not speak with voice {voice!r}"
-                         + (f" ({err[-1]})." if err else "."))
+                         + (f" ({err[-1].rstrip(' .')})." if err else "."))
     return _fix_stream_header(out.stdout)
 
 

@@ -171,7 +171,7 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
             return JSONResponse({"error": "the request is not valid."}, 422)
         first = errs[0]
         where = ".".join(str(x) for x in first.get("loc", ()) if x != "body") or "body"
-        return JSONResponse({"error": f"{where}: {first.get('msg', 'invalid')}."}, 422)
+        return JSONResponse({"error": f"{where}: {str(first.get('msg') or 'invalid').rstrip(' .')}."}, 422)
 
     # -- the page ------------------------------------------------------------------------------
 
