@@ -33,10 +33,20 @@ SSD_COVERS = frozenset({"chair", "table", "desk", "coffee table", "cup", "mug", 
 
 Progress = Callable[[float, str], None]  # (fraction done 0..1, what is happening)
 
+# An SSD detection whose depth mask lies at least this much on one fallback object's instance
+# mask is that object seen by the wrong model (SSD calls a sofa "Chair", a cabinet "Table").
+ON_FALLBACK = 0.5
+
 
 class FallbackDetector:
     """``ssd`` boxes with ``depth`` masks, plus ``sim`` instance masks for the categories in no
-    offline model. Detections carry masks, so ``build_object_map(..., segmenter=None)``."""
+    offline model. Detections carry masks, so ``build_object_map(..., segmenter=None)``.
+
+    The rule where the two meet: an SSD detection whose depth mask lies for ``ON_FALLBACK`` or
+    more of its pixels on one fallback object's instance mask is dropped, since SSD cannot
+    know that category and would otherwise map a second, wrong object in its place (a "chair"
+    the size of the sofa). A chair standing in front of a sofa keeps its own pixels and stays.
+    """
 
     name = "ssd+depth (sim fallback)"
 
@@ -48,6 +58,7 @@ class FallbackDetector:
         self.sim = make_detector("sim")
         self.covers = covers
         self.fallback: Counter = Counter()  # category -> detections taken from the simulator
+        self.dropped: Counter = Counter()  # (ssd category, fallback category) -> SSD detections dropped
 
     def detect(self, view: View) -> Detections:
         h, w = view.depth.shape[:2]
@@ -65,9 +76,23 @@ class FallbackDetector:
         self.fallback.update(str(c) for c in s.category)
         if not len(s):
             return d
+        d = self._drop_on_fallback(d, s)
         return Detections(np.concatenate([d.xyxy, s.xyxy]), np.concatenate([d.score, s.score]),
                           np.concatenate([d.category, s.category]), np.concatenate([d.mask, s.mask]),
                           np.concatenate([np.full(len(d), -1), s.instance]), {"detector": self.name})
+
+    def _drop_on_fallback(self, d: Detections, s: Detections) -> Detections:
+        """``d`` (SSD, depth masks) without the detections lying mostly on a mask of ``s`` (sim)."""
+        if not len(d):
+            return d
+        a = d.mask.reshape(len(d), -1).astype(np.float32)
+        b = s.mask.reshape(len(s), -1).astype(np.float32)
+        shared = a @ b.T  # (n_ssd, n_sim) pixels in both masks
+        frac = shared / np.maximum(a.sum(1), 1.0)[:, None]
+        best = frac.argmax(1)
+        drop = frac[np.arange(len(d)), best] >= ON_FALLBACK
+        self.dropped.update((str(d.category[i]), str(s.category[best[i]])) for i in np.flatnonzero(drop))
+        return d[~drop]
 
 
 def map_room(sweeps: list[Sweep], perception: str = "ssd") -> tuple[ObjectMap, list[str]]:
@@ -94,6 +119,10 @@ def map_room(sweeps: list[Sweep], perception: str = "ssd") -> tuple[ObjectMap, l
         cats = ", ".join(f"{c} ({n})" for c, n in sorted(det.fallback.items()))
         notes.append(f"No offline detector knows these categories, so they come from the simulator's "
                      f"instance masks: {cats} detections.")
+    if det.dropped:
+        said = ", ".join(f"{n} '{a}' on a {b}" for (a, b), n in sorted(det.dropped.items()))
+        notes.append(f"SSD detections lying on an object from the simulator's masks were dropped "
+                     f"(that object is not in the model's categories): {said}.")
     return omap, notes
 
 
