@@ -69,3 +69,17 @@ def test_long_table_cut_in_every_view_keeps_its_length_at_160x120(tmp_path):
     fused = [o for o in omap.objects if o.extra.get("scene_id") == table["id"]]
     longest = max(float(max(o.size[:2])) for o in fused)
     assert abs(longest - max(table["size"][:2])) < 0.2  # was 2.67 m of 2.95: a mean of lower bounds
+
+
+def test_nearly_square_armchair_is_not_stretched_to_the_sofa_prior(tmp_path):
+    from ambinav.mapping.level1 import build_object_map
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.render import render_scene
+
+    scene = Path(__file__).parent / "data" / "meeting_room_1_armchair.json"  # an armchair among sofas
+    (p1,) = render_scene(scene, tmp_path, width=640, height=480)
+    omap = build_object_map([load_sweep(p1)])
+    arm = next(o for o in json.loads(scene.read_text())["objects"] if o["style"] == "armchair")
+    (fused,) = [o for o in omap.objects if o.extra.get("scene_id") == arm["id"]]
+    assert max(fused.size[:2]) < 1.0  # was 1.54 m: the sofa prior's length along the unseen depth
+    assert math.dist(fused.center[:2], arm["position"]) < 0.12  # was 0.31 m

@@ -238,6 +238,9 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     prior0 = np.where(has_prior[:, None], prior, 0.0)
     turn = has_prior & (np.abs(prior0[:, 0] - prior0[:, 1]) > 0.05) & (
         (ox_hi - ox_lo >= oy_hi - oy_lo) != (prior0[:, 0] >= prior0[:, 1]))
+    if estimator != "mean":
+        turn = _square_turn(turn, has_prior, prior0, yaw, ox_hi - ox_lo, oy_hi - oy_lo, dx, dy, keep, nk,
+                            cuts["left"] | cuts["right"])
     yaw = np.where(turn, yaw + np.pi / 2, yaw)  # a quarter turn: x' = y, y' = -x
     ox_lo, ox_hi, oy_lo, oy_hi = (np.where(turn, oy_lo, ox_lo), np.where(turn, oy_hi, ox_hi),
                                   np.where(turn, -ox_hi, oy_lo), np.where(turn, -ox_lo, oy_hi))
@@ -310,6 +313,28 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     out["whole"] = whole
     out.update(center=np.c_[xy, bottom + h / 2], size=np.c_[dims, h], yaw=yaw)
     return out
+
+
+def _square_turn(turn, has_prior, prior, yaw, ex, ey, dx, dy, keep, nk, sideways, near: float = 1.15):
+    """``turn`` where the seen footprint (extents ex, ey along the fitted yaw) is nearly square:
+    its side ratio then says nothing about which side is the prior's x (an armchair among
+    sofas), so the quarter turn is the one whose prior-filled box (as ``estimate_boxes`` fills
+    it) is the smaller."""
+    square = has_prior & (np.maximum(ex, ey) <= near * np.maximum(np.minimum(ex, ey), 1e-3))
+    if not square.any():
+        return turn
+    safe = np.maximum(nk, 1)[:, None]
+    ray = np.c_[np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)] / safe
+    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
+    s_lo, s_hi = _row_quantiles(dx * -ray[:, 1:] + dy * ray[:, :1], keep, nk, (0.02, 0.98))
+    area = []
+    for q, seen in ((0.0, np.c_[ex, ey]), (np.pi / 2, np.c_[ey, ex])):
+        rel = yaw + q - np.arctan2(ray[:, 1], ray[:, 0])
+        wide = prior[:, 0] * np.abs(np.sin(rel)) + prior[:, 1] * np.abs(np.cos(rel))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            shrink = np.where(sideways, 1.0, np.clip((s_hi - s_lo) / wide, MIN_SHRINK, 1.0))
+        area.append(np.prod(np.maximum(seen, prior[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]), axis=1))
+    return np.where(square & (np.abs(area[0] - area[1]) > 1e-6), area[1] < area[0], turn)
 
 
 def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12, d0: float = 0.05,
