@@ -24,6 +24,7 @@ def demo(
     from rich.console import Console
     from rich.table import Table
 
+    from ambinav.language.lexicon import count
     from ambinav.web.demo import run_demo
 
     con = Console(highlight=False)
@@ -38,7 +39,7 @@ def demo(
         con.print(f"[yellow]perception:[/yellow] {note}")
     for t in s["dialogue"]:
         con.print(f"[bold blue]you>[/bold blue] {t['user']}")
-        con.print(f"[bold]robot>[/bold] {t['robot']}  [dim]({len(t['candidates'])} candidates)[/dim]")
+        con.print(f"[bold]robot>[/bold] {t['robot']}  [dim]({count(len(t['candidates']), 'candidate')})[/dim]")
     tab = Table(title=f"ambinav demo: {s['space']}", show_header=False)
     tab.add_row("target", f"{s['target']} (scene object {s['scene_target']})")
     tab.add_row("mission", f"{s['mission']['id']} {s['mission']['status']}: {s['mission']['reason']}")
