@@ -150,11 +150,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
         c1, r1 = np.ceil(boxes[:, 2]).astype(int), np.ceil(boxes[:, 3]).astype(int)
         stride = np.full(len(d), min_stride)
         if max_points:
-            # The mask's own pixel count, not its box's: a table half hidden by chairs keeps
-            # only a thin top, and sampled by its box that top falls apart into range gaps.
             area = np.maximum(c1 - c0, 0) * np.maximum(r1 - r0, 0)
-            if d.mask is not None:
-                area = np.minimum(area, np.count_nonzero(d.mask.reshape(len(d), -1), axis=1))
             stride = np.maximum(stride, np.ceil(np.sqrt(area / max_points)).astype(int))
         # Start on the stride lattice so pixels from overlapping boxes coincide.
         r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
@@ -169,6 +165,14 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
                 rr, cc = np.indices(((b1 - rs + k - 1) // k, (a1 - cs + k - 1) // k)).reshape(2, -1)
             else:
                 rr, cc = np.nonzero(d.mask[j, rs:b1:k, cs:a1:k])
+                # Sampled by its box, a mask that fills little of it (a table half hidden by
+                # chairs keeps a thin top) falls apart into range gaps: resample it by its own
+                # pixel count, at most twice as densely.
+                k2 = (max(min_stride, -(-k // 2), math.ceil(math.sqrt(len(rr) * k * k / max_points)))
+                      if max_points else k)
+                if k2 < k:
+                    k, rs, cs = k2, -(-b0 // k2) * k2, -(-a0 // k2) * k2
+                    rr, cc = np.nonzero(d.mask[j, rs:b1:k, cs:a1:k])
             us.append(cc)
             vs.append(rr)
             cands.append((fi, j, k, cs, rs))
