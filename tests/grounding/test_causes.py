@@ -255,3 +255,17 @@ def test_two_tight_groups_of_heights_split():
     omap = room(*stools, *chairs, pose=(-3, 0, 0.0))
     assert play(omap, "a chair", "hmm, a high chair") == ["b0", "b1", "b2"]
     assert play(omap, "a low chair") == [f"c{k}" for k in range(6)]
+
+
+def test_than_the_others_is_the_comparison_not_a_correction():
+    # VisDia meeting-room-2: "It should be taller than the others." kept all ten chairs
+    stools = [(f"b{k}", "chair", (k, 1, 0.52), (0.45, 0.45, 1.05)) for k in range(3)]
+    chairs = [(f"c{k}", "chair", (k, -1, 0.45), (0.55, 0.55, 0.9 + 0.01 * (k % 3))) for k in range(6)]
+    omap = room(*stools, *chairs, pose=(-3, 0, 0.0))
+    assert play(omap, "a chair", "It should be taller than the others.") == ["b0", "b1", "b2"]
+    assert play(omap, "a chair", "The chair I want is taller than the other ones.") == ["b0", "b1", "b2"]
+    # "the other one" alone is still a correction: the robot named a stool, the user wants another
+    s = DialogueSession(omap)
+    first = s.turn("the leftmost high chair").candidates
+    again = s.turn("no, the other one").candidates
+    assert len(first) == 1 and again and first[0] not in again

@@ -223,6 +223,8 @@ class _Parser:
                 and not self.anchor.has_head:
             self.anchor.one = self.anchor.plural = True  # "between the other two": the rest of them
             return
+        if i > 0 and self.toks[i - 1].text == "than" and t.value == "other":
+            return  # "taller than the others": what the comparative is measured against, not "another one"
         self.q.correction = t.value
         if t.value == "not_that":
             self.neg = None
