@@ -199,7 +199,9 @@ def test_sigkill_at_random_moments_loses_nothing_and_runs_nothing_twice(tmp_path
         assert len(attempts) <= missions[mid].attempts
     for mid, m in missions.items():
         if m.status is Status.SUCCEEDED:
-            assert mid in ended
+            # Its last attempt ran; "end" is logged just after the commit, so a kill between the
+            # two leaves a committed success without its log line, never the reverse.
+            assert starts[mid] and starts[mid][-1] == m.attempts, (mid, starts[mid], m.to_dict())
         else:
             assert m.status is Status.FAILED and "not retried" in m.reason, m.to_dict()
         claims = [e for e in s.events(mid) if e["status"] == "active"]
