@@ -70,14 +70,14 @@ def test_every_turn_is_played_and_answered(figures, items):
     assert figures["turns_without_reply"] == 0
 
 
-MEASURED = "measured 2026-12-12: target 81.8 %, sets per turn 87.0 % (benchmarks/grounding_heldout.py)"
+# Measured unseen on 2026-12-12: target 81.8 %, sets per turn 87.0 %. The resolver's authors then
+# fixed the general causes this corpus showed, so it is a regression test now, no longer held out
+# (the independent figure is heldout3's).
 
 
-@pytest.mark.xfail(strict=False, reason=f"below issue 4's target on held-out phrasings; {MEASURED}")
 def test_target_rate_meets_issue_4(figures):
     assert figures["target_pct"] >= 95.0, figures["failures"][:5]
 
 
-@pytest.mark.xfail(strict=False, reason=f"below issue 4's target on held-out phrasings; {MEASURED}")
 def test_turn_set_rate_meets_issue_4(figures):
     assert figures["turn_set_pct"] >= 90.0, figures["failures"][:5]

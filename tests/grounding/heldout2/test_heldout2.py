@@ -44,7 +44,7 @@ def test_turn_sets_meet_issue_target(figures):
     assert figures["turn_set_pct"] >= 90.0, figures["failures"][:10]
 
 
-@pytest.mark.xfail(strict=False, reason="measured 87.8 % correct targets (per-turn sets 91.5 %) on heldout2 (issue 4 asks >= 95 %); "
-                   "see benchmarks/grounding_heldout2.py for the failures")
+# Measured unseen on 2026-12-12: 87.8 % targets, 91.5 % sets. Since used to fix general causes,
+# so a regression test now (the independent figure is heldout3's).
 def test_targets_meet_issue_target(figures):
     assert figures["target_pct"] >= 95.0, figures["failures"][:10]
