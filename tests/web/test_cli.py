@@ -62,7 +62,9 @@ def test_serve_refuses_bad_options_in_one_line(tmp_path):
     for args, words in ((["--backend", "ros3"], "--backend"), (["--backend", "ros2"], "--map"),
                         (["--speed", "-1"], "--speed"), (["--port", "70000"], "--port"),
                         (["--port", "99999"], "--port"), (["--port", "0"], "--port"),
-                        (["--host", "no.such.host.invalid"], "--host"), (["--host", "10.255.255.254"], "--host")):
+                        (["--host", "no.such.host.invalid"], "--host"),
+                        (["--omega", "0"], "--omega"), (["--turn", "twirl"], "--turn"), (["--pitch", "3"], "--pitch"),
+                        (["--cam-height", "-1"], "--cam-height"), (["--max-turn", "0"], "--max-turn"), (["--host", "10.255.255.254"], "--host")):
         p = subprocess.run([sys.executable, "-m", "ambinav.cli", "serve", "--data", str(tmp_path), *args],
                            capture_output=True, text=True, timeout=60)
         assert p.returncode == 2, p.stderr

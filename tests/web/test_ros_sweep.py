@@ -110,6 +110,25 @@ def test_sweep_without_camera_fails_in_one_sentence_and_keeps_the_map(rendered_r
         assert s.client.get("/api/state").json()["map"]["id"] == before
 
 
+def test_sweep_uses_the_configured_topics_and_mounting(rendered_room, robot_map, tmp_path, serve):
+    from ambinav.mapping.sweep import load_sweep
+
+    with FAKE.FakeRosbridge() as bridge:  # the fake robot publishes its depth on /camera/depth/image_raw
+        s = serve(_config(tmp_path, rendered_room, robot_map, bridge.port, omega=2, cam_height=0.85,
+                          cam_pitch=0.1, capture={"depth_topic": "/camera/depth/image_raw"}))
+        s.wait_ready()
+        job, _ = _wait_job(s, s.client.post("/api/sweeps", headers=s.auth).json()["id"])
+        assert job["state"] == "done", job["error"]
+        swept = load_sweep(next((tmp_path / "ros" / "sweeps").glob("*")))
+        assert swept.views[0].mount.height == pytest.approx(0.85) and swept.views[0].mount.pitch == pytest.approx(0.1)
+    with FAKE.FakeRosbridge() as bridge:  # a topic the robot does not publish: named in the failure
+        s = serve(_config(tmp_path / "b", rendered_room, robot_map, bridge.port, omega=2,
+                          capture={"depth_topic": "/camera/aligned_depth_to_color/image_raw"}))
+        s.wait_ready()
+        job, _ = _wait_job(s, s.client.post("/api/sweeps", headers=s.auth).json()["id"])
+        assert job["state"] == "failed" and "/camera/aligned_depth_to_color/image_raw" in job["error"], job
+
+
 def test_robot_sweep_with_sim_perception_is_refused(rendered_room, robot_map, tmp_path, serve):
     with FAKE.FakeRosbridge() as bridge:
         s = serve(_config(tmp_path, rendered_room, robot_map, bridge.port, perception="sim"))

@@ -68,6 +68,18 @@ def serve(
     perception: str = typer.Option("ssd", "--perception", help="sim backend: ssd (sim fallback where it must) or sim."),
     resolver: str = typer.Option("map", "--resolver", help="map (offline), vlm:MODEL or hybrid:MODEL (see 'Using a real VLM')."),
     speed: float = typer.Option(1.0, "--speed", help="sim backend: how many times faster than real time the robot drives."),
+    omega: int = typer.Option(8, "--omega", help="Views per new sweep, 360/omega degrees apart."),
+    rgb_topic: str = typer.Option("/camera/color/image_raw", "--rgb", help="ros: colour image topic for new sweeps (Image or .../compressed)."),
+    depth_topic: str = typer.Option("/camera/aligned_depth_to_color/image_raw", "--depth",
+                                    help="ros: depth topic aligned to colour (16UC1 mm or 32FC1 m)."),
+    info_topic: str = typer.Option("/camera/color/camera_info", "--info", help="ros: CameraInfo of the colour camera."),
+    odom_topic: str = typer.Option("/odom", "--odom", help="ros: odometry topic (closes the turn)."),
+    pose_topic: str = typer.Option("/amcl_pose", "--pose", help="ros: the robot's pose in the map frame."),
+    cmd_vel: str = typer.Option("/cmd_vel", "--cmd-vel", help="ros: velocity command topic for the turn."),
+    turn: str = typer.Option("cmd_vel", "--turn", help="ros: cmd_vel (closed on odometry) or spin (Nav2's /spin)."),
+    cam_height: float = typer.Option(1.1, "--cam-height", help="ros: camera height above the floor, m."),
+    pitch: float = typer.Option(0.0, "--pitch", help="ros: camera pitch downward, rad."),
+    max_turn: float = typer.Option(0.6, "--max-turn", help="ros: turn rate limit for a sweep, rad/s."),
 ) -> None:
     """The operator console and the robot's JSON API (OpenAPI at /openapi.json)."""
     import uvicorn
@@ -78,7 +90,10 @@ def serve(
     check_bind(host, port)
     token, generated = make_token()
     cfg = ConsoleConfig(data=data, db=db, backend=backend, rosbridge=rosbridge, scene=scene, map_path=map_path,
-                        grid=grid, sweeps=list(sweeps), perception=perception, resolver=resolver, speed=speed, host=host)
+                        grid=grid, sweeps=list(sweeps), perception=perception, resolver=resolver, speed=speed, host=host,
+                        omega=omega, cam_height=cam_height, cam_pitch=pitch, max_turn=max_turn,
+                        capture={"rgb_topic": rgb_topic, "depth_topic": depth_topic, "info_topic": info_topic,
+                                 "odom_topic": odom_topic, "pose_topic": pose_topic, "cmd_vel": cmd_vel, "turn": turn})
     app = create_app(cfg, token)
     shown = "localhost" if host in ("127.0.0.1", "::1", "localhost") else host
     url = f"http://{shown}:{port}/"

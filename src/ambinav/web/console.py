@@ -77,6 +77,9 @@ class ConsoleConfig:
     omega: int = 8  # views per new sweep
     # ROS backends: keyword arguments of RosbridgeSweepRobot for a new sweep (camera topics, turn="spin")
     capture: dict = field(default_factory=dict)
+    cam_height: float = 1.1  # ROS sweeps: the camera's mounting (m above the floor, rad pitched down)
+    cam_pitch: float = 0.0
+    max_turn: float = 0.6  # ROS sweeps: turn rate limit, rad/s
 
     def __post_init__(self):
         self.data = Path(self.data)
@@ -93,6 +96,16 @@ class ConsoleConfig:
         if self.resolver.partition(":")[0] not in RESOLVERS:
             raise InputError(f"--resolver {self.resolver!r}: choose one of {', '.join(sorted(RESOLVERS))} "
                              "(vlm and hybrid take a model string after a colon).")
+        if self.omega < 1:
+            raise InputError(f"--omega must be at least 1 view per sweep, got {self.omega}.")
+        if self.capture.get("turn", "cmd_vel") not in ("cmd_vel", "spin"):
+            raise InputError(f"--turn must be cmd_vel or spin, got {self.capture['turn']!r}.")
+        if not (math.isfinite(self.max_turn) and self.max_turn > 0):
+            raise InputError(f"--max-turn must be a positive turn rate in rad/s, got {self.max_turn}.")
+        if not (math.isfinite(self.cam_height) and 0 < self.cam_height < 5):
+            raise InputError(f"--cam-height must be the camera's height above the floor in metres (0-5), got {self.cam_height}.")
+        if not (math.isfinite(self.cam_pitch) and abs(self.cam_pitch) < math.pi / 2):
+            raise InputError(f"--pitch must be an angle in radians within ±π/2, got {self.cam_pitch}.")
         if (self.map_path is None) != (self.grid is None):
             raise InputError("--map and --grid go together: the object map and its occupancy map.")
         if self.backend != "sim" and self.map_path is None:
@@ -475,6 +488,7 @@ class Console:
     def _capture(self, job: Job, sid: str, out: Path) -> Pose2D:
         """Record a sweep with the robot's camera over rosbridge (its own connection, so the
         navigator's subscriptions are untouched); returns the pose it was taken at."""
+        from ambinav.geometry.camera import CameraMount
         from ambinav.navigation.capture import RosbridgeSweepRobot, capture_sweep
 
         cfg = self.cfg
@@ -485,7 +499,8 @@ class Console:
             try:
                 sweep = capture_sweep(_Counted(cam, lambda i: _progress(
                     job, 0.05 + 0.55 * i / cfg.omega, f"recorded view {i} of {cfg.omega}")), out,
-                    sweep_id=sid, omega=cfg.omega)
+                    sweep_id=sid, omega=cfg.omega, max_turn=cfg.max_turn,
+                    mount=CameraMount(height=cfg.cam_height, pitch=cfg.cam_pitch))
             finally:
                 cam.close()
                 cam.bridge.close()
