@@ -20,6 +20,8 @@ from ambinav.language import lexicon as lx
 from ambinav.language.refexp import NP, Constraint
 
 TIE_M = 0.1  # m: distances this close count as equally close
+DIRECTIONAL_MARGIN = 3.0  # m: "the plant right of the door" is the one beside it when the next is this much farther
+CENTRE_MARGIN = 0.25  # m: of footprints tied for closest, a middle this much nearer decides
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
 TIE_REL = 0.05  # relative: sizes this close count as equal
 ADJACENT = 0.5  # m: a gap this small is right by it, however close another one stands
@@ -84,10 +86,15 @@ class Evaluator:
         """Filters in the order said, then selections in the order said."""
         if np_ is not None and len(S) > 1 and not self.fixed:
             constraints = self.attach(constraints, S, np_)
-        for c in [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]:
+        ordered = [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]
+        for k, c in enumerate(ordered):
             if c.selects and self.before_selection is None and np_ is not None:
                 self.before_selection = S  # what "the other one" may mean afterwards
-            S = self.apply_one(c, S, np_)
+            # "the armchair on the right that's farther from you": a side said before another
+            # selection is the group on that side, which the next one picks from
+            group = c.kind == "pos" and c.value in ("left", "right", "front", "back") and \
+                any(d.selects and d.kind != "pos" for d in ordered[k + 1:])
+            S = self.apply_one(c, S, np_, group=group)
         return S
 
     def attach(self, constraints: list[Constraint], S: np.ndarray, np_: NP) -> list[Constraint]:
@@ -123,7 +130,7 @@ class Evaluator:
         ev.fixed = True
         return ev.apply(constraints, S, np_)
 
-    def apply_one(self, c: Constraint, S: np.ndarray, np_: NP | None = None) -> np.ndarray:
+    def apply_one(self, c: Constraint, S: np.ndarray, np_: NP | None = None, group: bool = False) -> np.ndarray:
         if len(S) == 0:
             return S
         fn = getattr(self, f"c_{c.kind}")
@@ -131,7 +138,7 @@ class Evaluator:
             c.count = np_.count
         self._one = bool(np_ is not None and np_.definite and not np_.plural and not np_.count)
         try:
-            got = fn(c, S, plural=bool(np_ and np_.plural))
+            got = fn(c, S, plural=bool(np_ and np_.plural) or group)
         except rel.Unsupported as e:
             self.note(f"{e} ({_said(c)})")
             return S
@@ -139,6 +146,8 @@ class Evaluator:
             return S
         if got.dtype == bool:
             got = S[got]
+        if c.soft and not len(got) and not c.negated:
+            return S  # nothing within reach: the nearest, which the selection with it picks
         self.used.append(c)
         if c.negated:
             return S[~np.isin(S, got)]
@@ -267,6 +276,8 @@ class Evaluator:
             return self._corner_or_end("corner", S)
         if name == "from":
             return None
+        if c.anchors and c.anchors[0].place in lx.ROOM_PARTS:
+            return self._room_part(c, S, lx.ROOM_PARTS[c.anchors[0].place])
         A, viewer = self.anchor_set(c)
         if A is None and not viewer:
             return None
@@ -294,26 +305,54 @@ class Evaluator:
             return None
         got = fn(self.ix, S, A)
         if name == "near" and not got.any() and len(S) > 1:
-            got = self._relatively_near(S, A)
+            got = self._relatively_near(S, A, region=c.anchors[0].plural)
         elif name in ("near", "with") and self._one and not c.negated and got.sum() > 1:
             got = self._clearly_nearest(S, A, got)
+        elif name in _DIRECTIONAL and self._one and not c.negated and got.sum() > 1:
+            # "the plant right of the entrance": the one beside it, not another across the room
+            got = self._clearly_nearest(S, A, got, margin=DIRECTIONAL_MARGIN)
         return got
 
-    def _clearly_nearest(self, S: np.ndarray, A: np.ndarray, got: np.ndarray) -> np.ndarray:
+    def _room_part(self, c: Constraint, S: np.ndarray, part: str) -> np.ndarray | None:
+        """'On the floor' (standing on it, not on furniture), 'by the wall' (within reach of the room's
+        outline); other relations to them are noted and skipped."""
+        ix, name = self.ix, c.value
+        if part == "floor" and name in ("on", "near", "in", "taken_from", "with"):
+            if ix.flat:
+                raise rel.Unsupported("the map has no heights, so I cannot tell what is on the floor")
+            return ix.bottom[S] <= rel.TOUCH
+        if part == "wall" and name in ("near", "on", "with", "far", "taken_from"):
+            d = rel.wall_gap(ix, S)
+            if name == "far":
+                return d > rel.NEAR
+            got = d <= rel.NEAR
+            if name == "near" and self._one and got.sum() > 1:
+                srt = np.sort(d[got])
+                if srt[1] > ADJACENT and srt[1] >= max(srt[0] + 0.3, 1.5 * srt[0]):
+                    got &= d <= srt[0] + 1e-9
+            return got
+        self.note(f"I cannot use '{c.text} the {c.anchors[0].place}'")
+        return None
+
+    def _clearly_nearest(self, S: np.ndarray, A: np.ndarray, got: np.ndarray, margin: float = 0.3) -> np.ndarray:
         """'The chair next to the backpack' (one of them): the one clearly closest, when one is;
-        else all of those by it, to ask about."""
+        else all of those by it, to ask about. ``margin``: how much farther (m) the next must be."""
         d = rel.distance(self.ix, S, A)
         srt = np.sort(d[got])
         # chairs round a table all stand right by it (the next one within ADJACENT): ask which
-        if srt[1] > ADJACENT and srt[1] >= max(srt[0] + 0.3, 1.5 * srt[0]):
+        if srt[1] > ADJACENT and srt[1] >= max(srt[0] + margin, (1.5 if margin < 1 else 2.0) * srt[0]):
             return got & (d <= srt[0] + 1e-9)
         return got
 
-    def _relatively_near(self, S: np.ndarray, A: np.ndarray) -> np.ndarray:
+    def _relatively_near(self, S: np.ndarray, A: np.ndarray, region: bool = False) -> np.ndarray:
         """'The one by the sofa' when none is right by it: the one clearly closer, within twice NEAR."""
         d = rel.distance(self.ix, S, A)
         srt = np.sort(d)
         if srt[0] <= 2 * rel.NEAR and srt[1] >= max(srt[0] + 0.5, 1.5 * srt[0]):
+            return d <= srt[0] + 1e-9
+        # "the backpack by the windows" 1.8 m off, the next one twice as far: several anchors name a
+        # side of the room, which reaches farther than one window does
+        if region and srt[0] <= rel.FAR and srt[1] >= 2 * srt[0]:
             return d <= srt[0] + 1e-9
         return np.zeros(len(S), bool)
 
@@ -359,7 +398,15 @@ class Evaluator:
         if d is None:
             self.note("I do not know where you are, so I cannot use 'closest to you'")
             return None
-        return _pick(S, d * direction, count, TIE_M)
+        got = _pick(S, d * direction, count, TIE_M)
+        if count == 1 and len(got) > 1 and not viewer:
+            # footprints equally close (one along the cabinet's front, one off its end): the one
+            # whose middle is clearly nearer is what people call the closest
+            c = np.hypot(*(self.ix.xy[got][:, None] - self.ix.xy[A][None]).transpose(2, 0, 1)).min(axis=1)
+            score = c * direction  # direction -1: closest, the highest score wins as in _pick
+            if score.max() - np.sort(score)[-2] >= CENTRE_MARGIN:
+                got = got[score >= score.max() - TIE_M]
+        return got
 
     def _between(self, c, S):
         if not c.anchors:
@@ -495,6 +542,8 @@ class Evaluator:
                 m = len(srt)
                 return srt[(m - 1) // 2: m // 2 + 1]
             v = b if side == "left" else -b
+            if plural and c.count and 1 < c.count < len(S):
+                return _pick(S, v, c.count, TIE_RAD)  # "the two on the right"
             if plural:
                 return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)
@@ -570,6 +619,7 @@ class Evaluator:
         return (u <= u.min() + TIE_M) | (u >= u.max() - TIE_M)
 
 
+_DIRECTIONAL = {"left_of", "right_of", "front_of", "behind", "left_side_of", "right_side_of"}
 _THIS_SPACE = {"room", "here", "office", "classroom", "cafeteria", "meeting room", "kitchen", "lab", "hall",
                "living room"}
 

@@ -32,9 +32,63 @@ def near(ix: MapIndex, P, A):
     table, not merely within reach of it.
     """
     g = ix.gap(P, A)
-    kin = ix.where(np.unique(ix.cat[A].astype(str)))
+    kinds = np.unique(ix.cat[A].astype(str))
+    kin = ix.where(kinds)
     own = ix.gap(P, kin).min(axis=1) if len(kin) else np.full(len(P), np.inf)
-    return ((g <= NEAR) & (g <= own[:, None] + 0.2)).any(axis=1)
+    # a chair 0.06 m from its own table is not "at" the next table 0.25 m away: the slack for
+    # another of the kind shrinks with how tight the own one is
+    out = (g <= NEAR) & (g <= own[:, None] + np.minimum(0.2, 0.1 + own[:, None]))
+    # a chair belongs to the table its front looks into, even when another stands as close
+    owner = _front_owner(ix, P, tuple(kinds))
+    mine = owner >= 0
+    if mine.any():
+        to_owner = np.full(len(P), np.inf)
+        to_owner[mine] = _pair_gap(ix, P[mine], owner[mine])
+        theirs = (owner[:, None] != A[None]) & (to_owner[:, None] < g - 0.02)
+        out &= ~theirs
+    return out.any(axis=1)
+
+
+def _pair_gap(ix: MapIndex, P, Q):
+    """(k,) gaps between P[i] and Q[i]."""
+    if ix._gap_all is not None:
+        return ix._gap_all[P, Q]
+    return np.array([ix.gap(P[i:i + 1], Q[i:i + 1])[0, 0] for i in range(len(P))])
+
+
+OWN_REACH = 0.6  # m: a front looking into one of the kind within this is that one's (a chair at a table)
+
+
+def _front_owner(ix: MapIndex, P, kinds: tuple[str, ...]):
+    """(p,) the object of ``kinds`` that each of P's front looks into within OWN_REACH, -1 for
+    none or no front (computed once per map and kind)."""
+    key = ("front_owner", kinds)
+    if key not in ix.memo:
+        hit = np.full(ix.n, -1)
+        F, K = np.flatnonzero(~np.isnan(ix.front)), ix.where(list(kinds))
+        if len(F) and len(K):
+            close = ix.gap(F, K) <= OWN_REACH
+            k, j = np.nonzero(close)
+            if len(k):
+                u = np.stack([np.cos(ix.front[F[k]]), np.sin(ix.front[F[k]])], axis=-1)
+                t = np.full(close.shape, np.inf)
+                t[k, j] = _ray_boxes(ix, ix.xy[F[k]], u, K[j])
+                best = t.argmin(axis=1)
+                ok = t[np.arange(len(F)), best] <= OWN_REACH + ix.half[F].max(axis=1)
+                hit[F[ok]] = K[best[ok]]
+        ix.memo[key] = hit
+    return ix.memo[key][P]
+
+
+def wall_gap(ix: MapIndex, P):
+    """(p,) free distance (m) from each of P's footprint to the nearest edge of the room's outline."""
+    c = ix.room_corners()
+    a, b = c, np.roll(c, -1, axis=0)  # edges a[k] -> b[k]
+    ab = b - a
+    t = ((ix.xy[P][:, None] - a[None]) * ab[None]).sum(-1) / np.maximum((ab ** 2).sum(-1), 1e-9)[None]
+    foot = a[None] + np.clip(t, 0, 1)[..., None] * ab[None]
+    d = np.hypot(*(ix.xy[P][:, None] - foot).transpose(2, 0, 1)).min(axis=1)
+    return np.maximum(d - ix.radius[P], 0.0)
 
 
 def far(ix: MapIndex, P, A):
@@ -167,12 +221,27 @@ def _extent_across(ix: MapIndex, A):
 
 
 def _viewer_depth(ix: MapIndex, P, A, sign: float):
-    """P between the viewer and A (sign +1, 'in front of') or beyond A (-1), per anchor ``(p, a)``."""
+    """P between the viewer and A (sign +1, 'in front of') or beyond A (-1), per anchor ``(p, a)``.
+
+    The anchor's footprint is measured along and across the line of sight: a long workbench seen
+    side on is shallow, so a stool just past it is behind it.
+    """
     fp, lp = ix.viewer_frame(P)
     fa, la = ix.viewer_frame(A)
-    ahead = sign * (fa[None] - fp[:, None]) > 0.1 + ix.half[A].max(axis=1)[None] * 0.5
-    aligned = np.abs(lp[:, None] - la[None]) <= np.maximum(0.5, ix.half[A].max(axis=1)[None] + 0.2)
-    return ahead & aligned & (np.abs(fa[None] - fp[:, None]) <= FRONT_REACH + ix.half[A].max(axis=1)[None])
+    deep, wide = _sight_extents(ix, A)
+    ahead = sign * (fa[None] - fp[:, None]) > 0.1 + 0.5 * deep[None]
+    aligned = np.abs(lp[:, None] - la[None]) <= np.maximum(0.5, wide[None] + 0.2)
+    reach = FRONT_REACH + deep[None] + ix.half[P].min(axis=1)[:, None]
+    return ahead & aligned & (np.abs(fa[None] - fp[:, None]) <= reach)
+
+
+def _sight_extents(ix: MapIndex, A):
+    """(a,), (a,): half extents of A's footprints along and across the viewer's line of sight to them."""
+    d = ix.xy[A] - (ix.viewpoint.x, ix.viewpoint.y)
+    sight = np.arctan2(d[:, 1], d[:, 0]) - ix.yaw[A]
+    c, s = np.abs(np.cos(sight)), np.abs(np.sin(sight))
+    hx, hy = ix.half[A, 0], ix.half[A, 1]
+    return c * hx + s * hy, s * hx + c * hy
 
 
 def _depth_rel(ix: MapIndex, P, A, sign: float):
@@ -227,6 +296,23 @@ def left_of(ix: MapIndex, P, A):
 
 def right_of(ix: MapIndex, P, A):
     return _side(ix, P, A, -1.0)
+
+
+def left_side_of(ix: MapIndex, P, A):
+    """'On the left side of the table': by it, on its left (not anywhere left of it in the room)."""
+    return _side_by(ix, P, A, +1.0)
+
+
+def right_side_of(ix: MapIndex, P, A):
+    return _side_by(ix, P, A, -1.0)
+
+
+def _side_by(ix: MapIndex, P, A, sign: float):
+    out = np.zeros(len(P), bool)
+    for a in A:  # per anchor: left of this one and by this one (few anchors: the loop is short)
+        one = np.array([a])
+        out |= _side(ix, P, one, sign) & near(ix, P, one)
+    return out
 
 
 FACING_DEG = 35.0  # the anchor's centre this far off an object's front still counts as faced
@@ -461,7 +547,7 @@ def near_side_of(ix: MapIndex, P, A):
 PREDICATES = {
     "near": near, "far": far, "on": on, "supports": supports, "with": with_, "in": inside,
     "under": under, "above": above, "below": below, "front_of": front_of, "behind": behind,
-    "left_of": left_of, "right_of": right_of, "facing": facing, "facing_away": facing_away,
+    "left_of": left_of, "right_of": right_of, "left_side_of": left_side_of, "right_side_of": right_side_of, "facing": facing, "facing_away": facing_away,
     "opposite": opposite, "end_of": end_of, "edge_of": edge_of, "corner_of": corner_of,
     "side_of": side_of, "far_end_of": far_end_of, "far_side_of": far_side_of, "near_side_of": near_side_of,
 }

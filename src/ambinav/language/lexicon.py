@@ -258,9 +258,23 @@ RELATIONS = {
     # beyond or before an anchor as the viewer sees it
     "on the far side of": "far_side_of", "on the other side of": "far_side_of", "at the far side of": "far_side_of",
     "the far side of": "far_side_of", "beyond": "far_side_of", "across": "far_side_of",
+    # round the back of it: behind as the anchor's front, or the viewer, says
+    "round the back of": "behind", "around the back of": "behind", "round the back": "behind",
+    "on the back side of": "behind", "at the rear of": "behind", "to the rear of": "behind",
+    "round behind": "behind", "around behind": "behind",
+    # "the toolbox on top" (of something), "a table with a lamp on top": on an anchor said before
+    "on top": "on", "on the top": "on", "up on top of": "on",
     "on the near side of": "near_side_of", "on this side of": "near_side_of", "on our side of": "near_side_of",
     "this side of": "near_side_of", "on the nearer side of": "near_side_of", "at the near side of": "near_side_of",
 }
+# "on the left side of X", "the left-hand side of X": left of X *and* by it (its own side), not
+# anywhere left of it across the room
+for _side in ("left", "right"):
+    for _pre in ("on the", "to the", "at the", "by the", "along the", "the", "", "on your", "on my"):
+        for _mid in ("side", "hand side", "handside"):
+            RELATIONS[f"{_pre} {_side} {_mid} of".strip()] = f"{_side}_side_of"
+    for _pre in ("on the", "to the", "the"):
+        RELATIONS[f"{_pre} {_side}hand side of"] = f"{_side}_side_of"
 # Viewer-relative positions among the candidates (no anchor).
 POSITIONS = {
     "on the left": "left", "to the left": "left", "at the left": "left", "on your left": "left",
@@ -286,6 +300,11 @@ POSITIONS = {
     "on the far right": "right", "at the far right": "right", "to the far right": "right",
     "far right": "right", "on the very right": "right", "furthest right": "right",
 }
+# "to your right", "on my left", "furthest to your right": the speaker's own side is the viewer's
+for _k, _v in list(POSITIONS.items()):
+    if " the " in f" {_k} " and _v in ("left", "right"):
+        for _who in ("your", "my", "our"):
+            POSITIONS.setdefault(re.sub(r"\bthe\b", _who, _k, count=1), _v)
 # Rows as the viewer sees them (a classroom's desks, a cafeteria's tables): "row:1" is the row
 # nearest the viewer, "row:-1" the farthest.
 _ROW_WORDS = {"front": 1, "first": 1, "nearest": 1, "closest": 1, "second": 2, "third": 3, "fourth": 4,
@@ -360,6 +379,9 @@ PLACES = {"kitchen", "bathroom", "bedroom", "hallway", "corridor", "office", "lo
           "reception", "hall", "room", "meeting room", "classroom", "cafeteria", "lab", "garage",
           "living room", "dining room", "toilet", "restroom", "balcony", "elevator", "lift", "stairs",
           "charging station", "dock", "home", "base"}
+# Parts of the room itself an object stands on or against ("the toolbox on the floor", "the ones by the
+# wall"): judged from heights and the room's outline, not looked up as objects
+ROOM_PARTS = {"floor": "floor", "ground": "floor", "wall": "wall", "walls": "wall"}
 
 # Chat spellings and slips read as the word meant (longer slips are matched by similarity).
 SPELLINGS = {"pls": "please", "plz": "please", "teh": "the", "u": "you", "ur": "your", "thx": "thanks",

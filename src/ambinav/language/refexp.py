@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ambinav.language import lexicon as lx
 from ambinav.language.vocab import Token, Vocabulary
 
 _WEAK_PREPOSITIONS = {"at", "on", "in", "over", "around", "along", "with", "by", "before", "from",
@@ -26,6 +27,7 @@ _OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well"
             "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
 _MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
+_RIGHT_BY = {"just", "immediately", "directly", "right"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
 
@@ -45,6 +47,9 @@ class Constraint:
     trailing: bool = False
     # an ordinal said with a side ("the last one on the right"): counted from that side's end
     at_side: bool = False
+    # "right next to the cabinet": when nothing is within reach, the nearest one still is (the
+    # selection said with it decides)
+    soft: bool = False
 
     @property
     def selects(self) -> bool:
@@ -101,6 +106,8 @@ class Query:
     unknown: list[str] = field(default_factory=list)
     n_known: int = 0
     corrected: list[tuple[str, str]] = field(default_factory=list)  # (as typed, as read) for slips
+    owners: list[str] = field(default_factory=list)  # "teacher" of "the teacher's desk": not judged
+    self_corrected: str | None = None  # "the red one... no, the blue one": the part taken back
 
     @property
     def confidence(self) -> float:
@@ -141,9 +148,9 @@ class _Parser:
 
     def owner(self) -> NP:
         """Who the next relation attaches to: the anchor just read (right attachment), else the target."""
-        if self.anchor is not None and self.anchor.has_head:
+        if self.anchor is not None and self.anchor.has_head and self.anchor.place not in lx.ROOM_PARTS:
             return self.anchor
-        return self.head
+        return self.head  # the floor and the walls stand in no relation: "on the floor under the table"
 
     def add(self, c: Constraint, np: NP | None = None) -> None:
         if self.neg:
@@ -160,7 +167,7 @@ class _Parser:
 
     def next_kind(self, i: int) -> str | None:
         for t in self.toks[i + 1:]:
-            if t.kind != "filler":
+            if t.kind not in ("filler", "poss"):
                 return t.kind
         return None
 
@@ -178,8 +185,8 @@ class _Parser:
                 handler(t, i)
             elif k == "unknown":
                 q.unknown.append(t.text)
-            self.prev_word = t.text
-            if k != "filler":
+            self.prev_word = "the" if k == "poss" else t.text  # "the teacher's red chair": 'red' starts a phrase
+            if k not in ("filler", "poss"):
                 self.prev_sig = t.text
                 if k not in _MODIFIERS:  # "the closest one to the blue bin": 'to' waits for the noun
                     self.prep = None
@@ -214,6 +221,9 @@ class _Parser:
             self.flush(self.anchor if self.anchor.has_head else self.head)
         if self.fronted is None:
             self.anchor, self.open = None, None
+
+    def on_poss(self, t: Token, i: int) -> None:
+        self.q.owners.append(t.text)
 
     def on_neg(self, t: Token, i: int) -> None:
         self.neg = "no" if t.text == "no" else "not"
@@ -252,6 +262,9 @@ class _Parser:
         self.add(Constraint("ord", t.value, order="listing", text=t.text))
 
     def on_num(self, t: Token, i: int) -> None:
+        if self._one_of(i):
+            self.head.plural, self.head.count = True, t.value  # "one of the two on the right": those two
+            return
         if self.prev_sig == "of" or [x.text for x in self.toks[max(0, i - 2):i]] == ["of", "the"]:
             return  # "the closer of the two": how many there are to choose from, not how many to take
         nk = self.next_kind(i)
@@ -395,17 +408,23 @@ class _Parser:
         c.trailing = t.value in _SELECTING_RELS and owner is not head and not self._relative_clause(i)
         owner.constraints.append(c)
         self.open_anchor(c)
-        if self.prev_word in ("just", "immediately", "directly") and t.value in _ADJACENT_RELS:
-            # "just to the left of the yellow one": the nearest of those to its left
+        first, _, rest = t.text.partition(" ")
+        # "right next to", "just behind" - not "right of", where 'right' is the side
+        close = self.prev_word if self.prev_word in _RIGHT_BY else \
+            first if first in _RIGHT_BY and rest in lx.RELATIONS else None
+        if close and t.value in _ADJACENT_RELS and not owner.plural:
+            # "just to the left of the yellow one", "the table right next to the cabinet": the
+            # nearest of those to its left, the nearest to it
+            c.soft = t.value == "near"
             owner.constraints.append(Constraint("super", ("distance", -1), anchors=[self.anchor],
-                                                text=f"{self.prev_word} {t.text}"))
+                                                text=t.text if close == first else f"{close} {t.text}"))
 
     def _definite(self, i: int) -> bool:
         """True when the noun at token ``i`` follows 'the', 'this' or 'that' (past its modifiers)."""
         for t in reversed(self.toks[:i]):
             if t.kind in ("color", "adj", "style", "pos", "super"):
                 continue
-            return t.text in ("the", "this", "that")
+            return t.text in ("the", "this", "that") or t.kind == "poss"
         return False
 
     def _opens(self, i: int) -> bool:
@@ -414,7 +433,7 @@ class _Parser:
 
     def _noun_after(self, i: int) -> bool:
         """True when a noun follows token ``i`` directly, past a determiner ("nearest [the] fridge")."""
-        rest = [t for t in self.toks[i + 1:i + 3]]
+        rest = [t for t in self.toks[i + 1:i + 4] if t.kind != "poss"]
         if rest and rest[0].text in _DETERMINERS:
             rest = rest[1:]
         return bool(rest) and rest[0].kind in ("cat", "noun")
@@ -544,9 +563,20 @@ class _Parser:
         elif not np.has_head and np is self.head:
             np.pronoun = True
             self.flush(np)
+        elif t.text in ("those", "these") and self._one_of(i + 1):
+            self.head.plural = True  # "one of those on the left"
+
+    def _one_of(self, i: int) -> bool:
+        """'one of the ones ...', 'one of those two': the words describe a group, of which any one will do."""
+        before = [x for x in self.toks[:i] if x.text not in ("the", "those", "these")]
+        return self.anchor is None and self.head.one and not self.head.categories and len(before) >= 2 \
+            and before[-1].text == "of" and before[-2].kind == "one"
 
     def on_one(self, t: Token, i: int) -> None:
         np = self.cur()
+        if t.value and self._one_of(i):
+            self.head.plural = True
+            return
         if not np.has_head:
             np.one, np.plural = True, bool(t.value)
             np.definite = self._definite(i)

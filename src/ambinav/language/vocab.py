@@ -24,7 +24,8 @@ MAX_NGRAM = 6
 
 @dataclass
 class Token:
-    kind: str  # id cat noun place color adj super rel pos ord num neg corr viewer pron one and comma from filler unknown
+    kind: str  # id cat noun place color adj super rel pos ord num neg corr viewer pron one and comma from
+    # poss (an owner: "the teacher's") filler unknown
     text: str
     value: object = None
     said: str | None = None  # the word as typed, when it was a slip read as ``text`` ("chiar")
@@ -51,11 +52,11 @@ class Vocabulary:
             for k, v in o.attributes.items():
                 for val in v if isinstance(v, list) else [v]:
                     if isinstance(val, str) and k not in ("color", "colour"):
-                        styles[val.lower()] = val.lower()
+                        _add_style(styles, val.lower())
                     elif val is True:
-                        styles[k.lower()] = k.lower()
+                        _add_style(styles, k.lower())
             if isinstance(o.extra.get("style"), str):
-                styles[o.extra["style"].lower()] = o.extra["style"].lower()
+                _add_style(styles, o.extra["style"].lower())
         cats = sorted({o.category for o in omap.objects})
         # A category's modifier ("office" of "office chair") is a style word when said alone.
         for c in cats:
@@ -95,6 +96,7 @@ class Vocabulary:
     def tokenize(self, text: str) -> list[Token]:
         said = normalize(text).split()
         words = [self.spelled(w) for w in said]
+        owners = possessors(text)
         out: list[Token] = []
         i = 0
         while i < len(words):
@@ -106,6 +108,10 @@ class Vocabulary:
                     tok, n = self._longest(words[:i + 1], i)
             if words[i:i + n] != said[i:i + n]:
                 tok = Token(tok.kind, tok.text, tok.value, said=" ".join(said[i:i + n]))
+            if tok.kind == "unknown" and said[i] in owners and i + 1 < len(words):
+                # "the teacher's desk", "Anna's laptop": whose it is, which the map cannot tell -
+                # it names the desk as 'the' would
+                tok = Token("poss", said[i])
             out.append(tok)
             i += n
         return _modal_can(_merge_ids(out, self), words)
@@ -169,6 +175,8 @@ class Vocabulary:
             cats = self.category_for(form)
             if cats:
                 return Token("cat", p, (cats, form, is_plural and form != p))
+        if n == 1 and p in lx.ROOM_PARTS:
+            return Token("place", p, lx.ROOM_PARTS[p])  # "on the floor" (a "floor" lamp is read above)
         if p in self.styles:
             return Token("style", p, self.styles[p])
         if p in lx.COLORS:
@@ -213,6 +221,35 @@ class Vocabulary:
         elif p in lx.NUMBERS:
             return Token("num", p, lx.NUMBERS[p])
         return None
+
+
+def _add_style(styles: dict[str, str], value: str) -> None:
+    """A style value and the ways it is said: 'four-leg' as 'four leg', 'four legs', 'four legged'."""
+    styles[value] = value
+    said = normalize(value)
+    if not said or said == value and " " not in said:
+        return
+    styles.setdefault(said, value)
+    head, _, last = said.rpartition(" ")
+    if head and last.isalpha() and len(last) >= 3:
+        for form in (last + "s", last + "ed", last + last[-1] + "ed"):
+            styles.setdefault(f"{head} {form}", value)
+
+
+_POSSESSIVE = re.compile(r"\b([a-z]+?)(?:['\u2019]s|s['\u2019])(?=\s+[a-z])", re.I)
+_NOT_OWNERS = {"that", "it", "there", "here", "what", "who", "where", "let", "he", "she", "one", "everyone"}
+
+
+def possessors(text: str) -> set[str]:
+    """Words said as owners ('teacher' of "the teacher's desk", 'kids' of "the kids' table"), as
+    ``normalize`` leaves them."""
+    out = set()
+    for m in _POSSESSIVE.finditer(text):
+        w = m.group(0).lower().replace("\u2019", "'")
+        word = w[:-2] if w.endswith("'s") else w[:-1]
+        if word not in _NOT_OWNERS:
+            out.add(normalize(word))
+    return out
 
 
 def _singular_phrase(p: str) -> str:
