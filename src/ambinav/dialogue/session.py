@@ -87,7 +87,9 @@ def mission_sentence(m: MissionSpec, target: str) -> str:
     verb = _VERBS.get(m.action, m.action.replace("_", " "))
     dest = ""
     if m.destination:
-        dest = " to you" if m.destination in ("me", "us") else f" to the {m.destination}"
+        # a label ("workbench2", "table 3") is said without 'the'
+        dest = " to you" if m.destination in ("me", "us") else f" to {m.destination}" \
+            if any(ch.isdigit() for ch in m.destination) else f" to the {m.destination}"
     when = f" at {m.time.replace('T', ' ')}" if m.time else " now"
     qty = f" ({m.quantity} wanted)" if m.quantity > 1 else ""
     return f"Mission: {verb} {target}{dest}{when}{qty}."

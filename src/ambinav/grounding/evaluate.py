@@ -276,6 +276,10 @@ class Evaluator:
             return self._corner_or_end("corner", S)
         if name == "from":
             return None
+        if name == "on" and c.text in ("on top", "on the top") and c.anchors and not c.anchors[0].has_head:
+            if self.ix.flat:  # "the toolbox on top": on something, not on the floor
+                raise rel.Unsupported("the map has no heights, so I cannot tell what is on top")
+            return self.ix.bottom[S] > rel.TOUCH
         if c.anchors and c.anchors[0].place in lx.ROOM_PARTS:
             return self._room_part(c, S, lx.ROOM_PARTS[c.anchors[0].place])
         A, viewer = self.anchor_set(c)

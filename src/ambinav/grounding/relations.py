@@ -308,11 +308,14 @@ def right_side_of(ix: MapIndex, P, A):
 
 
 def _side_by(ix: MapIndex, P, A, sign: float):
-    out = np.zeros(len(P), bool)
+    """Left (right) of an anchor and by it; with nothing by it, left (right) of it at all."""
+    side, by = np.zeros(len(P), bool), np.zeros(len(P), bool)
     for a in A:  # per anchor: left of this one and by this one (few anchors: the loop is short)
         one = np.array([a])
-        out |= _side(ix, P, one, sign) & near(ix, P, one)
-    return out
+        s = _side(ix, P, one, sign)
+        side |= s
+        by |= s & near(ix, P, one)
+    return by if by.any() else side
 
 
 FACING_DEG = 35.0  # the anchor's centre this far off an object's front still counts as faced

@@ -182,6 +182,10 @@ class MapResolver:
             notes.append(f"I could not read the time '{bad_time}', so the mission is for now.")
         if q.corrected:
             notes.insert(0, "I read " + ", ".join(f"'{a}' as '{b}'" for a, b in q.corrected[:4]) + ".")
+        if q.self_corrected:
+            notes.insert(0, f"You took back '{_short_said(q.self_corrected)}', so I went by what came after.")
+        if q.owners:
+            notes.append(f"I cannot tell whose things are whose, so I did not use '{q.owners[0]}'s'.")
         if q.unknown:
             notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
         res = self._reply(ix, voc, ev, got, notes, ctx)
@@ -327,6 +331,11 @@ def _bind_pronouns(np_, prev) -> None:
 def _last_anchor(np_):
     named = [a for a in _anchors(np_) if (a.categories or a.ids) and not a.pronoun]
     return named[-1] if named else None
+
+
+def _short_said(text: str) -> str:
+    words = normalize(text).replace(" , ", " ").split()
+    return " ".join(words[-8:]) if len(words) <= 8 else "... " + " ".join(words[-8:])
 
 
 def _sentence(s: str) -> str:

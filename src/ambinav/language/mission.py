@@ -73,11 +73,9 @@ def split_mission(text: str, voc: Vocabulary | None = None,
             spec.action = name
             break
     if spec.action in ("take", "bring"):
-        m = re.search(r"\b(?:to|into|over to|back to)\s+(?:the\s+|my\s+|our\s+)?([a-z][a-z ]*?)\s*[.!?]?\s*$", rest.lower())
-        has_object = m is not None and bool(parse(rest[: m.start()], voc).np.has_head)
-        if m and has_object and (m.group(1) in lx.PLACES or m.group(1) in ("me", "us", "him", "her") or spec.action == "take"):
-            spec.destination = m.group(1).strip()
-            rest = rest[: m.start()] + " "
+        found = find_destination(rest, voc, spec.action)
+        if found is not None:
+            spec.destination, rest = found
         elif spec.action == "bring":
             spec.destination = "me"
     # "go to the shade to close them": the purpose clause names the action, not the object
@@ -96,6 +94,55 @@ def split_mission(text: str, voc: Vocabulary | None = None,
         spec.quantity = int(np_.count)
     spec.position = _position(rest, np_.noun or np_.missing)
     return spec, rest
+
+
+# Where a carried object goes: "to the kitchen", "over to workbench2", "into the bin"; after a
+# putting verb also "on the shelf", "next to the door" ("put the cup on the table")
+_TO = re.compile(r"\b(?:(?:over|back|across|up|down|along|round|around)\s+)?(?:to|into|onto|in\s+to|on\s+to)\b", re.I)
+_PUT_VERB = re.compile(r"\b(put|place|set|leave|drop|stand|lay|hang|move)\b", re.I)
+_PUT_AT = re.compile(r"\b(?:(?:over|back|down|up)\s+)?(?:on\s+top\s+of|next\s+to|on|onto|in|into|inside|beside|by|under|"
+                     r"underneath|behind|in\s+front\s+of|near)\b", re.I)
+_DEST_DET = re.compile(r"^\s*(?:the|my|our|your|his|her|their|a|an)\s+", re.I)
+_BEFORE_TO = {"next", "close", "closer", "closest", "near", "nearer", "nearest", "adjacent", "due", "facing", "up",
+              "turned", "according"}
+_PERSON = {"me", "us", "him", "her", "them"}
+
+
+def find_destination(text: str, voc: Vocabulary, action: str = "take") -> tuple[str, str] | None:
+    """``(destination as said, the text without it)`` for a carrying request, or None.
+
+    "Take the cup on the table to the kitchen" -> ('kitchen', 'Take the cup on the table');
+    "Take the laptop to workbench2" -> ('workbench2', ...); "Put the mug on the shelf" -> ('shelf', ...).
+    A 'to' that belongs to a relation ("the cup closest to the door", "to the left of") is not one,
+    nor one with nothing named before it.
+    """
+    cuts = [(m, False) for m in reversed(list(_TO.finditer(text)))]
+    if action == "take" and _PUT_VERB.search(text):
+        # "put the cup on the table", "move the stool next to the desk": the first place word
+        # after the object says where it goes
+        cuts += [(m, True) for m in _PUT_AT.finditer(text)]
+    for m, put in cuts:
+        before, after = text[:m.start()], text[m.end():]
+        words = normalize(before).split()
+        if not words or words[-1] in _BEFORE_TO or " ".join(words[-2:]) in ("to the", "in the"):
+            continue
+        if put and words[-1] in ("is", "are", "that", "thats", "which", "sits", "stands", "lies"):
+            continue  # "put the cup that is on the desk in the sink": where it is now, not where it goes
+        dest = re.sub(r"[\s.!?,;:]+$", "", _DEST_DET.sub("", after)).strip()
+        if not dest or not re.search(r"[a-z0-9]", dest, re.I):
+            continue
+        head = voc.tokenize(after)
+        first = next((t for t in head if t.kind != "filler"), None)
+        if first is not None and first.kind in ("rel", "pos", "side", "super"):
+            continue  # "to the left of the door", "to the right": a relation, not a place
+        if not parse(before, voc).np.has_head:
+            continue  # "take me to the chair" is read as going, not as carrying 'me'
+        low = dest.lower()
+        named = low in lx.PLACES or low in _PERSON or parse(after, voc).np.has_head
+        if not named and not put:
+            continue
+        return dest, before + " "
+    return None
 
 
 _TIME_WORDS = set(

@@ -11,6 +11,7 @@ before them (right attachment) until "and" or a comma sends them back to the tar
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from ambinav.language import lexicon as lx
@@ -27,6 +28,7 @@ _OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well"
             "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
 _MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
+_ON_TOP = {"on top", "on the top"}
 _RIGHT_BY = {"just", "immediately", "directly", "right"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
 
@@ -122,7 +124,49 @@ def parse(text: str, voc: Vocabulary, followup: bool = False) -> Query:
     ``followup``: a reply to the robot's question, where a phrase that opens with a preposition
     or a comparative ("on the long table", "nearer the lamp") describes the candidates.
     """
+    turn = _taken_back(text)
+    if turn is not None:
+        q = _corrected_parse(text, *turn, voc, followup)
+        if q is not None:
+            return q
     return _Parser(voc.tokenize(text), text, voc, followup).run()
+
+
+# A speaker taking back what they just said inside one turn ("the one by the laptop... no, I mean
+# the green one"): a strong marker anywhere after some words, a weak one only after a pause mark
+_STRONG_BACK = r"no[\s,.!]+wait|no[\s,.!]+i\s+mean[t]?|no[\s,.!]+sorry|sorry[\s,.!]+i\s+mean[t]?|i\s+mean[t]?|" \
+    r"or\s+rather|scratch\s+that|make\s+that|actually[\s,.!]+no|oops|whoops|my\s+bad"
+_TAKEN_BACK = re.compile(rf"(?:[.,;:!?\u2026\u2014-]+\s*|\s+)(?:{_STRONG_BACK})\b[\s,.!]*"
+                         r"|(?:\.\.+|[,;:!?\u2026\u2014]|\s-)\s*(?:no|wait|sorry|actually|rather)\b[\s,.!]*", re.I)
+
+
+def _taken_back(text: str) -> tuple[str, str] | None:
+    """(what was taken back, what replaces it) at the last marker with words on both sides, or None."""
+    if not isinstance(text, str) or len(text) > 400:
+        return None
+    last = None
+    for m in _TAKEN_BACK.finditer(text):
+        before, after = text[:m.start()], text[m.end():]
+        if re.search(r"[a-z0-9]", before, re.I) and re.search(r"[a-z0-9]", after, re.I):
+            last = (before, after)
+    return last
+
+
+def _corrected_parse(text: str, before: str, after: str, voc: Vocabulary, followup: bool) -> Query | None:
+    """The replacing words, of the kind the taken-back words named when they name none."""
+    first = _Parser(voc.tokenize(before), before, voc, followup).run()
+    if not (first.np.has_head or first.np.constraints):
+        return None  # "I mean the high one" after nothing: no words were taken back
+    q = _Parser(voc.tokenize(after), after, voc, followup or first.np.has_head).run()
+    if not (q.np.has_head or q.np.constraints):
+        return None
+    np_ = q.np
+    if not (np_.categories or np_.ids or np_.missing or np_.place) and first.np.categories:
+        np_.categories, np_.noun = first.np.categories, first.np.noun
+        np_.plural = np_.plural or first.np.plural
+    q.text, q.self_corrected = text, before.strip()
+    q.unknown = first.unknown + q.unknown
+    return q
 
 
 class _Parser:
@@ -157,6 +201,10 @@ class _Parser:
             c.negated, self.neg = True, None
         np = np or self.cur()
         if np.has_head and not (c.kind in ("color", "adj", "style") and self.prev_word in _DETERMINERS):
+            if c.kind in _MODIFIERS and np is self.anchor and self._clause_before(self.i):
+                # "the stool next to workbench3 that isn't red": the clause may describe the stool;
+                # the evaluator reads it both ways (see Evaluator.attach)
+                c.trailing = True
             np.constraints.append(c)
         else:  # no noun yet, or a new phrase begins ("the table the green bottle is on")
             self.pending.append(c)
@@ -175,6 +223,7 @@ class _Parser:
     def run(self) -> Query:
         q = self.q
         for i, t in enumerate(self.toks):
+            self.i = i
             k = t.kind
             if k not in ("filler", "unknown", "comma"):
                 q.n_known += 1
@@ -438,6 +487,16 @@ class _Parser:
             rest = rest[1:]
         return bool(rest) and rest[0].kind in ("cat", "noun")
 
+    def _clause_before(self, i: int) -> bool:
+        """'... that isn't red', 'which is big and': a relative clause opens before token ``i``."""
+        for t in reversed(self.toks[max(0, i - 5):i]):
+            if t.text in ("that", "which", "who", "thats", "whichs"):
+                return True
+            if not (t.kind in ("neg", "and", "comma") or t.kind in _MODIFIERS
+                    or t.text in ("is", "are", "s", "isnt", "arent", "not", "looks", "seems")):
+                return False
+        return False
+
     def _relative_clause(self, i: int) -> bool:
         """'... the table that is closest to the door': the clause marks the anchor explicitly."""
         for t in reversed(self.toks[max(0, i - 3):i]):
@@ -620,6 +679,8 @@ def _rewrite_with(np: NP) -> None:
         if c.kind == "rel" and c.value == "with" and c.anchors:
             inner = c.anchors[0]
             for ic in list(inner.constraints):
-                if ic.kind == "rel" and ic.value in ("on", "above") and ic.anchors and ic.anchors[0].pronoun:
+                # "with the laptop on it", "that has the red toolbox on top": on the one said first
+                bare = ic.anchors and (ic.anchors[0].pronoun or not ic.anchors[0].has_head and ic.text in _ON_TOP)
+                if ic.kind == "rel" and ic.value in ("on", "above") and bare:
                     inner.constraints.remove(ic)
                     c.value = "supports"
