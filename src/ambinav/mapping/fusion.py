@@ -169,13 +169,23 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     return out
 
 
+def _sorted_rows(A: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """The kept entries of each row of A (..., n, M) (keep (n, M)) in ascending order, inf after."""
+    return np.sort(np.where(keep, A, np.float32(np.inf)), axis=-1)
+
+
+def _pick(As: np.ndarray, counts: np.ndarray, q: float) -> np.ndarray:
+    """(..., n) the q quantile (nearest rank) of each row of ``_sorted_rows`` output As with
+    counts (n,) kept entries; rows with none (not placed anyway) read 0, to keep the math finite."""
+    rank = np.round(q * np.maximum(counts - 1, 0)).astype(int)
+    return np.where(counts > 0, As[..., np.arange(As.shape[-2]), rank], 0.0).astype(float)
+
+
 def _row_quantiles(A: np.ndarray, keep: np.ndarray, counts: np.ndarray, qs) -> list[np.ndarray]:
-    """Per-row quantiles (nearest rank) of the kept entries of A (n, M): one sort for all rows."""
-    As = np.sort(np.where(keep, A, np.inf), axis=1)
-    rows = np.arange(len(A))
-    last = np.maximum(counts - 1, 0)
-    # Rows with nothing kept (not placed anyway) read 0 rather than inf, to keep the math finite.
-    return [np.where(counts > 0, As[rows, np.round(q * last).astype(int)], 0.0).astype(float) for q in qs]
+    """Per-row quantiles (nearest rank) of the kept entries of A (..., n, M): one sort for all
+    rows (and stacked arrays), one (..., n) array per q."""
+    As = _sorted_rows(A, keep)
+    return [_pick(As, counts, q) for q in qs]
 
 
 def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.ndarray,
@@ -197,12 +207,12 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # Rows hold at most max_points points, spread evenly over a longer detection's.
     M = max(min(int(counts.max(initial=0)), max_points), 2)
     take = np.minimum(counts, M)
-    row = np.repeat(np.arange(n), take)
-    col = np.arange(int(take.sum())) - np.repeat(np.cumsum(take) - take, take)
-    src = start[:-1][row] + (col * counts[row]) // np.maximum(take[row], 1)
-    grid = np.full((3, n, M), np.nan, np.float32)
-    grid[:, row, col] = P[src].T
-    X, Y, Z = grid
+    col = np.arange(M)
+    pad = col >= take[:, None]  # (n, M)
+    src = start[:-1, None] + (col * counts[:, None]) // np.maximum(take, 1)[:, None]
+    PT = np.ascontiguousarray(np.asarray(P, np.float32).T) if len(P) else np.zeros((3, 1), np.float32)
+    src = np.where(pad, 0, np.minimum(src, PT.shape[1] - 1))
+    X, Y, Z = (np.where(pad, np.float32(np.nan), a.take(src)) for a in PT)  # (n, M) each
     rows = np.arange(n)
     if estimator == "mean":
         keep = np.isfinite(Z)
@@ -211,7 +221,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     dx, dy = X - cam[:, :1].astype(np.float32), Y - cam[:, 1:2].astype(np.float32)
     if estimator != "mean":
         # Outliers along the ray: keep the gap-free run of ranges that holds the median.
-        r = np.where(keep, np.hypot(dx, dy), np.inf)
+        r = np.where(keep, np.hypot(dx, dy), np.float32(np.inf))
         rs = np.sort(r, axis=1)
         nv = keep.sum(axis=1)
         with np.errstate(invalid="ignore"):
@@ -228,18 +238,25 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     out = {"n_points": nk, "ok": ok, "yaw": np.zeros(n), "center": np.zeros((n, 3)),
            "size": np.zeros((n, 3)), "visible": np.zeros((n, 4, 2)), "whole": np.zeros(n, bool)}
     # The footprint the points show: the yaw that best fits a rectangle to them, and their
-    # trimmed extents along its two axes (camera at the origin; noise and leaks trimmed).
+    # trimmed extents along its two axes (camera at the origin; noise and leaks trimmed), with
+    # the extent across the mean ray (image left positive) and the heights in the same sort.
     yaw = _fit_yaw(dx, dy, keep)
-    cy, sy = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    ox_lo, ox_hi = _row_quantiles(dx * cy + dy * sy, keep, nk, (0.02, 0.98))
-    oy_lo, oy_hi = _row_quantiles(dy * cy - dx * sy, keep, nk, (0.02, 0.98))
+    cy, sy = np.cos(yaw).astype(np.float32)[:, None], np.sin(yaw).astype(np.float32)[:, None]
+    ray = np.stack([np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)], 1) / safe[:, None]
+    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
+    perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
+    px_, py_ = perp.astype(np.float32).T
+    As = _sorted_rows(np.stack([dx * cy + dy * sy, dy * cy - dx * sy, dx * px_[:, None] + dy * py_[:, None], Z]),
+                      keep)
+    (ox_lo, oy_lo, s_lo, _), (ox_hi, oy_hi, s_hi, _) = _pick(As, nk, 0.02), _pick(As, nk, 0.98)
+    bottom, top = _pick(As[3], nk, 0.01), _pick(As[3], nk, 0.99)
     # The own x axis is the prior's: the rectangle's side whose length ratio agrees with it.
     has_prior = np.isfinite(prior[:, 0])
     prior0 = np.where(has_prior[:, None], prior, 0.0)
     turn = has_prior & (np.abs(prior0[:, 0] - prior0[:, 1]) > 0.05) & (
         (ox_hi - ox_lo >= oy_hi - oy_lo) != (prior0[:, 0] >= prior0[:, 1]))
     if estimator != "mean":
-        turn = _square_turn(turn, has_prior, prior0, yaw, ox_hi - ox_lo, oy_hi - oy_lo, dx, dy, keep, nk,
+        turn = _square_turn(turn, has_prior, prior0, yaw, ox_hi - ox_lo, oy_hi - oy_lo, ray, s_hi - s_lo,
                             cuts["left"] | cuts["right"])
     yaw = np.where(turn, yaw + np.pi / 2, yaw)  # a quarter turn: x' = y, y' = -x
     ox_lo, ox_hi, oy_lo, oy_hi = (np.where(turn, oy_lo, ox_lo), np.where(turn, oy_hi, ox_hi),
@@ -253,16 +270,11 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     out["visible"] = cam[:, None, :2] + np.einsum("nck,nkj->ncj", corners, axes)
     out["yaw"] = yaw
     if estimator == "mean":
+        lo_q, hi_q = _row_quantiles(np.stack([X, Y, Z]), keep, nk, (0.02, 0.98))
         for k, A in enumerate((X, Y, Z)):
             out["center"][:, k] = np.where(keep, A, 0).sum(axis=1) / safe
-            lo_q, hi_q = _row_quantiles(A, keep, nk, (0.02, 0.98))
-            out["size"][:, k] = np.maximum(hi_q - lo_q, 0.02)
+        out["size"] = np.maximum(hi_q - lo_q, 0.02).T.copy()
         return out
-    ray = np.stack([np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)], 1) / safe[:, None]
-    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
-    perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
-    s_lo, s_hi = _row_quantiles(dx * perp[:, :1] + dy * perp[:, 1:], keep, nk, (0.02, 0.98))
-    bottom, top = _row_quantiles(Z, keep, nk, (0.01, 0.99))
     seen = np.c_[ox_hi - ox_lo, oy_hi - oy_lo]
     rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
     c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
@@ -315,24 +327,20 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     return out
 
 
-def _square_turn(turn, has_prior, prior, yaw, ex, ey, dx, dy, keep, nk, sideways, near: float = 1.15):
+def _square_turn(turn, has_prior, prior, yaw, ex, ey, ray, across, sideways, near: float = 1.15):
     """``turn`` where the seen footprint (extents ex, ey along the fitted yaw) is nearly square:
     its side ratio then says nothing about which side is the prior's x (an armchair among
     sofas), so the quarter turn is the one whose prior-filled box (as ``estimate_boxes`` fills
-    it) is the smaller."""
+    it) is the smaller. ray (n, 2) unit mean view ray, across (n,) seen extent across it."""
     square = has_prior & (np.maximum(ex, ey) <= near * np.maximum(np.minimum(ex, ey), 1e-3))
     if not square.any():
         return turn
-    safe = np.maximum(nk, 1)[:, None]
-    ray = np.c_[np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)] / safe
-    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
-    s_lo, s_hi = _row_quantiles(dx * -ray[:, 1:] + dy * ray[:, :1], keep, nk, (0.02, 0.98))
     area = []
     for q, seen in ((0.0, np.c_[ex, ey]), (np.pi / 2, np.c_[ey, ex])):
         rel = yaw + q - np.arctan2(ray[:, 1], ray[:, 0])
         wide = prior[:, 0] * np.abs(np.sin(rel)) + prior[:, 1] * np.abs(np.cos(rel))
         with np.errstate(divide="ignore", invalid="ignore"):
-            shrink = np.where(sideways, 1.0, np.clip((s_hi - s_lo) / wide, MIN_SHRINK, 1.0))
+            shrink = np.where(sideways, 1.0, np.clip(across / wide, MIN_SHRINK, 1.0))
         area.append(np.prod(np.maximum(seen, prior[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]), axis=1))
     return np.where(square & (np.abs(area[0] - area[1]) > 1e-6), area[1] < area[0], turn)
 
@@ -357,8 +365,7 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     src = flat[np.minimum(pick, max(len(flat) - 1, 0))] if len(flat) else np.zeros((n, m), int)
     x, y = (np.where(nk[:, None] > 0, a.reshape(-1)[src], 0.0)[:, None, :] for a in (dx, dy))  # (n, 1, m)
     step = np.pi / 2 / coarse
-    t = np.broadcast_to(np.arange(coarse) * step, (n, coarse))
-    score = _closeness(x, y, t, d0)
+    score = _closeness(x, y, np.arange(coarse) * step, d0)
     i = np.argmax(score, axis=1)
     rows = np.arange(n)
     # The peak of the parabola through the best angle and its two neighbours (the angles wrap).
@@ -370,13 +377,17 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
 
 
 def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:
-    """(n, a) closeness score of the points x, y (n, 1, m) for angles t (n, a)."""
-    c, s = np.cos(t).astype(np.float32)[:, :, None], np.sin(t).astype(np.float32)[:, :, None]
+    """(n, a) closeness score of the points x, y (n, 1, m) for angles t (a,)."""
+    c, s = np.cos(t).astype(np.float32)[None, :, None], np.sin(t).astype(np.float32)[None, :, None]
     d = None
     for a in (x * c + y * s, y * c - x * s):  # (n, a, m): the points along each rectangle axis
-        e = np.minimum(a.max(axis=2, keepdims=True) - a, a - a.min(axis=2, keepdims=True))
-        d = e if d is None else np.minimum(d, e)
-    return (1.0 / np.maximum(d, d0)).sum(axis=2)
+        # distance to the nearer edge along this axis, in place (these arrays are the bulk of the work)
+        to_max = np.subtract(a.max(axis=2, keepdims=True), a)
+        a -= a.min(axis=2, keepdims=True)
+        np.minimum(a, to_max, out=a)
+        d = a if d is None else np.minimum(d, a, out=d)
+    np.maximum(d, np.float32(d0), out=d)
+    return np.reciprocal(d, out=d).sum(axis=2)
 
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:

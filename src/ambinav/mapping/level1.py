@@ -46,7 +46,7 @@ from ambinav.mapping.fusion import (
 from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
 from ambinav.mapping.sweep import Sweep
 from ambinav.perception.base import Detections, make_detector, make_segmenter
-from ambinav.perception.boxes import box_iou, clip_xyxy
+from ambinav.perception.boxes import box_iou
 
 MAX_POINTS = 800  # sampled pixels per detection
 BOX_MARGIN = 0.05  # m; a point this far outside its object's box still describes it
@@ -126,9 +126,9 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
 
 def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     """All usable mask pixels of all detections: dict of (n,) arrays u, v, z, view, det, inst;
-    points of one detection are contiguous. ``table`` lists (flat view, detection index, box,
-    category, score); ``depths`` the depth image per flat view (None if skipped)."""
-    us, vs, cands = [], [], []  # cands: (flat view, index, stride, first column, first row)
+    points of one detection are contiguous, detections in view order. ``table`` holds the placed
+    detections' arrays: view (flat view index), det (index in its view), bbox (m, 4), category,
+    score; ``depths`` the depth image per flat view (None if skipped)."""
     depths = [None] * len(flat)
     for fi, ((si, view), d) in enumerate(zip(flat, flat_dets, strict=True)):
         where = f"{sweeps[si].id} view {view.index}"
@@ -136,89 +136,111 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
         if view.rgb.shape[:2] != (h, w):
             warnings.append(f"{where} skipped: rgb {view.rgb.shape[1]}x{view.rgb.shape[0]} and "
                             f"depth {w}x{h} differ in size.")
-            continue
-        if len(d) == 0:
+        elif len(d) == 0:
             warnings.append(f"{where}: no detections.")
-            continue
-        if d.mask is not None and d.mask.shape[1:] != (h, w):
+        elif d.mask is not None and d.mask.shape[1:] != (h, w):
             warnings.append(f"{where} skipped: masks are {d.mask.shape[2]}x{d.mask.shape[1]}, "
                             f"the image {w}x{h}.")
-            continue
-        depths[fi] = view.depth
-        boxes = clip_xyxy(d.xyxy, w, h)
-        c0, r0 = np.floor(boxes[:, 0]).astype(int), np.floor(boxes[:, 1]).astype(int)
-        c1, r1 = np.ceil(boxes[:, 2]).astype(int), np.ceil(boxes[:, 3]).astype(int)
-        stride = np.full(len(d), min_stride)
-        if max_points:
-            area = np.maximum(c1 - c0, 0) * np.maximum(r1 - r0, 0)
-            stride = np.maximum(stride, np.ceil(np.sqrt(area / max_points)).astype(int))
-        # Start on the stride lattice so pixels from overlapping boxes coincide.
-        r0s, c0s = -(-r0 // stride) * stride, -(-c0 // stride) * stride
-        per_box = zip(c0.tolist(), r0.tolist(), c1.tolist(), r1.tolist(), stride.tolist(), r0s.tolist(),
-                      c0s.tolist(), strict=True)
-        for j, (a0, b0, a1, b1, k, rs, cs) in enumerate(per_box):
-            if a1 - a0 < 2 or b1 - b0 < 2:
-                warnings.append(f"{where}: {d.category[j]} detection {j} skipped: its box "
-                                f"{[round(float(v)) for v in d.xyxy[j]]} is outside the image.")
-                continue
-            if d.mask is None:
-                rr, cc = np.indices(((b1 - rs + k - 1) // k, (a1 - cs + k - 1) // k)).reshape(2, -1)
-            else:
-                rr, cc = np.nonzero(d.mask[j, rs:b1:k, cs:a1:k])
-                # Sampled by its box, a mask that fills little of it (a table half hidden by
-                # chairs keeps a thin top) falls apart into range gaps: resample it by its own
-                # pixel count, at most twice as densely.
-                k2 = (max(min_stride, -(-k // 2), math.ceil(math.sqrt(len(rr) * k * k / max_points)))
-                      if max_points else k)
+        else:
+            depths[fi] = view.depth
+    usable = [fi for fi, dep in enumerate(depths) if dep is not None]
+    lens = [len(flat_dets[fi]) for fi in usable]
+    fis = np.repeat(np.array(usable, int), lens)
+    js = np.concatenate([np.arange(n) for n in lens]) if usable else np.zeros(0, int)
+    xyxy = np.concatenate([flat_dets[fi].xyxy for fi in usable]).astype(float) if usable else np.zeros((0, 4))
+    hw = np.array([depths[fi].shape[:2] for fi in fis.tolist()], int).reshape(-1, 2)
+    flat_px, counts, sampled = _sample([flat_dets[fi].mask for fi in fis.tolist()], js, xyxy, hw, min_stride,
+                                       max_points)
+    say = lambda i, why: warnings.append(  # noqa: E731
+        f"{sweeps[flat[fis[i]][0]].id} view {flat[fis[i]][1].index}: {flat_dets[fis[i]].category[js[i]]} "
+        f"detection {js[i]} skipped: {why}")
+    for i in np.flatnonzero(~sampled).tolist():
+        say(i, f"its box {[round(float(v)) for v in xyxy[i]]} is outside the image.")
+    # Depth (and instance value) at each pixel by one flat lookup per image, much cheaper than
+    # (row, column) indexing: one view's pixels are contiguous.
+    z = np.zeros(len(flat_px), np.float32)
+    inst = np.zeros(len(flat_px), np.int64)
+    pstart = np.r_[0, np.cumsum(counts)]
+    dstart = np.searchsorted(fis, usable + [len(flat)])
+    for fi, a, b in zip(usable, pstart[dstart[:-1]].tolist(), pstart[dstart[1:]].tolist(), strict=True):
+        view = flat[fi][1]
+        z[a:b] = np.ascontiguousarray(view.depth).reshape(-1).take(flat_px[a:b])
+        if view.instances is not None:
+            inst[a:b] = np.ascontiguousarray(view.instances).reshape(-1).take(flat_px[a:b])
+    # The readings kept are those with a value (not 0, NaN, negative, inf or out of range).
+    ok = (z > 0) & (z < MAX_RANGE)
+    cand = np.repeat(np.arange(len(fis)), counts)
+    placed = np.bincount(cand[ok], minlength=len(fis)) > 0
+    for i in np.flatnonzero(sampled & ~placed).tolist():
+        say(i, "no valid depth in its mask.")
+    pf, pj = fis[placed].tolist(), js[placed].tolist()
+    table = {"view": fis[placed], "det": js[placed], "bbox": xyxy[placed],
+             "category": np.array([str(flat_dets[f].category[j]) for f, j in zip(pf, pj, strict=True)], object),
+             "score": np.array([flat_dets[f].score[j] for f, j in zip(pf, pj, strict=True)], float)}
+    cand = cand[ok]
+    keep, w = flat_px[ok], hw[cand, 1]
+    px = {"u": (keep % w).astype(np.int32), "v": (keep // w).astype(np.int32), "z": z[ok],
+          "view": fis[cand].astype(np.int32), "det": (np.cumsum(placed) - 1)[cand].astype(np.int32),
+          "inst": inst[ok]}
+    return px, table, depths
+
+
+def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_stride: int, max_points):
+    """The sampled pixels of n detections as flat indices ``v * w + u`` into their images (one
+    detection's contiguous, in row-major order), each one's pixel count (n,) and whether it was
+    sampled at all (n,) bool (a box less than 2 pixels wide or high inside the image is not).
+
+    masks: per detection its view's (k, H, W) mask stack or None (then every box pixel counts);
+    js (n,) the detection's index in it; xyxy (n, 4) boxes; hw (n, 2) image height, width.
+    Each detection uses every k-th pixel in both directions, k >= ``min_stride`` and large
+    enough that its box holds at most ``max_points`` samples (None: every pixel), on the stride
+    lattice so that pixels of overlapping boxes coincide.
+    """
+    n = len(js)
+    wh = hw[:, ::-1]
+    lo = np.clip(np.floor(xyxy[:, :2]), 0, wh).astype(int)  # first column, row
+    hi = np.maximum(np.clip(np.ceil(xyxy[:, 2:]), 0, wh).astype(int), lo)  # past the last
+    stride = np.full(n, min_stride)
+    if max_points:
+        stride = np.maximum(stride, np.ceil(np.sqrt(np.prod(hi - lo, axis=1) / max_points)).astype(int))
+    first = -(-lo // stride[:, None]) * stride[:, None]
+    sampled = ((hi - lo) >= 2).all(axis=1)
+    out, counts = [], np.zeros(n, int)
+    rows = np.flatnonzero(sampled)
+    for i, (a0, b0, a1, b1, cs, rs, k, w) in zip(rows.tolist(), np.c_[lo, hi, first, stride, hw[:, 1]][rows].tolist(),
+                                                  strict=True):
+        mask, j = masks[i], int(js[i])
+        if mask is None:
+            nc = (a1 - cs + k - 1) // k
+            idx = np.arange(((b1 - rs + k - 1) // k) * nc)
+        else:
+            # Sampled by its box, a mask that fills little of it (a table half hidden by
+            # chairs keeps a thin top) falls apart into range gaps: resample it by its own
+            # pixel count, at most twice as densely.
+            if max_points:
+                found = np.count_nonzero(mask[j, rs:b1:k, cs:a1:k])
+                k2 = max(min_stride, -(-k // 2), math.ceil(math.sqrt(found * k * k / max_points)))
                 if k2 < k:
                     k, rs, cs = k2, -(-b0 // k2) * k2, -(-a0 // k2) * k2
-                    rr, cc = np.nonzero(d.mask[j, rs:b1:k, cs:a1:k])
-            us.append(cc)
-            vs.append(rr)
-            cands.append((fi, j, k, cs, rs))
-    # Depth at every lattice pixel, view by view (one view's pixels are contiguous); the
-    # readings kept are those with a value (not 0, NaN, negative, inf or out of range).
-    counts = np.array([len(u) for u in us], int)
-    col = np.array(cands, int).reshape(-1, 5)
-    rep = [np.repeat(col[:, i], counts) for i in range(5)]
-    u = (np.concatenate(us) * rep[2] + rep[3]).astype(np.int32) if us else np.zeros(0, np.int32)
-    v = (np.concatenate(vs) * rep[2] + rep[4]).astype(np.int32) if vs else np.zeros(0, np.int32)
-    z = np.zeros(len(u), np.float32)
-    inst = np.zeros(len(u), np.int64)
-    ends = np.cumsum(counts)
-    for fi in np.unique(col[:, 0]).tolist():
-        rows = np.flatnonzero(col[:, 0] == fi)
-        a, b = ends[rows[0]] - counts[rows[0]], ends[rows[-1]]
-        z[a:b] = depths[fi][v[a:b], u[a:b]]
-        if flat[fi][1].instances is not None:
-            inst[a:b] = flat[fi][1].instances[v[a:b], u[a:b]]
-    ok = (z > 0) & (z < MAX_RANGE)
-    cand = np.repeat(np.arange(len(cands)), counts)
-    n_ok = np.bincount(cand[ok], minlength=len(cands))
-    table = []
-    for c, (fi, j, *_) in enumerate(cands):
-        d = flat_dets[fi]
-        if n_ok[c] == 0:
-            si, view = flat[fi]
-            warnings.append(f"{sweeps[si].id} view {view.index}: {d.category[j]} detection {j} skipped: "
-                            "no valid depth in its mask.")
-        else:
-            table.append((fi, j, d.xyxy[j].astype(float), str(d.category[j]), float(d.score[j])))
-    det = (np.cumsum(n_ok > 0) - 1)[cand]
-    px = {"u": u[ok], "v": v[ok], "z": z[ok], "view": rep[0][ok].astype(np.int32),
-          "det": det[ok].astype(np.int32), "inst": inst[ok]}
-    return px, table, depths
+            lattice = mask[j, rs:b1:k, cs:a1:k]
+            nc = lattice.shape[1]
+            idx = np.flatnonzero(np.ascontiguousarray(lattice))  # 1-D: far faster than a 2-D nonzero
+        # In place, the flat image index of lattice index idx = r nc + c: (r k + rs) w + c k + cs.
+        rr = idx // nc
+        rr *= w - nc
+        rr += idx
+        rr *= k
+        rr += rs * w + cs
+        out.append(rr)
+        counts[i] = len(rr)
+    return (np.concatenate(out) if out else np.zeros(0, int)), counts, sampled
 
 
 def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection, warnings):
     """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
-    n = len(table)
+    fis, js, boxes, cats, scores = (table[k] for k in ("view", "det", "bbox", "category", "score"))
+    n = len(fis)
     start = np.searchsorted(px["det"], np.arange(n + 1))
-    fis = np.array([t[0] for t in table], int).reshape(-1)
-    js = np.array([t[1] for t in table], int).reshape(-1)
-    boxes = np.array([t[2] for t in table], float).reshape(-1, 4)
-    cats = np.array([t[3] for t in table], object).reshape(-1)
-    scores = np.array([t[4] for t in table], float).reshape(-1)
     z, z_near = px["z"], np.zeros(n, np.float32)
     for g in np.flatnonzero([masks[f] is None for f in fis]).tolist():  # boxes without a mask
         a, b = start[g], start[g + 1]
@@ -323,7 +345,7 @@ def _describe(objects: list[MapObject], labels, obs: Observations, px, points, t
     m = len(objects)
     if m == 0:
         return
-    det_obj = np.full(len(table), -1)
+    det_obj = np.full(len(table["det"]), -1)
     det_obj[obs.row] = labels
     owner = det_obj[px["det"]]
     centers = np.array([ob.center for ob in objects])
@@ -357,7 +379,7 @@ def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | No
     (displays) count only their rim where a detection has a mask (see ``_rim``)."""
     from ambinav.mapping.colornames import MIN_PIXELS, exposure_gain, name_pixels, vote
 
-    det_j = np.array([t[1] for t in table], int).reshape(-1)
+    det_j = table["det"]
     keep = np.zeros(len(owner), bool)
     rgb = np.zeros((len(owner), 3), np.uint8)
     for fi, (_, view) in enumerate(flat):  # one view's masks are one stack
