@@ -10,6 +10,7 @@ values are added per map by ``ambinav.language.vocab.Vocabulary``.
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 # Said word -> categories it may mean, tried in order when the word itself is not a map category.
 # ``desk`` <-> ``table`` is the configurable pair (``Vocabulary(desk_is_table=False)`` turns it off).
@@ -93,6 +94,7 @@ def singular(word: str) -> str:
     return w[:-1]
 
 
+@lru_cache(maxsize=1 << 16)  # ids recur in every sort of every turn
 def natural_key(text: str) -> tuple:
     """Sort key reading digit runs as numbers: chair1, chair2, ..., chair10 (not chair1, chair10, chair2)."""
     return tuple((0, int(p), p) if p.isdigit() else (1, 0, p) for p in re.split(r"(\d+)", str(text)) if p)
