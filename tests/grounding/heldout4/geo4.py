@@ -293,6 +293,18 @@ class Geo:
                 out.add(i)
         return out
 
+    def at_corner(self, ids, table: str, within: float = 0.35, clear: float = 0.6) -> set[str]:
+        """Objects within `within` metres of one of the table's corners; the rest beyond `clear`."""
+        corners = _rect(self.o[table])
+        out = set()
+        for i in set(ids) - {table}:
+            d = float(np.min(np.linalg.norm(corners - self.o[i].xy, axis=1)))
+            if d <= within:
+                out.add(i)
+            elif d < clear:
+                raise Unclear(f"{i} is {d:.2f} m from a corner of {table}")
+        return out
+
     # --- sizes ---------------------------------------------------------------------------
     def tallest(self, ids, margin: float = 0.1, lowest: bool = False) -> set[str]:
         key = (lambda i: self.o[i].height) if lowest else (lambda i: -self.o[i].height)

@@ -94,6 +94,7 @@ def library() -> dict:
         ("book1", "book", 3.0, 4.3, "table1", (0.22, 0.16, 0.04), 10, "red"),
         ("book2", "book", 3.6, 4.7, "table1", (0.22, 0.16, 0.04), -20, "blue"),
         ("book3", "book", 6.5, 4.4, "table2", (0.22, 0.16, 0.04), 5, "green"),
+        ("book4", "book", 8.05, 4.12, "table2", (0.22, 0.16, 0.04), 30, "yellow"),
         ("laptop1", "laptop", 7.2, 4.6, "table2", (0.25, 0.34, 0.02), 0, "silver"),
         ("backpack1", "backpack", 3.3, 4.5, 0, (0.22, 0.32, 0.45), 0, "black"),
         # reading corner by the west window
