@@ -124,14 +124,19 @@ def _paper(u, v, d, i, cams: Cameras, out) -> None:
     out[:, 2] = np.float32(cams.mount_height[i]) - d * np.sin(phi)
 
 
-def project_points(xyz, cams: Cameras, i: int) -> tuple[np.ndarray, np.ndarray]:
+def project_points(xyz, cams: Cameras, i: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Pinhole projection of map points ``xyz`` (..., 3) into view ``i``: pixel coordinates
-    (..., 2) (continuous, origin at the top-left corner) and z-depth (...,) in the optical frame."""
+    (..., 2) (continuous, origin at the top-left corner) and z-depth (...,) in the optical frame.
+    With ``i=None``, into every view at once: (V, ..., 2) and (V, ...)."""
     xyz = np.asarray(xyz, float)
-    T_cam_map = np.linalg.inv(cams.T_map_cam[i])
-    p = xyz @ T_cam_map[:3, :3].T + T_cam_map[:3, 3]
+    views = np.arange(len(cams)) if i is None else np.array([i])
+    T_cam_map = np.linalg.inv(cams.T_map_cam[views])  # (v, 4, 4)
+    flat = xyz.reshape(-1, 3)
+    p = np.einsum("vij,nj->vni", T_cam_map[:, :3, :3], flat) + T_cam_map[:, None, :3, 3]  # (v, n, 3)
     z = p[..., 2]
+    K = cams.K[views]
     with np.errstate(divide="ignore", invalid="ignore"):
-        uv = np.stack([cams.K[i, 0] * p[..., 0] / z + cams.K[i, 2],
-                       cams.K[i, 1] * p[..., 1] / z + cams.K[i, 3]], axis=-1)
-    return uv, z
+        uv = np.stack([K[:, None, 0] * p[..., 0] / z + K[:, None, 2],
+                       K[:, None, 1] * p[..., 1] / z + K[:, None, 3]], axis=-1)
+    uv, z = uv.reshape(len(views), *xyz.shape[:-1], 2), z.reshape(len(views), *xyz.shape[:-1])
+    return (uv, z) if i is None else (uv[0], z[0])

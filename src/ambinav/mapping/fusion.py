@@ -89,6 +89,14 @@ class Observations:
 CUT_SIDES = ("left", "right", "top", "bottom")
 
 
+def take_flat(a: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``a.reshape(-1)[index]`` (index any shape) without copying a: one 1-D lookup, much
+    cheaper than indexing an image by (row, column) arrays."""
+    if a.flags.c_contiguous:
+        return a.reshape(-1).take(index)
+    return a[np.unravel_index(index, a.shape)]
+
+
 def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, det: np.ndarray,
               z_near: np.ndarray, height_of=None, band: int = 3, lines: int = 20, margin: float = 0.15,
               share: float = 0.3) -> dict[str, np.ndarray]:
@@ -140,19 +148,26 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     zi = np.full(r_in.shape, np.nan, np.float32)
     zo = np.full(r_in.shape, np.nan, np.float32)
     mi = np.ones(r_in.shape, bool)
+    # flat pixel indices: one 1-D lookup per image is much cheaper than (row, column) indexing
+    lin_in, lin_out = r_in * W + c_in, r_out * W + c_out
     bounds = np.flatnonzero(np.diff(view)) + 1
     for a, b in zip(np.r_[0, bounds].tolist(), np.r_[bounds, n].tolist(), strict=True):
         fi, sel = int(view[a]), slice(a, b)
         d = depths[fi]
         if d is None:
             continue
-        zi[:, sel] = d[r_in[:, sel], c_in[:, sel]]
-        zo[:, sel] = d[r_out[:, sel], c_out[:, sel]]
+        zi[:, sel] = take_flat(d, lin_in[:, sel])
+        zo[:, sel] = take_flat(d, lin_out[:, sel])
         if masks[fi] is not None:
-            mi[:, sel] = masks[fi][det[sel][None, :, None, None], r_in[:, sel], c_in[:, sel]]
+            stack = masks[fi]
+            mi[:, sel] = take_flat(stack, det[sel][None, :, None, None] * (stack.shape[1] * stack.shape[2])
+                                   + lin_in[:, sel])
     zo[outside] = np.nan
     own = mi & (zi > 0) & (zi < MAX_RANGE)
-    edge = np.where(own, zi, np.inf).min(axis=3)  # (4, n, K): the object's nearest edge reading
+    inner = np.where(own, zi, np.float32(np.inf))
+    edge = inner[..., 0]  # (4, n, K): the object's nearest edge reading (a loop: the band is short)
+    for k in range(1, band):
+        edge = np.minimum(edge, inner[..., k])
     no_mask = np.array([masks[fi] is None for fi in view.tolist()])
     edge = np.where(no_mask[None, :, None], np.asarray(z_near, np.float32)[None, :, None], edge)
     near = (zo > 0) & (zo < edge[..., None] - margin)  # False for NaN (no reading) too
@@ -161,7 +176,10 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
         above = height_of(c_out[3][idx], r_out[3][idx], zo[3][idx], view[idx[0]]) > FLOOR_CUT + 0.03
         near[3][tuple(i[~above] for i in idx)] = False
     reach = np.isfinite(edge)
-    hits = np.count_nonzero(near.any(axis=3) & reach, axis=2)
+    hit = near[..., 0]
+    for k in range(1, band):
+        hit = hit | near[..., k]
+    hits = np.count_nonzero(hit & reach, axis=2)
     occluded = hits >= np.maximum(share * np.count_nonzero(reach, axis=2), 1)  # (4, n)
     border = np.stack([x1 <= EDGE_PX, x2 >= w - EDGE_PX, y1 <= EDGE_PX, y2 >= h - EDGE_PX])
     out = {side: border[i] | occluded[i] for i, side in enumerate(CUT_SIDES)}
@@ -434,8 +452,6 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     n = len(obs)
     order = np.lexsort((obs.det, obs.view, -obs.weight))
     labels = np.full(n, -1, int)
-    heads: list[int] = []  # the first (most trusted) member of each cluster
-    members: list[set] = []
     grown = obs.size[:, :2] + 2 * obs.tol[:, None]
     fps = footprints(obs.center, grown, obs.yaw).astype(np.float32)
     # Pairs that could be one object at all: same category, footprints' circles touch.
@@ -443,24 +459,31 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     gap = dist - obs.tol[:, None] - obs.tol[None, :]
     radius = np.hypot(obs.size[:, 0], obs.size[:, 1])
     side = obs.size[:, :2].min(axis=1)
-    cat = np.asarray(obs.category)
+    cat = np.unique(np.asarray(obs.category), return_inverse=True)[1].reshape(-1)
     maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
+    rows = maybe.T.tolist()  # rows[i][h]: plain lists, the greedy loop is Python
+    seen_c = obs.visible.mean(axis=1)  # (n, 2) centre of each observation's seen points
+    views = obs.view.tolist()
+    heads: list[int] = []  # the first (most trusted) member of each cluster
+    members: list[set] = []  # the images each cluster was seen in
     for i in order.tolist():
         best, best_d = -1, math.inf
+        row, vi = rows[i], views[i]
         for k, h in enumerate(heads):
-            if not maybe[h, i] or int(obs.view[i]) in members[k]:
+            if not row[h] or vi in members[k]:
                 continue
-            near = gap[h, i] < 0.5 * min(side[h], side[i])
-            fits = near or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], obs.visible[i])
-            if fits and dist[h, i] < best_d:
-                best, best_d = k, dist[h, i]
+            d = float(dist[h, i])
+            if d >= best_d:
+                continue
+            if (gap[h, i] < 0.5 * min(side[h], side[i]) or overlap(fps[h], fps[i]) >= min_overlap
+                    or _holds(fps[h], seen_c[i])):
+                best, best_d = k, d
         if best < 0:
             heads.append(i)
-            members.append({int(obs.view[i])})
-            labels[i] = len(heads) - 1
-        else:
-            members[best].add(int(obs.view[i]))
-            labels[i] = best
+            members.append(set())
+            best = len(heads) - 1
+        members[best].add(vi)
+        labels[i] = best
     return labels
 
 
@@ -470,9 +493,8 @@ def position_tolerance(r: np.ndarray, model_error: np.ndarray) -> np.ndarray:
     return BASE_TOL + NOISE_TOL * np.square(r) + model_error
 
 
-def _holds(fp: np.ndarray, visible: np.ndarray, margin: float = 0.05) -> bool:
-    """Whether footprint ``fp`` (4, 2) contains the centre of a seen-points footprint (4, 2)."""
-    c = visible.mean(axis=0)
+def _holds(fp: np.ndarray, c: np.ndarray, margin: float = 0.05) -> bool:
+    """Whether footprint ``fp`` (4, 2) contains the point c (2,) (a seen-points footprint's centre)."""
     return cv2.pointPolygonTest(fp.astype(np.float32), (float(c[0]), float(c[1])), True) >= -margin
 
 

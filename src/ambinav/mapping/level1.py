@@ -42,6 +42,7 @@ from ambinav.mapping.fusion import (
     fuse_clusters,
     position_tolerance,
     size_prior,
+    take_flat,
 )
 from ambinav.mapping.objectmap import MapObject, ObjectMap, SnapshotPoint, ViewRef
 from ambinav.mapping.sweep import Sweep
@@ -164,9 +165,9 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     dstart = np.searchsorted(fis, usable + [len(flat)])
     for fi, a, b in zip(usable, pstart[dstart[:-1]].tolist(), pstart[dstart[1:]].tolist(), strict=True):
         view = flat[fi][1]
-        z[a:b] = np.ascontiguousarray(view.depth).reshape(-1).take(flat_px[a:b])
+        z[a:b] = take_flat(view.depth, flat_px[a:b])
         if view.instances is not None:
-            inst[a:b] = np.ascontiguousarray(view.instances).reshape(-1).take(flat_px[a:b])
+            inst[a:b] = take_flat(view.instances, flat_px[a:b])
     # The readings kept are those with a value (not 0, NaN, negative, inf or out of range).
     ok = (z > 0) & (z < MAX_RANGE)
     cand = np.repeat(np.arange(len(fis)), counts)
@@ -462,44 +463,44 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
     """
     if not objects:
         return
-    fp = footprints(np.array([o.center for o in objects]), np.array([o.size for o in objects]),
-                    np.array([o.yaw for o in objects], float))  # (m, 4, 2)
-    z0 = np.array([o.center[2] - o.size[2] / 2 for o in objects])
-    z1 = np.array([o.center[2] + o.size[2] / 2 for o in objects])
-    corners = np.concatenate([np.dstack([fp, np.repeat(z0[:, None, None], 4, 1)]),
-                              np.dstack([fp, np.repeat(z1[:, None, None], 4, 1)])], axis=1)  # (m, 8, 3)
+    center, size = np.array([o.center for o in objects]), np.array([o.size for o in objects])
+    corners = np.empty((len(objects), 8, 3))  # the boxes' bottom then top corners
+    corners[:, :4, :2] = corners[:, 4:, :2] = footprints(center, size, np.array([o.yaw for o in objects], float))
+    corners[:, :4, 2] = (center[:, 2] - size[:, 2] / 2)[:, None]
+    corners[:, 4:, 2] = (center[:, 2] + size[:, 2] / 2)[:, None]
     seen = {(r.sweep, r.view, k) for k, o in enumerate(objects) for r in o.views}
     boxes_in: dict = {}  # (sweep, view, category) -> the detected boxes there
     for o in objects:
         for r in o.views:
             boxes_in.setdefault((r.sweep, r.view, o.category), []).append(r.bbox)
-    for fi, (si, view) in enumerate(flat):
+    uv, z = project_points(corners, cams)  # (V, m, 8, 2), (V, m, 8)
+    image = cams.size[:, None, :]
+    lo, hi = np.maximum(uv.min(axis=2), 0), np.minimum(uv.max(axis=2), image)  # (V, m, 2) clipped boxes
+    wh = hi - lo
+    shows = ((z.min(axis=2) > 0.2) & (wh >= 6).all(axis=2)
+             & (wh.prod(axis=2) >= min_area * image.prod(axis=2)))  # (V, m)
+    for fi, k in np.argwhere(shows).tolist():
+        si, view = flat[fi]
         key = (sweeps[si].id, view.index)
-        w, h = cams.size[fi]
-        uv, z = project_points(corners, cams, fi)  # (m, 8, 2), (m, 8)
-        lo, hi = np.maximum(uv.min(axis=1), 0), np.minimum(uv.max(axis=1), [w, h])  # clipped boxes
-        wh = hi - lo
-        shows = (z.min(axis=1) > 0.2) & (wh >= 6).all(axis=1) & (wh.prod(axis=1) >= min_area * w * h)
-        for k in np.flatnonzero(shows).tolist():
-            o = objects[k]
-            if (*key, k) in seen:
-                continue
-            cx1, cy1, cx2, cy2 = float(lo[k, 0]), float(lo[k, 1]), float(hi[k, 0]), float(hi[k, 1])
-            box = np.array([cx1, cy1, cx2, cy2])
-            same = boxes_in.get((*key, o.category))
-            if same and box_iou(box, np.array(same)).max() > 0.5:
-                continue  # the detector saw it there, as another object: no second box
-            step = max(1, int(math.sqrt((cx2 - cx1) * (cy2 - cy1) / 2000)))  # a sample is enough
-            crop = view.depth[int(cy1):int(math.ceil(cy2)):step, int(cx1):int(math.ceil(cx2)):step]
-            valid = crop[(crop > 0) & (crop < MAX_RANGE)]
-            if len(valid) == 0:
-                continue
-            agree = np.mean((valid >= z[k].min() - 0.15) & (valid <= z[k].max() + 0.15))
-            if agree < min_agree:
-                continue
-            o.views.append(ViewRef(key[0], key[1], [float(cx1), float(cy1), float(cx2), float(cy2)]))
-            boxes_in.setdefault((*key, o.category), []).append(o.views[-1].bbox)
-            o.extra.setdefault("reprojected", []).append(f"{key[0]}/{key[1]}")
+        o = objects[k]
+        if (*key, k) in seen:
+            continue
+        cx1, cy1, cx2, cy2 = (float(v) for v in (*lo[fi, k], *hi[fi, k]))
+        same = boxes_in.get((*key, o.category))
+        if same and box_iou(np.array([cx1, cy1, cx2, cy2]), np.array(same)).max() > 0.5:
+            continue  # the detector saw it there, as another object: no second box
+        step = max(1, int(math.sqrt((cx2 - cx1) * (cy2 - cy1) / 2000)))  # a sample is enough
+        crop = view.depth[int(cy1):int(math.ceil(cy2)):step, int(cx1):int(math.ceil(cx2)):step]
+        valid = crop[(crop > 0) & (crop < MAX_RANGE)]
+        if len(valid) == 0:
+            continue
+        zk = z[fi, k]
+        agree = np.mean((valid >= zk.min() - 0.15) & (valid <= zk.max() + 0.15))
+        if agree < min_agree:
+            continue
+        o.views.append(ViewRef(key[0], key[1], [cx1, cy1, cx2, cy2]))
+        boxes_in.setdefault((*key, o.category), []).append(o.views[-1].bbox)
+        o.extra.setdefault("reprojected", []).append(f"{key[0]}/{key[1]}")
 
 
 def marked_views(omap: ObjectMap, sweep: Sweep, ids=None, highlight=None) -> list[np.ndarray]:

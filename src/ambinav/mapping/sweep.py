@@ -17,6 +17,7 @@ so ``T_map_cam`` is exact per view.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass, field
@@ -47,7 +48,13 @@ class View:
 
     @property
     def T_map_cam(self) -> np.ndarray:
-        return T_map_cam_from(self.pose, self.mount)
+        return _T_map_cam(self.pose, self.mount).copy()
+
+
+@functools.lru_cache(maxsize=4096)
+def _T_map_cam(pose: Pose2D, mount: CameraMount) -> np.ndarray:
+    # Level-1 asks for every view's transform on each map it makes; poses and mounts are frozen
+    return T_map_cam_from(pose, mount)
 
 
 @dataclass
