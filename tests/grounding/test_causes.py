@@ -11,7 +11,8 @@ import math
 
 import pytest
 
-from ambinav.dialogue.session import DialogueSession
+from ambinav.dialogue.base import MissionSpec
+from ambinav.dialogue.session import DialogueSession, mission_sentence
 from ambinav.mapping.objectmap import ObjectMap
 
 NORTH = math.pi / 2
@@ -269,3 +270,243 @@ def test_than_the_others_is_the_comparison_not_a_correction():
     first = s.turn("the leftmost high chair").candidates
     again = s.turn("no, the other one").candidates
     assert len(first) == 1 and again and first[0] not in again
+
+
+# -- round 4: the causes behind held-out corpus 3's misses, with sentences of this file's own --------
+
+def session_of(omap: ObjectMap, *turns: str) -> DialogueSession:
+    s = DialogueSession(omap)
+    for t in turns:
+        s.turn(t)
+    return s
+
+
+@pytest.fixture(scope="module")
+def school():
+    """One teacher's desk at the front, two pupils' tables, two boards, cups, a laptop on the desk."""
+    return room(("desk1", "desk", (3, 7, 0.375), (1.4, 0.7, 0.75)),
+                ("tab1", "table", (-2, 4, 0.36), (0.64, 0.46, 0.72)),
+                ("tab2", "table", (0, 3, 0.36), (0.64, 0.46, 0.72)),
+                ("wb1", "whiteboard", (-2, 8.5, 1.4), (2.5, 0.05, 1.2)),
+                ("wb2", "whiteboard", (2.5, 8.5, 1.4), (2.5, 0.05, 1.2)),
+                ("lap1", "laptop", (3.3, 7, 0.76), (0.34, 0.25, 0.03)),
+                ("cupA", "cup", (2.8, 7, 0.8), (0.08, 0.08, 0.1), {"color": "red"}),
+                ("cupB", "cup", (-2, 4, 0.77), (0.08, 0.08, 0.1), {"color": "green"}),
+                ("cupC", "cup", (0, 3, 0.77), (0.08, 0.08, 0.1), {"color": "blue"}),
+                pose=(0, 0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the whiteboard closest to the teacher's desk", ["wb2"]),
+    ("go to Mrs. Smith's desk", ["desk1"]),
+    ("the cup on Tom\u2019s desk", ["cupA"]),
+    ("the whiteboard nearest the kids' tables", ["wb1"]),
+])
+def test_an_owner_is_read_as_the(school, text, want):
+    s = session_of(school, text)
+    assert sorted(s.candidates) == want
+    assert not s.ctx.resolutions[-1].not_understood
+
+
+@pytest.mark.parametrize("text, target, dest", [
+    ("Take the red cup to the teacher's desk.", ["cupA"], "teacher's desk"),
+    ("bring the laptop over to tab2", ["lap1"], "tab2"),
+    ("please carry the blue cup back to the desk", ["cupC"], "desk"),
+    ("put the green cup on the desk", ["cupB"], "desk"),
+    ("move the red cup next to the laptop", ["cupA"], "laptop"),
+    ("take the cup closest to the laptop to the kitchen", ["cupA"], "kitchen"),
+])
+def test_where_a_thing_is_taken_is_not_the_target(school, text, target, dest):
+    s = session_of(school, text)
+    assert sorted(s.candidates) == target
+    assert s.mission.destination == dest
+
+
+def test_a_relation_with_to_is_not_a_destination(school):
+    s = session_of(school, "take the cup closest to the laptop")
+    assert s.candidates == ["cupA"] and s.mission.destination is None
+    s = session_of(school, "take the cup to the left of the blue one")
+    assert s.candidates == ["cupB"] and s.mission.destination is None
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("a cup", "the one by the laptop... no, I mean the green one"), ["cupB"]),
+    (("a cup", "the blue one, sorry, the green one"), ["cupB"]),
+    (("the cup on the desk - no wait, on tab2",), ["cupC"]),
+    (("go to the red cup, or rather the blue one",), ["cupC"]),
+])
+def test_a_turn_that_takes_back_its_first_words(school, turns, want):
+    s = session_of(school, *turns)
+    assert sorted(s.candidates) == want
+    assert "took back" in s.ctx.resolutions[-1].reply
+
+
+def test_i_mean_after_nothing_is_not_a_correction(school):
+    assert play(school, "a cup", "I mean the green one") == ["cupB"]
+    assert play(school, "go to the cup, I mean the one on the desk") == ["cupA"]
+
+
+@pytest.fixture(scope="module")
+def lounge4():
+    """Four armchairs in a row across the robot's view, two left and two right of it."""
+    return room(*[(f"arm{k}", "armchair", (x, y, 0.45), (0.8, 0.8, 0.9))
+                  for k, (x, y) in enumerate([(-3, 6), (-2, 3), (2, 3), (3, 6)], start=1)],
+                ("door1", "door", (0, -0.5, 1), (1.8, 0.08, 2.2)),
+                ("plant1", "potted plant", (1.4, -0.3, 0.6), (0.5, 0.5, 1.2)),
+                ("plant2", "potted plant", (9, 9, 0.6), (0.5, 0.5, 1.2)), pose=(0, 0.5, NORTH))
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("one of the ones on the left", ["arm1", "arm2"]), ("one of those on the right", ["arm3", "arm4"]),
+    ("one of the two on the right", ["arm3", "arm4"]), ("the ones on the left", ["arm1", "arm2"]),
+])
+def test_one_of_a_group_keeps_the_group(lounge4, reply, want):
+    assert play(lounge4, "an armchair", reply) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the armchair on the right that is farther from you", ["arm4"]),
+    ("the armchair on the left closest to you", ["arm2"]),
+    ("the armchair on the right", ["arm3"]),  # alone a side still picks the one farthest right
+])
+def test_a_side_before_another_selection_is_the_group_on_that_side(lounge4, text, want):
+    assert play(lounge4, text) == want
+
+
+def test_the_one_beside_an_anchor_not_another_across_the_room(lounge4):
+    assert play(lounge4, "the potted plant right of the door") == ["plant1"]
+    assert play(lounge4, "the plants right of the door") == ["plant1", "plant2"]
+
+
+@pytest.fixture(scope="module")
+def dining():
+    """A long table with two chairs on each side, and a chair far off to its left by the wall."""
+    return room(("t1", "table", (0, 5, 0.375), (1.0, 2.4, 0.75)),
+                ("l1", "chair", (-0.8, 4.4, 0.45), CHAIR, {"front": 0.0}),
+                ("l2", "chair", (-0.8, 5.6, 0.45), CHAIR, {"front": 0.0}),
+                ("r1", "chair", (0.8, 4.4, 0.45), CHAIR, {"front": math.pi}),
+                ("r2", "chair", (0.8, 5.6, 0.45), CHAIR, {"front": math.pi}),
+                ("w1", "chair", (-4.5, 5, 0.45), CHAIR, {"front": 0.0}),
+                ("bin1", "trash can", (4.6, 1, 0.3), (0.35, 0.35, 0.6)),
+                ("bin2", "trash can", (2, 7, 0.3), (0.35, 0.35, 0.6)),
+                pose=(0, 0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair on the left side of the table", ["l1", "l2"]),
+    ("the chair on the left-hand side of the table", ["l1", "l2"]),
+    ("the chair on the right hand side of the table", ["r1", "r2"]),
+    ("the chair left of the table", ["l1", "l2", "w1"]),  # anywhere left of it
+])
+def test_the_left_side_of_x_is_by_x(dining, text, want):
+    assert play(dining, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chairs by the wall", ["w1"]), ("the trash can against the wall", ["bin1"]),
+    ("the trash can that is not by the wall", ["bin2"]),
+])
+def test_by_the_wall_is_by_the_room_outline(dining, text, want):
+    omap = ObjectMap.from_dict({**dining.to_dict(), "room": {"polygon": [[-5, -1], [5, -1], [5, 10], [-5, 10]]}})
+    assert play(omap, text) == want
+
+
+@pytest.fixture(scope="module")
+def workshop4():
+    """Benches across the robot's view; stools in front and behind; boxes on benches and the floor."""
+    return room(("bench1", "workbench", (0, 3, 0.45), (2.0, 0.8, 0.9), {"color": "gray"}),
+                ("bench2", "workbench", (0, 6.5, 0.45), (3.2, 0.9, 0.9), {"color": "blue"}),
+                ("bench3", "workbench", (4, 3, 0.45), (2.0, 0.8, 0.9), {"color": "brown"}),
+                ("s1", "stool", (0, 2.2, 0.325), (0.35, 0.35, 0.65), {"color": "red"}),
+                ("s2", "stool", (0, 7.3, 0.325), (0.35, 0.35, 0.65), {"color": "red"}),
+                ("s3", "stool", (3.5, 2.2, 0.325), (0.35, 0.35, 0.65), {"color": "red",
+                                                                         "attributes": {"style": "three-leg"}}),
+                ("s4", "stool", (4.5, 2.2, 0.325), (0.35, 0.35, 0.65), {"color": "black",
+                                                                         "attributes": {"style": "four-leg"}}),
+                ("box1", "toolbox", (-0.4, 3, 1.025), (0.5, 0.25, 0.25), {"color": "red"}),
+                ("box2", "toolbox", (4, 3.8, 0.125), (0.5, 0.25, 0.25), {"color": "red"}),
+                ("box3", "toolbox", (2, 6.5, 0.15), (0.6, 0.3, 0.3), {"color": "blue"}),
+                ("shelf1", "shelf", (-3, 5, 1.0), (0.4, 2.0, 2.0)),
+                ("plant1", "potted plant", (-3, 5, 2.2), (0.3, 0.3, 0.4)),
+                ("shelf2", "shelf", (5.5, 6, 1.0), (0.4, 2.0, 2.0)), pose=(0, 0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool behind the blue workbench", ["s2"]), ("the stool round the back of the blue bench", ["s2"]),
+    ("the stool in front of the gray workbench", ["s1"]), ("the workbench behind the gray one", ["bench2"]),
+    ("the red stool that is not behind the blue workbench", ["s1", "s3"]),
+])
+def test_behind_an_anchor_with_no_front_is_as_the_viewer_sees_it(workshop4, text, want):
+    assert play(workshop4, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the toolbox on the floor", ["box2", "box3"]), ("the toolboxes on the ground", ["box2", "box3"]),
+    ("the toolbox that is not on the floor", ["box1"]), ("the red toolbox on the floor", ["box2"]),
+    ("the workbench with the red toolbox on top", ["bench1"]), ("the shelf with a plant on top", ["shelf1"]),
+    ("the workbench that has a toolbox on top of it", ["bench1"]),
+])
+def test_the_floor_and_on_top(workshop4, text, want):
+    assert play(workshop4, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the four-legged stool", ["s4"]), ("the stool with four legs", ["s4"]), ("the three legged stool", ["s3"]),
+    ("the stool next to the brown workbench that isn't red", ["s4"]),
+    ("the stool by bench3 which is not black", ["s3"]),
+    ("a stool next to bench3, not the red one", ["s4"]),
+])
+def test_styles_as_said_and_clauses_after_an_anchor(workshop4, text, want):
+    assert play(workshop4, text) == want
+
+
+@pytest.fixture(scope="module")
+def classroom4():
+    """Tables in a grid with a chair at each, chairs facing north into their own table."""
+    objs = [("cab1", "cabinet", (3.4, 0.34, 0.5), (0.45, 1.05, 1.0), {"yaw": NORTH})]
+    for k, (x, y) in enumerate([(3.2, 1.6), (2.45, 1.6), (4.7, 1.6), (3.2, 4.2), (2.45, 4.2)], start=1):
+        objs.append((f"t{k}", "table", (x, y, 0.36), (0.64, 0.46, 0.72), {"yaw": math.pi}))
+        objs.append((f"c{k}", "chair", (x, y - 0.55, 0.42), (0.5, 0.46, 0.85), {"front": NORTH, "yaw": NORTH}))
+    # off the cabinet's end, its footprint about as near the cabinet as c1's, its middle well farther
+    objs.append(("c9", "chair", (2.3, 0.5, 0.42), (0.5, 0.46, 0.85), {"front": 3.0, "yaw": 3.0}))
+    return room(*objs, pose=(3, 6, -NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair closest to the cabinet", ["c1"]), ("the closest one to the cabinet", ["c1"]),
+    ("the chair nearest the cabinet", ["c1"]), ("the table right next to the cabinet", ["t1"]),
+    ("the chair at t4", ["c4"]), ("the chair at table t2", ["c2"]),
+])
+def test_closest_and_at_in_a_tight_grid(classroom4, text, want):
+    assert play(classroom4, text) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("a whiteboard", "the one closest to Mr Brown's desk"), ["wb2"]),  # a name, not a colour
+    (("a cup", "not that one, the green one"), ["cupB"]),  # nothing was singled out to turn down
+    (("the cup, no, the laptop",), ["lap1"]),
+])
+def test_names_and_corrections_over_several(school, turns, want):
+    assert play(school, *turns) == want
+
+
+def test_one_of_the_left_ones(lounge4):
+    assert play(lounge4, "an armchair", "one of the left ones") == ["arm1", "arm2"]
+    assert play(lounge4, "an armchair", "one of the ones on the right", "the far one") == ["arm4"]
+
+
+@pytest.mark.parametrize("text", ["the chair on the table's left side", "the chairs to the left-hand side of the table",
+                                  "the chair at the left side of the table"])
+def test_a_side_said_as_the_anchors_own(dining, text):
+    s = session_of(dining, text)
+    assert sorted(s.candidates) == ["l1", "l2"] and s.mission.destination is None  # 'hand' is no verb here
+
+
+def test_putting_verbs_name_where_it_goes(workshop4):
+    s = session_of(workshop4, "move the black stool behind the gray bench")
+    assert s.candidates == ["s4"] and s.mission.action == "take" and s.mission.destination == "gray bench"
+    s = session_of(workshop4, "put the blue toolbox on the shelf")
+    assert s.candidates == ["box3"] and s.mission.destination == "shelf"
+    # a label is said without 'the'
+    assert mission_sentence(MissionSpec(action="take", destination="workbench2"), "box3") == \
+        "Mission: take box3 to workbench2 now."

@@ -109,6 +109,13 @@ class MapResolver:
         cur_idx = np.array([ix.pos[i] for i in keep if i in ix.pos], int)
         prev = ctx.resolutions[-2].candidates if len(ctx.resolutions) >= 2 else None
         correction = q.correction or ("not_that" if q.leading_no and len(keep) == 1 else None)
+        if correction == "not_that" and len(keep) > 1 and np_.constraints and len(cur_idx):
+            # "not that one, the green one" to a question over several: nothing was singled out to
+            # turn down - the description picks among them when it can
+            among = cur_idx[np.isin(ix.cat[cur_idx], np_.categories)] if np_.categories else cur_idx
+            picked = Evaluator(ix, listing).apply(np_.constraints, among, np_) if len(among) else among
+            if 0 < len(picked) < len(cur_idx):
+                correction = None
         rejected = list(getattr(ctx.resolutions[-1], "rejected", [])) if ctx.resolutions else []
         if correction and not first and len(keep) == 1:
             rejected = [*rejected, *keep]

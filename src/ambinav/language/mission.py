@@ -24,8 +24,11 @@ ACTIONS: list[tuple[str, str]] = [
     ("turn_on", r"\b(turn|switch|power)\s+on\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+on\b"),
     ("turn_off", r"\b(turn|switch|power)\s+(off|out)\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+off\b"),
     ("go_to", r"\b(take|bring|lead|walk|guide)\s+(me|us)\s+(over\s+)?to\b"),
-    ("bring", r"\b(bring|fetch|grab|deliver|hand)\b|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
+    ("bring", r"\b(bring|fetch|grab|deliver)\b|(?<!left )(?<!right )\bhand\b(?!\s+side)|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
     ("take", r"\b(take|carry|move|put|place)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)(?=.*\b(to|into|onto|in|on)\b)"),
+    # "move the stool behind the bench", "put the cup next to the laptop": where it goes, not 'to'
+    ("take", r"\b(put|place|move|set)\b(?=.*\b(next\s+to|beside|behind|under|underneath|by|near|against|"
+             r"in\s+front\s+of|on\s+top\s+of)\b)"),
     ("clean", r"\b(clean|wipe|tidy|dust|mop|vacuum|sweep|wash)\w*\b"),
     ("close", r"\b(close|shut|draw)\b"),
     ("open", r"\bopen\b"),

@@ -627,7 +627,8 @@ class _Parser:
 
     def _one_of(self, i: int) -> bool:
         """'one of the ones ...', 'one of those two': the words describe a group, of which any one will do."""
-        before = [x for x in self.toks[:i] if x.text not in ("the", "those", "these")]
+        before = [x for x in self.toks[:i] if x.text not in ("the", "those", "these")
+                  and x.kind not in ("color", "adj", "style", "side")]  # "one of the left ones"
         return self.anchor is None and self.head.one and not self.head.categories and len(before) >= 2 \
             and before[-1].text == "of" and before[-2].kind == "one"
 

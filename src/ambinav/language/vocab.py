@@ -94,9 +94,10 @@ class Vocabulary:
         return found
 
     def tokenize(self, text: str) -> list[Token]:
+        text = _SIDE_OF_OWNER.sub(_side_of, text) if "s " in text else text
         said = normalize(text).split()
-        words = [self.spelled(w) for w in said]
         owners = possessors(text)
+        words = [w if w in owners else self.spelled(w) for w in said]  # "Smith's" is no slip for "sixth"
         out: list[Token] = []
         i = 0
         while i < len(words):
@@ -108,12 +109,16 @@ class Vocabulary:
                     tok, n = self._longest(words[:i + 1], i)
             if words[i:i + n] != said[i:i + n]:
                 tok = Token(tok.kind, tok.text, tok.value, said=" ".join(said[i:i + n]))
-            if tok.kind == "unknown" and said[i] in owners and i + 1 < len(words):
+            if said[i] in owners and i + 1 < len(words) and (tok.kind == "unknown" or owners[said[i]]
+                                                              and tok.kind in ("color", "adj", "style", "filler")):
                 # "the teacher's desk", "Anna's laptop": whose it is, which the map cannot tell -
                 # it names the desk as 'the' would
                 tok = Token("poss", said[i])
             out.append(tok)
             i += n
+        for k in range(len(out) - 1, 0, -1):
+            if out[k].kind == "poss" and out[k - 1].kind == "unknown":
+                out[k - 1] = Token("poss", out[k - 1].text)  # "John Smith's": the whole name owns it
         return _modal_can(_merge_ids(out, self), words)
 
     def spelled(self, word: str) -> str:
@@ -236,19 +241,29 @@ def _add_style(styles: dict[str, str], value: str) -> None:
             styles.setdefault(f"{head} {form}", value)
 
 
+# "on the table's left side", "at the sofa's right": a side of the thing, said as its own
+_SIDE_OF_OWNER = re.compile(r"\b(on|to|at|by)\s+the\s+([a-z]+(?:\s[a-z]+)?)['\u2019]s\s+(left|right)"
+                            r"(?:[\s-]?hand)?(?:\s+side)?\b", re.I)
+
+
+def _side_of(m: re.Match) -> str:
+    return f"{m.group(1)} the {m.group(3)} side of the {m.group(2)}"
+
+
 _POSSESSIVE = re.compile(r"\b([a-z]+?)(?:['\u2019]s|s['\u2019])(?=\s+[a-z])", re.I)
 _NOT_OWNERS = {"that", "it", "there", "here", "what", "who", "where", "let", "he", "she", "one", "everyone"}
 
 
-def possessors(text: str) -> set[str]:
+def possessors(text: str) -> dict[str, bool]:
     """Words said as owners ('teacher' of "the teacher's desk", 'kids' of "the kids' table"), as
-    ``normalize`` leaves them."""
-    out = set()
+    ``normalize`` leaves them, each with whether it was a name (capitalised past the first word:
+    "Mr Brown's desk" is no brown desk)."""
+    out = {}
     for m in _POSSESSIVE.finditer(text):
-        w = m.group(0).lower().replace("\u2019", "'")
-        word = w[:-2] if w.endswith("'s") else w[:-1]
-        if word not in _NOT_OWNERS:
-            out.add(normalize(word))
+        w = m.group(0).replace("\u2019", "'")
+        word = w[:-2] if w.lower().endswith("'s") else w[:-1]
+        if word.lower() not in _NOT_OWNERS:
+            out[normalize(word)] = word[:1].isupper() and m.start() > 0
     return out
 
 
