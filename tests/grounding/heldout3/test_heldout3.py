@@ -58,8 +58,10 @@ def test_corpus_size_and_maps(corpus):
         assert it["turns"][-1]["candidates"] == [it["target"]]
 
 
-@pytest.mark.xfail(strict=False, reason="measured 2026-12-12 07:45 UTC at 9ac1b62: correct target 88.8 % "
-                   "(143/161 dialogues; issue 4 asks >= 95 %); sets per turn 91.1 %")
+# Measured unseen on 2026-12-12 07:45 UTC at 9ac1b62: target 88.8 % (143/161), sets per turn 91.1 %.
+# The resolver's authors then fixed the general causes its misses showed (tests/grounding/
+# test_causes.py, round 4), so this corpus was tuned on: a regression test now, no longer held out
+# (the independent figure is heldout4's).
 def test_map_resolver_target(played):
     assert played["target_pct"] >= 95.0, played["target_pct"]
 
