@@ -510,3 +510,17 @@ def test_putting_verbs_name_where_it_goes(workshop4):
     # a label is said without 'the'
     assert mission_sentence(MissionSpec(action="take", destination="workbench2"), "box3") == \
         "Mission: take box3 to workbench2 now."
+
+
+def test_a_bad_first_turn_loses_nothing(school):
+    s = session_of(school, "", "\U0001F642", "At 3 pm, take the red cup to the teacher's desk")
+    assert s.candidates == ["cupA"]
+    assert s.mission.action == "take" and s.mission.time_text == "at 3 pm" and s.mission.destination == "teacher's desk"
+
+
+@pytest.mark.parametrize("text, said", [("take the red cup to table9", "no object table9"),
+                                        ("bring the blue cup over to the piano", "no piano")])
+def test_a_destination_that_is_not_here_is_said_and_not_kept(school, text, said):
+    s = session_of(school, text)
+    res = s.ctx.resolutions[-1]
+    assert len(s.candidates) == 1 and said in res.reply and s.mission.destination is None

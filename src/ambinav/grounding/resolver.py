@@ -82,12 +82,16 @@ class MapResolver:
         if is_mostly_foreign(stripped):
             return self._unchanged(ix, keep, "I only understand English; please say it in English, "
                                              "like 'the chair by the window'.", [stripped[:40]])
-        first = cur is None
+        # a dialogue whose earlier turns said nothing usable (an empty line, emoji) starts now
+        first = cur is None or (not cur and ctx.mission is None)
         mission = None
         body = stripped
         if first:
             mission, body = split_mission(stripped, voc)
             bad_time = unread_time(stripped) if mission.time is None else None
+            bad_place = _unknown_destination(mission.destination, voc)
+            if bad_place:
+                mission.destination = None  # said, not kept: the mission must not name a place that is not here
         q = parse(body, voc, followup=not first)
         np_ = q.np
         restated = None if first else _restate(body, np_, getattr(ctx.resolutions[-1], "last_np", None))
@@ -187,6 +191,8 @@ class MapResolver:
         got = np.array(sorted(set(got.tolist()), key=lambda i: lx.natural_key(ix.ids[i])), int)
         if first and bad_time:
             notes.append(f"I could not read the time '{bad_time}', so the mission is for now.")
+        if first and bad_place:
+            notes.append(bad_place)
         if q.corrected:
             notes.insert(0, "I read " + ", ".join(f"'{a}' as '{b}'" for a, b in q.corrected[:4]) + ".")
         if q.self_corrected:
@@ -338,6 +344,18 @@ def _bind_pronouns(np_, prev) -> None:
 def _last_anchor(np_):
     named = [a for a in _anchors(np_) if (a.categories or a.ids) and not a.pronoun]
     return named[-1] if named else None
+
+
+def _unknown_destination(dest: str | None, voc: Vocabulary) -> str | None:
+    """What is wrong with where a thing is to be taken ("to workbench9", "to the piano"), or None."""
+    if not dest or dest.lower() in lx.PLACES or dest.lower() in ("me", "us", "him", "her", "them"):
+        return None
+    np_ = parse(dest, voc).np
+    if np_.bad_ids:
+        return f"There is no object {np_.bad_ids[0]} in the map to take it to; please say where it should go."
+    if np_.missing and not np_.categories:
+        return f"There is no {np_.missing} here to take it to; please say where it should go."
+    return None
 
 
 def _short_said(text: str) -> str:
