@@ -524,3 +524,30 @@ def test_a_destination_that_is_not_here_is_said_and_not_kept(school, text, said)
     s = session_of(school, text)
     res = s.ctx.resolutions[-1]
     assert len(s.candidates) == 1 and said in res.reply and s.mission.destination is None
+
+
+@pytest.mark.parametrize("text, target, dest", [
+    ("could you take this red cup to the kitchen please", ["cupA"], "kitchen"),
+    ("take the blue cup to the kitchen and then come back", ["cupC"], "kitchen"),
+    ("take the green cup to tab2 for me", ["cupB"], "tab2"),
+    ("bring me the cup from tab2", ["cupC"], "me"),  # where it is taken from, not what is taken
+])
+def test_what_follows_the_destination_is_not_part_of_it(school, text, target, dest):
+    s = session_of(school, text)
+    assert s.candidates == target and s.mission.destination == dest
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("either of the two on the right", ["arm3", "arm4"]), ("any of those on the left", ["arm1", "arm2"]),
+])
+def test_either_and_any_of_a_group(lounge4, reply, want):
+    assert play(lounge4, "an armchair", reply) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the shelf that has something on top", ["shelf1"]), ("the shelf with anything on it", ["shelf1"]),
+    ("the stool with 4 legs", ["s4"]), ("the stool with four legs next to the brown bench", ["s4"]),
+])
+def test_something_as_an_anchor_and_a_style_one_has(workshop4, text, want):
+    s = session_of(workshop4, text)
+    assert sorted(s.candidates) == want and "did not catch" not in s.ctx.resolutions[-1].reply

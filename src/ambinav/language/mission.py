@@ -106,6 +106,9 @@ _PUT_VERB = re.compile(r"\b(put|place|set|leave|drop|stand|lay|hang|move)\b", re
 _PUT_AT = re.compile(r"\b(?:(?:over|back|down|up)\s+)?(?:on\s+top\s+of|next\s+to|on|onto|in|into|inside|beside|by|under|"
                      r"underneath|behind|in\s+front\s+of|near)\b", re.I)
 _DEST_DET = re.compile(r"^\s*(?:the|my|our|your|his|her|their|a|an)\s+", re.I)
+# what follows the place said: "to the kitchen please", "to tab2 for me", "to the sink and come back"
+_DEST_END = re.compile(r"\s*(?:[,;]|\b(?:and|then|please|pls|for\s+me|for\s+us|right\s+now|now|thanks|thank\s+you|"
+                       r"soon|asap|quickly|straight\s+away|when\s+you\s+can)\b)", re.I)
 _BEFORE_TO = {"next", "close", "closer", "closest", "near", "nearer", "nearest", "adjacent", "due", "facing", "up",
               "turned", "according"}
 _PERSON = {"me", "us", "him", "her", "them"}
@@ -131,7 +134,8 @@ def find_destination(text: str, voc: Vocabulary, action: str = "take") -> tuple[
             continue
         if put and words[-1] in ("is", "are", "that", "thats", "which", "sits", "stands", "lies"):
             continue  # "put the cup that is on the desk in the sink": where it is now, not where it goes
-        dest = re.sub(r"[\s.!?,;:]+$", "", _DEST_DET.sub("", after)).strip()
+        dest = _DEST_END.split(_DEST_DET.sub("", after), maxsplit=1)[0]
+        dest = re.sub(r"[\s.!?,;:]+$", "", dest).strip()
         if not dest or not re.search(r"[a-z0-9]", dest, re.I):
             continue
         head = voc.tokenize(after)

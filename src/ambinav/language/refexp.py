@@ -28,6 +28,7 @@ _OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well"
             "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
 _MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
+_ANY_OF = {"either", "any", "each", "some"}
 _ON_TOP = {"on top", "on the top"}
 _RIGHT_BY = {"just", "immediately", "directly", "right"}
 _ADJACENT_RELS = {"left_of", "right_of", "front_of", "behind", "above", "below", "under", "near"}
@@ -79,11 +80,12 @@ class NP:
     count: int | None = None
     constraints: list[Constraint] = field(default_factory=list)
     definite: bool = False  # "the chair", "that one": one particular thing, not "a chair"
+    anything: bool = False  # "something", "anything": an object of any kind ("the shelf with something on it")
 
     @property
     def has_head(self) -> bool:
         return bool(self.categories or self.ids or self.bad_ids or self.pronoun or self.viewer
-                    or self.place or self.one or self.missing)
+                    or self.place or self.one or self.missing or self.anything)
 
     def describe(self) -> str:
         """The phrase roughly as said: 'the table', 'you'."""
@@ -91,7 +93,8 @@ class NP:
             return "you"
         if self.ids:
             return " and ".join(self.ids)
-        name = self.noun or self.missing or self.place or (self.ref.describe() if self.ref else "it")
+        name = self.noun or self.missing or self.place or ("thing" if self.anything else None) or \
+            (self.ref.describe() if self.ref else "it")
         if self.ref is not None and self.pronoun:
             return self.ref.describe()
         return f"the {name}"
@@ -271,6 +274,12 @@ class _Parser:
         if self.fronted is None:
             self.anchor, self.open = None, None
 
+    def on_any(self, t: Token, i: int) -> None:
+        np = self.cur()
+        if np is self.anchor and not np.has_head:
+            np.anything = True
+            self.set_head(np, t)
+
     def on_poss(self, t: Token, i: int) -> None:
         self.q.owners.append(t.text)
 
@@ -305,6 +314,15 @@ class _Parser:
 
     def on_style(self, t: Token, i: int) -> None:
         self._prep_anchor()
+        c = self.open
+        if c is not None and c.value == "with" and self.anchor is not None and not self.anchor.has_head \
+                and self.next_kind(i) not in ("cat", "noun", "one", "id"):
+            # "the stool with four legs": what it has is its style, not a thing beside it
+            owner = next((n for n in [self.head, *_all_anchors(self.head)] if c in n.constraints), self.head)
+            owner.constraints.remove(c)
+            self.anchor, self.open = None, None
+            owner.constraints.append(Constraint("style", t.value, text=t.text))
+            return
         self.add(Constraint("style", t.value, text=t.text))
 
     def on_ord(self, t: Token, i: int) -> None:
@@ -592,6 +610,12 @@ class _Parser:
             self.neg = None
             self.head.constraints.append(Constraint("id", t.value, negated=True, text=t.text))
             return
+        if np is self.head and np.categories and not np.ids and "from" in (self.prep, self.prev_sig):
+            # "the cup from tab2": where it is taken from, like "the bowl from the table"
+            c = Constraint("rel", "taken_from", text="from")
+            np.constraints.append(c)
+            self.open_anchor(c)
+            np = self.anchor
         if np.categories and np.has_head and np is self.head and not np.ids:
             np.categories = None
         np.ids.append(t.value)
@@ -613,7 +637,9 @@ class _Parser:
 
     def on_pron(self, t: Token, i: int) -> None:
         np = self.cur()
-        if np is self.anchor and not np.has_head:
+        if t.text in ("those", "these") and np is self.head and self._one_of(i + 1):
+            self.head.plural = True  # "one of those on the left", "any of these"
+        elif np is self.anchor and not np.has_head:
             # "the table with the laptop on it", "which table is the laptop on? go there": 'it' is
             # not the phrase it sits in; what it is, the sentence's structure says (see below)
             loop = self.last_anchor is not None and _contains(self.last_anchor, np)
@@ -622,15 +648,16 @@ class _Parser:
         elif not np.has_head and np is self.head:
             np.pronoun = True
             self.flush(np)
-        elif t.text in ("those", "these") and self._one_of(i + 1):
-            self.head.plural = True  # "one of those on the left"
 
     def _one_of(self, i: int) -> bool:
         """'one of the ones ...', 'one of those two': the words describe a group, of which any one will do."""
         before = [x for x in self.toks[:i] if x.text not in ("the", "those", "these")
                   and x.kind not in ("color", "adj", "style", "side")]  # "one of the left ones"
-        return self.anchor is None and self.head.one and not self.head.categories and len(before) >= 2 \
-            and before[-1].text == "of" and before[-2].kind == "one"
+        if self.anchor is not None or self.head.categories or len(before) < 2 or before[-1].text != "of":
+            return False
+        if before[-2].text in _ANY_OF and not self.head.has_head:
+            self.head.one = True  # "either of the two on the right", "any of those"
+        return self.head.one and (before[-2].kind == "one" or before[-2].text in _ANY_OF)
 
     def on_one(self, t: Token, i: int) -> None:
         np = self.cur()
@@ -641,6 +668,10 @@ class _Parser:
             np.one, np.plural = True, bool(t.value)
             np.definite = self._definite(i)
             self.flush(np)
+
+
+def _all_anchors(np: NP) -> list[NP]:
+    return [x for c in np.constraints for a in c.anchors for x in (a, *_all_anchors(a))]
 
 
 def _contains(np: NP, part: NP) -> bool:

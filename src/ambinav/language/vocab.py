@@ -221,6 +221,8 @@ class Vocabulary:
                 return Token("from", p)
             if p in ("left", "right", "front", "back", "middle", "end", "rear", "door", "entrance"):
                 return Token("side", p)
+            if p in ("something", "anything", "stuff"):
+                return Token("any", p)
             if p in lx.FILLERS or re.fullmatch(r"[a-z]", p):
                 return Token("filler", p)
         elif p in lx.NUMBERS:
@@ -237,8 +239,11 @@ def _add_style(styles: dict[str, str], value: str) -> None:
     styles.setdefault(said, value)
     head, _, last = said.rpartition(" ")
     if head and last.isalpha() and len(last) >= 3:
-        for form in (last + "s", last + "ed", last + last[-1] + "ed"):
-            styles.setdefault(f"{head} {form}", value)
+        num = lx.number_word(head)
+        heads = [head] + ([str(num[0])] if num is not None and num[1] == "cardinal" else [])  # "4 legs"
+        for h in heads:
+            for form in ("", "s", "ed", last[-1] + "ed"):
+                styles.setdefault(f"{h} {last}{form}", value)
 
 
 # "on the table's left side", "at the sofa's right": a side of the thing, said as its own
