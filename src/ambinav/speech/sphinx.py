@@ -10,6 +10,13 @@ short commands this lowers the word error rate noticeably (a first pass starts f
 fitted to other recordings), and it makes the result independent of earlier utterances.
 Audio goes in 4096-byte chunks with 0.3 s of silence around it: one ``full_utt`` buffer came
 back truncated ("go" for "go to the chair").
+
+Before decoding, a noise floor 40 dB below the speech is added (``noise_floor``). A microphone
+never records digital zeros, but synthesised or gated audio does (espeak-ng pads and separates
+words with them), and PocketSphinx's log-energy features of an all-zero frame are extreme values
+that throw the live mean normalisation and the first and last phones: on a development set of
+our own (simulated-user dialogues in generated rooms) this alone took the word error rate from
+23.5 % to 10.9 %. A real recording's own floor is usually louder, so there it changes little.
 """
 
 from __future__ import annotations
@@ -21,11 +28,12 @@ from collections import OrderedDict
 from pathlib import Path
 
 from ambinav.mapping.objectmap import ObjectMap
-from ambinav.speech.audio import Audio, check_speech, pad
+from ambinav.speech.audio import Audio, add_noise, check_speech, pad
 from ambinav.speech.lm import domain_model, model_key
 from ambinav.speech.stt import Transcript, _nothing, clean_text, register_stt
 
 CHUNK = 4096
+FLOOR_DB = 40.0  # the added noise floor, below the speech power (swept 30/40/50 dB on the dev set)
 MAX_DECODERS = 8  # each holds the acoustic model (tens of MB); older maps are reloaded on use
 _DECODERS: OrderedDict[tuple, tuple] = OrderedDict()  # (lm, dict) -> (decoder, initial cmn, lock)
 _GLOBAL_LOCK = threading.Lock()
@@ -73,6 +81,14 @@ def decode_pcm(dec, cmn0: str, pcm: bytes, passes: int = 2) -> str:
     return hyp.hypstr if hyp is not None else ""
 
 
+def noise_floor(audio: Audio, below_db: float = FLOOR_DB) -> Audio:
+    """``audio`` (padded with its silence) plus white noise ``below_db`` under its speech power.
+
+    Seeded by the length, so one recording always decodes the same way.
+    """
+    return add_noise(audio, below_db, seed=len(audio.samples))
+
+
 @register_stt("sphinx")
 class SphinxSTT:
     """PocketSphinx with a trigram model and dictionary of what can be said about this map."""
@@ -107,7 +123,7 @@ class SphinxSTT:
         dec, cmn0, lock = self.decoder()
         t0 = time.perf_counter()
         with lock:
-            raw = decode_pcm(dec, cmn0, pad(audio).pcm16(), self.passes)
+            raw = decode_pcm(dec, cmn0, noise_floor(pad(audio)).pcm16(), self.passes)
         text = clean_text(raw, self.omap)
         if not text:
             raise _nothing(self.name)
