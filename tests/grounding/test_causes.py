@@ -551,3 +551,10 @@ def test_either_and_any_of_a_group(lounge4, reply, want):
 def test_something_as_an_anchor_and_a_style_one_has(workshop4, text, want):
     s = session_of(workshop4, text)
     assert sorted(s.candidates) == want and "did not catch" not in s.ctx.resolutions[-1].reply
+
+
+@pytest.mark.parametrize("text", ["closest door a behind it", "closest door a round the back of those any",
+                                  "nearest chair by the window, no, on something two"])
+def test_a_selection_never_anchors_its_own_phrase(school, text):
+    res = DialogueSession(school).turn(text)  # a loop in the phrase once recursed without end
+    assert res.reply

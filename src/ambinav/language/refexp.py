@@ -213,7 +213,11 @@ class _Parser:
             self.pending.append(c)
 
     def flush(self, np: NP) -> None:
-        np.constraints.extend(self.pending)
+        # "closest door ...": a selection waiting for its noun anchors that very noun - it
+        # belongs to the target, never inside its own anchor (a loop)
+        own = [c for c in self.pending if any(_contains(a, np) for a in c.anchors)] if np is not self.head else []
+        np.constraints.extend(c for c in self.pending if not any(c is o for o in own))
+        self.head.constraints.extend(own)
         self.pending = []
 
     def next_kind(self, i: int) -> str | None:
