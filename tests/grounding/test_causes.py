@@ -558,3 +558,13 @@ def test_something_as_an_anchor_and_a_style_one_has(workshop4, text, want):
 def test_a_selection_never_anchors_its_own_phrase(school, text):
     res = DialogueSession(school).turn(text)  # a loop in the phrase once recursed without end
     assert res.reply
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("those on the left", ["arm1", "arm2"]), ("the two on the left", ["arm1", "arm2"]),
+    ("both on the left", ["arm1", "arm2"]), ("the left two", ["arm1", "arm2"]),
+    ("it's one of the right ones", ["arm3", "arm4"]), ("the pair on the right", ["arm3", "arm4"]),
+    ("the two in front", ["arm2", "arm3"]), ("it is the one on the left", ["arm2"]),
+])
+def test_a_number_or_a_plural_keeps_that_many(lounge4, reply, want):
+    assert play(lounge4, "an armchair", reply) == want

@@ -138,7 +138,8 @@ class Evaluator:
             c.count = np_.count
         self._one = bool(np_ is not None and np_.definite and not np_.plural and not np_.count)
         try:
-            got = fn(c, S, plural=bool(np_ and np_.plural) or group)
+            # "the two on the left" names two, as "the ones on the left" does
+            got = fn(c, S, plural=bool(np_ and (np_.plural or (np_.count or 0) > 1)) or group)
         except rel.Unsupported as e:
             self.note(f"{e} ({_said(c)})")
             return S
@@ -558,6 +559,8 @@ class Evaluator:
                 self.note("I do not know where you are")
                 return None
             v = -d if side == "front" else d
+            if plural and c.count and 1 < c.count < len(S):
+                return _pick(S, v, c.count, TIE_M)
             if plural:
                 return v > (v.max() + v.min()) / 2
             return _pick(S, v, count, TIE_M)

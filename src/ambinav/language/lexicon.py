@@ -129,7 +129,7 @@ def plural(word: str) -> str:
 
 NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
            "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "a couple of": 2, "both": 2,
-           "a pair of": 2, "several": 3, "a few": 3}
+           "a pair of": 2, "several": 3, "a few": 3, "pair": 2, "couple": 2}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
             "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1,
             "final": -1, "second last": -2, "second to last": -2, "penultimate": -2,

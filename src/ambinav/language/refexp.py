@@ -379,7 +379,7 @@ class _Parser:
         if self.prev_sig == "from" and last is not None:
             last.order = t.text if t.text != "rear" else "back"
             return
-        if self.next_kind(i) in ("cat", "one", "color", "adj", "style"):
+        if self.next_kind(i) in ("cat", "one", "color", "adj", "style", "num"):  # "the left two"
             c = Constraint("pos", {"rear": "back"}.get(t.text, t.text), text=t.text)
             if self.anchor is not None and not self.anchor.has_head:
                 self.pending.append(c)  # "nearest the right table": the side picks the anchor
@@ -651,6 +651,7 @@ class _Parser:
             self.set_head(np, t)
         elif not np.has_head and np is self.head:
             np.pronoun = True
+            np.plural = t.text in ("those", "these", "them")  # "those on the left": all of them
             self.flush(np)
 
     def _one_of(self, i: int) -> bool:
@@ -665,6 +666,9 @@ class _Parser:
 
     def on_one(self, t: Token, i: int) -> None:
         np = self.cur()
+        if np is self.head and np.pronoun and np.ref is None and not np.categories and not np.constraints \
+                and not self.pending:
+            np.pronoun = False  # "it's one of the right ones", "it is the one by the door": 'one' heads it
         if t.value and self._one_of(i):
             self.head.plural = True
             return
