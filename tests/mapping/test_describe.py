@@ -87,3 +87,27 @@ def test_a_display_is_named_by_its_casing_not_its_picture(tmp_path, yaw):
     render_scene(scene, tmp_path, width=320, height=240, omega=8)
     omap = build_object_map([load_sweep(tmp_path / "p1")])
     assert {o.category: o.color for o in omap.objects} == {"laptop": "black", "monitor": "black", "table": "white"}
+
+
+def test_a_monitor_seen_from_behind_faces_away_from_the_camera(tmp_path):
+    # two monitors on a desk, one turned to the camera and one turned away (its back in view):
+    # the picture inside the rim shows only from the front, so the front is not "towards the viewer"
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.render import render_scene
+
+    def monitor(i, y, yaw):
+        return {"id": f"monitor-{i}", "category": "monitor", "position": [1.7, y], "yaw": yaw, "color": "black",
+                "on": "table-1"}
+
+    scene = {"name": "monitors", "seed": 0, "room": {"polygon": [[-1, -2], [4, -2], [4, 2], [-1, 2]], "height": 2.6},
+             "objects": [{"id": "table-1", "category": "table", "position": [1.7, 0.0], "yaw": 0.0,
+                          "size": [0.8, 1.6, 0.75], "color": "white"},
+                         monitor(1, -0.4, math.pi), monitor(2, 0.4, 0.2)],
+             "snapshot_points": [{"id": "p1", "pose": [0.0, 0.0, 0.0]}]}
+    render_scene(scene, tmp_path, width=320, height=240, omega=8)
+    omap = build_object_map([load_sweep(tmp_path / "p1")])
+    yaw = {o["id"]: o["yaw"] for o in scene["objects"]}
+    got = {o.extra["scene_id"]: o.front for o in omap.objects if o.category == "monitor"}
+    assert set(got) == {"monitor-1", "monitor-2"}
+    for sid, front in got.items():
+        assert front is not None and abs(math.remainder(front - yaw[sid], 2 * math.pi)) < math.pi / 4, sid

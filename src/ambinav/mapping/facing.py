@@ -14,6 +14,11 @@ How a category's front is found (``FRONT_FROM``):
 Either way the direction is snapped to the box's axes: the nearest of the four for ``back``,
 the nearer end of the depth axis (own x) for ``viewer``. Categories not listed (tables, cups,
 plants...) get no front.
+
+A display can say more (``seen_from``: the sum of unit vectors to the cameras that saw its
+screen, minus those to the cameras that saw its back; see ``ambinav.mapping.describe``): a
+monitor faces that way rather than towards every camera (one on a desk is often seen from
+behind), and a laptop whose backrest rule points away from it takes the box axis nearest it.
 """
 
 from __future__ import annotations
@@ -33,12 +38,13 @@ MIN_OFFSET = 0.03  # m; a backrest centroid this close to the centre says nothin
 
 
 def fronts(categories, centers: np.ndarray, sizes: np.ndarray, yaws: np.ndarray, points: np.ndarray,
-           owner: np.ndarray, viewers: np.ndarray) -> np.ndarray:
+           owner: np.ndarray, viewers: np.ndarray, seen_from: np.ndarray | None = None) -> np.ndarray:
     """(m,) front yaw (rad, map frame) of m objects, NaN where unknown.
 
     categories (m,) str; centers, sizes (m, 3) and yaws (m,) their boxes; points (N, 3) map-frame
     points of their masks with owner (N,) the object index of each (-1: none); viewers (m, 2) the
-    mean position of the cameras that saw each object.
+    mean position of the cameras that saw each object; seen_from (m, 2) optional direction the
+    front is known to lie towards (NaN rows: unknown).
     """
     m = len(centers)
     out = np.full(m, np.nan)
@@ -64,7 +70,14 @@ def fronts(categories, centers: np.ndarray, sizes: np.ndarray, yaws: np.ndarray,
         ny = (c * back[:, 1] - s * back[:, 0]) / np.maximum(sizes[:, 1] / 2, 1e-3)
     quarter = np.where(np.abs(nx) >= np.abs(ny), np.where(nx >= 0, 0, 2), np.where(ny >= 0, 1, -1))
     out = np.where(use_back, wrap_angle(yaws + quarter * np.pi / 2), out)
-    view = viewers - centers[:, :2]
-    use_view = (how == "viewer") & np.all(np.isfinite(viewers), axis=1)
+    known = np.zeros(m, bool) if seen_from is None else np.all(np.isfinite(seen_from), axis=1)
+    if known.any():
+        # a backrest rule pointing away (over 90 degrees) from the side the screen was seen on takes
+        # the axis nearest that side
+        toward = np.arctan2(seen_from[:, 1], seen_from[:, 0])
+        wrong = use_back & known & (np.cos(out - toward) < 0)
+        out = np.where(wrong, wrap_angle(yaws + np.round((toward - yaws) / (np.pi / 2)) * np.pi / 2), out)
+    view = np.where(known[:, None], seen_from, viewers - centers[:, :2])
+    use_view = (how == "viewer") & np.all(np.isfinite(view), axis=1)
     half = np.round((np.arctan2(view[:, 1], view[:, 0]) - yaws) / np.pi)
     return np.where(use_view, wrap_angle(yaws + half * np.pi), out)

@@ -31,13 +31,11 @@ import numpy as np
 from ambinav.errors import InputError
 from ambinav.geometry.projection import Cameras, backproject, project_points
 from ambinav.mapping.fusion import (
-    FLOOR_CUT,
     MAX_RANGE,
     Observations,
     associate,
     estimate_boxes,
     find_cuts,
-    footprint,
     footprints,
     fuse_clusters,
     position_tolerance,
@@ -50,8 +48,6 @@ from ambinav.perception.base import Detections, make_detector, make_segmenter
 from ambinav.perception.boxes import box_iou
 
 MAX_POINTS = 800  # sampled pixels per detection
-BOX_MARGIN = 0.05  # m; a point this far outside its object's box still describes it
-ERODE = 2  # pixels; colour comes from this far inside the mask
 
 
 def build_object_map(sweeps: list[Sweep], detector="sim", segmenter="sim",
@@ -118,7 +114,9 @@ def map_detections(sweeps: list[Sweep], detections: list[list[Detections]], proj
                          warnings)
     objects, labels = _fuse(obs, inst, flat, sweeps)
     if describe:
-        _describe(objects, labels, obs, px, points, table, flat, masks, cams)
+        from ambinav.mapping.describe import describe as describe_objects
+
+        describe_objects(objects, labels, obs, px, points, table, flat, masks, cams)
     _number(objects, sweeps)
     _reproject_missed(objects, obs, flat, sweeps, cams)
     sps = [SnapshotPoint(s.id, s.pose) for s in sweeps]
@@ -334,103 +332,6 @@ def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.nd
                          extra={"scene_id": votes[k].most_common(1)[0][0]} if votes[k] else {})
                for k in range(len(centers))]
     return objects, labels
-
-
-def _describe(objects: list[MapObject], labels, obs: Observations, px, points, table, flat, masks,
-              cams: Cameras) -> None:
-    """Colour and front of each object (``objects[k]`` is cluster k) from its detections' points:
-    those lying in the object's box, grown by ``BOX_MARGIN``."""
-    from ambinav.mapping.colornames import NO_COLOR, RIMMED
-    from ambinav.mapping.facing import fronts
-
-    m = len(objects)
-    if m == 0:
-        return
-    det_obj = np.full(len(table["det"]), -1)
-    det_obj[obs.row] = labels
-    owner = det_obj[px["det"]]
-    centers = np.array([ob.center for ob in objects])
-    sizes = np.array([ob.size for ob in objects])
-    yaws = np.array([ob.yaw for ob in objects], float)
-    k = np.maximum(owner, 0)
-    d = points[:, :2] - centers[k, :2]
-    c, s = np.cos(yaws[k]), np.sin(yaws[k])
-    half = sizes[k] / 2 + BOX_MARGIN
-    inside = ((owner >= 0) & (np.abs(c * d[:, 0] + s * d[:, 1]) <= half[:, 0])
-              & (np.abs(c * d[:, 1] - s * d[:, 0]) <= half[:, 1]) & (points[:, 2] > FLOOR_CUT)
-              & (np.abs(points[:, 2] - centers[k, 2]) <= half[:, 2]))
-    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks,
-                    rimmed=np.array([ob.category in RIMMED for ob in objects]))
-    viewers = np.array([cams.centers[obs.view[labels == i], :2].mean(axis=0) for i in range(m)])
-    front = fronts([ob.category for ob in objects], centers, sizes, yaws, points[inside], owner[inside],
-                   viewers)
-    for i, ob in enumerate(objects):
-        ob.color = None if ob.category in NO_COLOR else words[i]
-        if np.isfinite(front[i]):
-            if abs(math.remainder(front[i] - ob.yaw, math.pi)) > math.pi / 4:
-                ob.size = ob.size[[1, 0, 2]]  # a quarter turn: the box's own x axis is its front
-            ob.front = ob.yaw = float(front[i])  # as in scene specs
-            ob.footprint = footprint(ob.center, ob.size, ob.yaw)
-
-
-def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | None]:
-    """The colour word of each of m objects from the pixels ``owner`` (n,) assigns them (-1:
-    none), those at least ``ERODE`` pixels inside their mask each way (edges mix in the
-    background), scaled by their view's exposure gain. Objects marked in ``rimmed`` (m,) bool
-    (displays) count only their rim where a detection has a mask (see ``_rim``)."""
-    from ambinav.mapping.colornames import MIN_PIXELS, exposure_gain, name_pixels, vote
-
-    det_j = table["det"]
-    keep = np.zeros(len(owner), bool)
-    rgb = np.zeros((len(owner), 3), np.uint8)
-    for fi, (_, view) in enumerate(flat):  # one view's masks are one stack
-        sel = np.flatnonzero((owner >= 0) & (px["view"] == fi))
-        if not len(sel):
-            continue
-        u, v = px["u"][sel], px["v"][sel]
-        ok = np.ones(len(sel), bool)
-        if masks[fi] is not None:
-            stack, j = masks[fi], det_j[px["det"][sel]]
-            h, w = stack.shape[1:]
-            for du, dv in ((ERODE, 0), (-ERODE, 0), (0, ERODE), (0, -ERODE)):
-                ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
-            if rimmed is not None and rimmed[owner[sel]].any():
-                # a display's bezel is thinner than the erosion: its rim is measured from the outline
-                rim = rimmed[owner[sel]]
-                ok = np.where(rim, _rim(stack, j, u, v, rim), ok)
-        keep[sel] = ok
-        rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
-    own, named = owner[keep], name_pixels(rgb[keep])
-    if rimmed is not None and rimmed.any():
-        # casings are black, gray or white; colour on a display's rim is its picture reaching the
-        # edge, so it counts only when the rim shows too little casing to name
-        casing = named < 3  # words() starts with black, gray, white
-        enough = np.bincount(own[casing], minlength=m) >= MIN_PIXELS
-        drop = rimmed[own] & ~casing & enough[own]
-        own, named = own[~drop], named[~drop]
-    return vote(own, named, m)
-
-
-def _rim(stack: np.ndarray, j: np.ndarray, u: np.ndarray, v: np.ndarray, rimmed: np.ndarray) -> np.ndarray:
-    """(n,) bool: pixel (u, v) of detection j's mask (``stack`` (d, H, W)) is kept for its colour —
-    always where ``rimmed`` is False, else only within the rim: ``RIM`` of the shorter side of the
-    mask's box from its outline, the outermost pixel (mixed with the background) left out: a
-    display's bezel and casing, not its picture."""
-    import cv2
-
-    from ambinav.mapping.colornames import RIM
-
-    keep = np.ones(len(u), bool)
-    for d in np.unique(j[rimmed]):
-        at = np.flatnonzero(rimmed & (j == d))
-        rows, cols = np.flatnonzero(stack[d].any(axis=1)), np.flatnonzero(stack[d].any(axis=0))
-        y0, x0 = rows[0], cols[0]
-        crop = np.pad(stack[d, y0:rows[-1] + 1, x0:cols[-1] + 1], 1).astype(np.uint8)
-        inward = cv2.distanceTransform(crop, cv2.DIST_L2, 3)  # pixels to the outline
-        width = max(2.0, RIM * (min(crop.shape) - 2))
-        dist = inward[v[at] - y0 + 1, u[at] - x0 + 1]
-        keep[at] = (dist > 1.0) & (dist <= 1.0 + width)
-    return keep
 
 
 def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
