@@ -568,3 +568,17 @@ def test_a_selection_never_anchors_its_own_phrase(school, text):
 ])
 def test_a_number_or_a_plural_keeps_that_many(lounge4, reply, want):
     assert play(lounge4, "an armchair", reply) == want
+
+
+def test_behind_a_fronted_thing_with_nothing_at_its_back_is_as_seen():
+    # the chair faces east; the bag stands beyond it from the robot, nothing is at the chair's back
+    omap = room(("ch1", "chair", (0, 3, 0.45), CHAIR, {"front": 0.0}),
+                ("bag1", "backpack", (0, 4.2, 0.2), (0.3, 0.3, 0.4)), ("bag2", "backpack", (2, 1, 0.2), (0.3, 0.3, 0.4)))
+    assert play(omap, "the backpack behind the chair") == ["bag1"]
+
+
+def test_the_floor_one_is_a_style_where_the_map_has_one():
+    omap = room(("l1", "floor lamp", (0, 3, 0.85), (0.4, 0.4, 1.7)), ("l2", "lamp", (2, 3, 0.9), (0.2, 0.2, 0.3)),
+                ("d1", "desk", (2, 3, 0.375), (1.2, 0.6, 0.75)), ("b1", "bag", (1, 2, 0.2), (0.3, 0.3, 0.4)))
+    assert play(omap, "a lamp", "the floor one") == ["l1"]
+    assert play(omap, "the bag on the floor") == ["b1"]

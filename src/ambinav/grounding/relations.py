@@ -254,6 +254,10 @@ def _depth_rel(ix: MapIndex, P, A, sign: float):
     if (~has_front).any():
         out[:, ~has_front] = _viewer_depth(ix, P, A[~has_front], sign)
     out[P[:, None] == A[None]] = False
+    if not out.any() and has_front.any() and ix.viewpoint is not None:
+        # nothing behind the chair's own back: then behind it as the speaker sees it
+        out = _viewer_depth(ix, P, A, sign)
+        out[P[:, None] == A[None]] = False
     return out.any(axis=1)
 
 

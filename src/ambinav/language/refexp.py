@@ -604,6 +604,10 @@ class _Parser:
 
     def on_place(self, t: Token, i: int) -> None:
         np = self.cur()
+        if t.text in lx.ROOM_PARTS and self.voc is not None and t.text in self.voc.styles \
+                and self.next_kind(i) in ("cat", "one"):
+            self.on_style(Token("style", t.text, self.voc.styles[t.text]), i)  # "the floor one": a floor lamp
+            return
         if not np.has_head:
             np.place = t.text
             self.set_head(np, t)
