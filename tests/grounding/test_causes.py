@@ -582,3 +582,28 @@ def test_the_floor_one_is_a_style_where_the_map_has_one():
                 ("d1", "desk", (2, 3, 0.375), (1.2, 0.6, 0.75)), ("b1", "bag", (1, 2, 0.2), (0.3, 0.3, 0.4)))
     assert play(omap, "a lamp", "the floor one") == ["l1"]
     assert play(omap, "the bag on the floor") == ["b1"]
+
+
+@pytest.fixture(scope="module")
+def lobby4():
+    return room(("desk1", "reception desk", (0, 8, 0.55), (3.0, 0.8, 1.1)),
+                ("lap1", "laptop", (-0.8, 8, 1.115), (0.34, 0.25, 0.03)),
+                ("bell1", "bell", (0.8, 7.8, 1.14), (0.1, 0.1, 0.08)),
+                ("sofa1", "sofa", (-4, 4, 0.4), (0.9, 2.0, 0.8)), ("sofa2", "sofa", (4, 4, 0.4), (0.9, 2.0, 0.8)),
+                ("plant1", "potted plant", (-4, 9, 0.6), (0.5, 0.5, 1.2)),
+                ("plant2", "potted plant", (4.5, 0.5, 0.6), (0.5, 0.5, 1.2)), pose=(0, 0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the small thing on the reception desk", ["bell1"]), ("the big thing on the reception desk", ["lap1"]),
+    ("the things on the reception desk", ["bell1", "lap1"]),
+    ("go to the sofa on the right hand side of the room", ["sofa2"]),
+    ("the plant at the back of the room", ["plant1"]), ("the plant at the far end of the room", ["plant1"]),
+])
+def test_things_of_any_kind_and_parts_of_the_room(lobby4, text, want):
+    assert play(lobby4, text) == want
+
+
+def test_after_a_turn_that_found_nothing_the_next_starts_afresh(lobby4):
+    s = session_of(lobby4, "take the piano to the kitchen", "the sofa on the left")
+    assert s.candidates == ["sofa1"] and s.mission.action == "take" and s.mission.destination == "kitchen"

@@ -87,6 +87,9 @@ class Evaluator:
         if np_ is not None and len(S) > 1 and not self.fixed:
             constraints = self.attach(constraints, S, np_)
         ordered = [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]
+        if np_ is not None and np_.one and not np_.categories and not np_.ids:
+            # "the small thing on the desk": of things of any kind, small among those on the desk
+            ordered = [c for c in ordered if c.kind != "adj"] + [c for c in ordered if c.kind == "adj"]
         for k, c in enumerate(ordered):
             if c.selects and self.before_selection is None and np_ is not None:
                 self.before_selection = S  # what "the other one" may mean afterwards
@@ -275,6 +278,10 @@ class Evaluator:
             return self._middle_of(c, S)
         if name == "corner_of" and c.anchors and c.anchors[0].place:  # "in the corner of the room"
             return self._corner_or_end("corner", S)
+        if c.anchors and c.anchors[0].place in _THIS_SPACE and name in _ROOM_SIDES:
+            # "on the right-hand side of the room", "at the far end of the room": that part of it
+            # as the speaker looks, the group there
+            return self.c_pos(Constraint("pos", _ROOM_SIDES[name], text=c.text), S, plural=len(S) > 2)
         if name == "from":
             return None
         if name == "on" and c.text in ("on top", "on the top") and c.anchors and not c.anchors[0].has_head:
@@ -626,6 +633,9 @@ class Evaluator:
         return (u <= u.min() + TIE_M) | (u >= u.max() - TIE_M)
 
 
+_ROOM_SIDES = {"left_of": "left", "left_side_of": "left", "right_of": "right", "right_side_of": "right",
+               "far_end_of": "back", "far_side_of": "back", "behind": "back", "near_side_of": "front",
+               "front_of": "front", "end_of": "back"}
 _DIRECTIONAL = {"left_of", "right_of", "front_of", "behind", "left_side_of", "right_side_of"}
 _THIS_SPACE = {"room", "here", "office", "classroom", "cafeteria", "meeting room", "kitchen", "lab", "hall",
                "living room"}

@@ -223,6 +223,10 @@ class Vocabulary:
                 return Token("side", p)
             if p in ("something", "anything", "stuff"):
                 return Token("any", p)
+            if p in ("thing", "object", "item"):
+                return Token("one", p, False)  # "the small thing on the desk": one of any kind
+            if p in ("things", "objects", "items"):
+                return Token("one", p, True)
             if p in lx.FILLERS or re.fullmatch(r"[a-z]", p):
                 return Token("filler", p)
         elif p in lx.NUMBERS:
