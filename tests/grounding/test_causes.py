@@ -607,3 +607,21 @@ def test_things_of_any_kind_and_parts_of_the_room(lobby4, text, want):
 def test_after_a_turn_that_found_nothing_the_next_starts_afresh(lobby4):
     s = session_of(lobby4, "take the piano to the kitchen", "the sofa on the left")
     assert s.candidates == ["sofa1"] and s.mission.action == "take" and s.mission.destination == "kitchen"
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("the green chair or the blue one",), ["cB", "cG"]),
+    (("either the green chair or the blue one",), ["cB", "cG"]),
+    (("a chair", "the green or the blue one"), ["cB", "cG"]),
+    (("the chair by the door or the window",), ["cB", "cR"]),
+    (("the chair by the red bin or the yellow bin",), ["cB", "cR"]),
+    (("the red chair, or rather the green one",), ["cG"]),  # a correction, not a choice
+])
+def test_any_of_several_descriptions(turns, want):
+    omap = room(("cR", "chair", (-3, 5, 0.45), CHAIR, {"color": "red"}),
+                ("cG", "chair", (0, 5, 0.45), CHAIR, {"color": "green"}),
+                ("cB", "chair", (3, 5, 0.45), CHAIR, {"color": "blue"}),
+                ("door1", "door", (-3, 6, 1), (1, 0.06, 2)), ("win1", "window", (3, 6, 1.5), (1.2, 0.1, 1.2)),
+                ("bin1", "trash can", (-3.6, 5, 0.3), (0.35, 0.35, 0.6), {"color": "red"}),
+                ("bin2", "trash can", (3.6, 5, 0.3), (0.35, 0.35, 0.6), {"color": "yellow"}))
+    assert play(omap, *turns) == want

@@ -169,6 +169,10 @@ class MapResolver:
                                        q.unknown, mission=mission)
 
         got = ev.apply(np_.constraints, pool, np_)
+        for alt in q.alternatives if not correction and restated is None else []:
+            # "the green armchair or the beige one": what any of the descriptions names
+            alt_pool = pool if alt.categories == np_.categories else self._kind_pool(ix, alt, cur_idx, first)
+            got = np.union1d(got, ev.apply(alt.constraints, alt_pool, alt)).astype(int)
         notes += [_sentence(n) for n in ev.notes]
         if len(got) == 0:
             said = _constraint_text(body)
@@ -212,6 +216,13 @@ class MapResolver:
         res.not_understood = list(q.unknown)
         res.confidence = q.confidence * (0.8 if ev.notes else 1.0) * (0.9 if q.corrected else 1.0)
         return res
+
+    def _kind_pool(self, ix: MapIndex, np_: NP, cur_idx: np.ndarray, first: bool) -> np.ndarray:
+        """What a description naming a kind chooses from: those of the candidates, else all of it."""
+        if not np_.categories:
+            return cur_idx if not first else np.arange(ix.n)
+        in_cur = cur_idx[np.isin(ix.cat[cur_idx], np_.categories)] if len(cur_idx) else cur_idx
+        return in_cur if len(in_cur) else ix.where(np_.categories)
 
     def _widen(self, ix: MapIndex, ev: Evaluator, np_, cur_idx: np.ndarray, earlier: NP | None = None) -> np.ndarray:
         """What the turn describes among all objects of the candidates' kinds outside the candidates.

@@ -11,6 +11,7 @@ before them (right attachment) until "and" or a comma sends them back to the tar
 
 from __future__ import annotations
 
+import copy
 import re
 from dataclasses import dataclass, field
 
@@ -113,6 +114,7 @@ class Query:
     corrected: list[tuple[str, str]] = field(default_factory=list)  # (as typed, as read) for slips
     owners: list[str] = field(default_factory=list)  # "teacher" of "the teacher's desk": not judged
     self_corrected: str | None = None  # "the red one... no, the blue one": the part taken back
+    alternatives: list[NP] = field(default_factory=list)  # "... or the beige one": any of them will do
 
     @property
     def confidence(self) -> float:
@@ -132,7 +134,48 @@ def parse(text: str, voc: Vocabulary, followup: bool = False) -> Query:
         q = _corrected_parse(text, *turn, voc, followup)
         if q is not None:
             return q
+    if isinstance(text, str) and " or " in text.lower():
+        q = _either_parse(text, voc, followup)
+        if q is not None:
+            return q
     return _Parser(voc.tokenize(text), text, voc, followup).run()
+
+
+_OR = re.compile(r"\s*,?\s+or\s+(?!rather\b|so\b|something\b|anything\b|not\b)", re.I)
+
+
+def _either_parse(text: str, voc: Vocabulary, followup: bool) -> Query | None:
+    """'the green armchair or the beige one', 'the chair by the door or the window': the first
+    description, with the others as ``alternatives`` (any of them will do), or None."""
+    parts = _OR.split(text)
+    if len(parts) < 2 or len(parts) > 4 or len(text) > 400:
+        return None
+    first_text = re.sub(r"^\s*(either|whether)\s+", "", parts[0], flags=re.I)
+    q = _Parser(voc.tokenize(first_text), first_text, voc, followup).run()
+    if not (q.np.has_head or q.np.constraints) or q.np.ids:
+        return None
+    alts = []
+    for part in parts[1:]:
+        a = _Parser(voc.tokenize(part), part, voc, True).run()
+        np_ = a.np
+        if not (np_.has_head or np_.constraints) or np_.ids:
+            return None
+        anchors = [c.anchors[0] for c in q.np.constraints if c.anchors and c.anchors[0].has_head]
+        other_kind = np_.categories and not set(np_.categories) & set(q.np.categories or [])
+        if other_kind and anchors and (not np_.constraints or set(np_.categories) & set(anchors[-1].categories or [])):
+            # "the chair by the door or the window": another anchor for the same relation
+            alt = copy.deepcopy(q.np)
+            last = [c for c in alt.constraints if c.anchors and c.anchors[0].has_head][-1]
+            last.anchors[0] = np_
+            np_ = alt
+        elif not (np_.categories or np_.missing or np_.place) and q.np.categories:
+            np_.categories, np_.noun = q.np.categories, q.np.noun  # "... or the beige one"
+            np_.plural = np_.plural or q.np.plural
+        alts.append(np_)
+        q.unknown += a.unknown
+        q.n_known += a.n_known
+    q.text, q.alternatives = text, alts
+    return q
 
 
 # A speaker taking back what they just said inside one turn ("the one by the laptop... no, I mean
