@@ -31,6 +31,11 @@ def near(ix: MapIndex, P, A):
     "The chair at the white table" in a dense room: the white table must be the chair's own
     table, not merely within reach of it.
     """
+    return _near_matrix(ix, P, A).any(axis=1)
+
+
+def _near_matrix(ix: MapIndex, P, A):
+    """(p, a) True where P[i] is near A[j] (see ``near``)."""
     g = ix.gap(P, A)
     kinds = np.unique(ix.cat[A].astype(str))
     kin = ix.where(kinds)
@@ -46,7 +51,7 @@ def near(ix: MapIndex, P, A):
         to_owner[mine] = _pair_gap(ix, P[mine], owner[mine])
         theirs = (owner[:, None] != A[None]) & (to_owner[:, None] < g - 0.02)
         out &= ~theirs
-    return out.any(axis=1)
+    return out
 
 
 def _pair_gap(ix: MapIndex, P, Q):
@@ -274,7 +279,8 @@ def behind(ix: MapIndex, P, A):
     return _depth_rel(ix, P, A, -1.0)
 
 
-def _side(ix: MapIndex, P, A, sign: float):
+def _side_matrix(ix: MapIndex, P, A, sign: float):
+    """(p, a) True where P[i] is left (sign +1) or right (-1) of A[j]."""
     if ix.viewpoint is not None:
         # an anchor ahead: as seen turned towards it (bearings apart, wrapped: a table just past
         # 90 degrees is left of a door just before it); one behind: by the robot's own sides
@@ -291,7 +297,11 @@ def _side(ix: MapIndex, P, A, sign: float):
         out = np.zeros((len(P), len(A)), bool)
         out[:, ok] = sign * local[..., 1] > 0.1
     out[P[:, None] == A[None]] = False
-    return out.any(axis=1)
+    return out
+
+
+def _side(ix: MapIndex, P, A, sign: float):
+    return _side_matrix(ix, P, A, sign).any(axis=1)
 
 
 def left_of(ix: MapIndex, P, A):
@@ -313,13 +323,9 @@ def right_side_of(ix: MapIndex, P, A):
 
 def _side_by(ix: MapIndex, P, A, sign: float):
     """Left (right) of an anchor and by it; with nothing by it, left (right) of it at all."""
-    side, by = np.zeros(len(P), bool), np.zeros(len(P), bool)
-    for a in A:  # per anchor: left of this one and by this one (few anchors: the loop is short)
-        one = np.array([a])
-        s = _side(ix, P, one, sign)
-        side |= s
-        by |= s & near(ix, P, one)
-    return by if by.any() else side
+    side = _side_matrix(ix, P, A, sign)
+    by = (side & _near_matrix(ix, P, A)).any(axis=1)  # left of this one and by this same one
+    return by if by.any() else side.any(axis=1)
 
 
 FACING_DEG = 35.0  # the anchor's centre this far off an object's front still counts as faced
@@ -554,7 +560,8 @@ def near_side_of(ix: MapIndex, P, A):
 PREDICATES = {
     "near": near, "far": far, "on": on, "supports": supports, "with": with_, "in": inside,
     "under": under, "above": above, "below": below, "front_of": front_of, "behind": behind,
-    "left_of": left_of, "right_of": right_of, "left_side_of": left_side_of, "right_side_of": right_side_of, "facing": facing, "facing_away": facing_away,
+    "left_of": left_of, "right_of": right_of, "left_side_of": left_side_of, "right_side_of": right_side_of,
+    "facing": facing, "facing_away": facing_away,
     "opposite": opposite, "end_of": end_of, "edge_of": edge_of, "corner_of": corner_of,
     "side_of": side_of, "far_end_of": far_end_of, "far_side_of": far_side_of, "near_side_of": near_side_of,
 }
