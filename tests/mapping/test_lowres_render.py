@@ -58,17 +58,29 @@ def test_sofa_against_the_wall_faces_the_room_at_320x240(lowres_map):
     assert sofa.front is not None and abs(math.remainder(sofa.front - sofa_yaw, 2 * math.pi)) < math.pi / 4
 
 
-def test_long_table_cut_in_every_view_keeps_its_length_at_160x120(tmp_path):
+@pytest.fixture(scope="module")
+def map_160(tmp_path_factory):
     from ambinav.mapping.level1 import build_object_map
     from ambinav.mapping.sweep import load_sweep
     from ambinav.sim.render import render_scene
 
-    (p1,) = render_scene(SCENE, tmp_path, width=160, height=120, noise=False)
-    omap = build_object_map([load_sweep(p1)])
+    (p1,) = render_scene(SCENE, tmp_path_factory.mktemp("mr1-160"), width=160, height=120, noise=False)
+    return build_object_map([load_sweep(p1)])
+
+
+def test_long_table_cut_in_every_view_keeps_its_length_at_160x120(map_160):
     table = next(o for o in json.loads(SCENE.read_text())["objects"] if o["category"] == "table")
-    fused = [o for o in omap.objects if o.extra.get("scene_id") == table["id"]]
+    fused = [o for o in map_160.objects if o.extra.get("scene_id") == table["id"]]
     longest = max(float(max(o.size[:2])) for o in fused)
     assert abs(longest - max(table["size"][:2])) < 0.2  # was 2.67 m of 2.95: a mean of lower bounds
+
+
+def test_no_object_is_mapped_twice_at_160x120(map_160):
+    # the table's sliver at the border of one view placed its prior-sized box 1.4 m off; it
+    # missed the cluster's first member (itself cut, short of that end) and became a second table
+    ids = [o.extra.get("scene_id") for o in map_160.objects]
+    assert len(ids) == len(set(ids))
+    assert sum(o.category == "table" for o in map_160.objects) == 1
 
 
 def test_nearly_square_armchair_is_not_stretched_to_the_sofa_prior(tmp_path):

@@ -444,7 +444,10 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     ``min_overlap`` of the smaller area, whose best footprint holds the centre of the
     observation's seen points (a view cut by the image border completes its box poorly), or
     whose centre lies within half the smaller footprint side, unless the cluster already holds
-    a detection of the same image: one image never shows one object twice. Each test allows
+    a detection of the same image: one image never shows one object twice. An observation cut
+    by the border or an occluder may also join a cluster one of whose later members' footprints
+    holds its seen points: a long table cut in every view at low resolution has views that each
+    reach a different part of it, and the first member need not reach the part this one saw. Each test allows
     for the two observations' position errors ``obs.tol``: footprints grow by it, distances
     shrink by it (a thin whiteboard seen twice; the paper's projection, which places one object
     differently in every view).
@@ -463,26 +466,31 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
     rows = maybe.T.tolist()  # rows[i][h]: plain lists, the greedy loop is Python
     seen_c = obs.visible.mean(axis=1)  # (n, 2) centre of each observation's seen points
-    views = obs.view.tolist()
-    heads: list[int] = []  # the first (most trusted) member of each cluster
-    members: list[set] = []  # the images each cluster was seen in
+    views, cut = obs.view.tolist(), obs.truncated.tolist()
+    clusters: list[list[int]] = []  # the observations of each cluster, most trusted first
+    seen_in: list[set] = []  # the images each cluster was seen in
     for i in order.tolist():
         best, best_d = -1, math.inf
         row, vi = rows[i], views[i]
-        for k, h in enumerate(heads):
-            if not row[h] or vi in members[k]:
+        for k, members in enumerate(clusters):
+            if vi in seen_in[k]:
                 continue
+            h = members[0]
             d = float(dist[h, i])
-            if d >= best_d:
-                continue
-            if (gap[h, i] < 0.5 * min(side[h], side[i]) or overlap(fps[h], fps[i]) >= min_overlap
-                    or _holds(fps[h], seen_c[i])):
+            if row[h] and d < best_d and (gap[h, i] < 0.5 * min(side[h], side[i])
+                                          or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], seen_c[i])):
                 best, best_d = k, d
+            elif cut[i]:  # a cut view's own box is poor: what it saw may lie in another member's box
+                for h in members[1:]:
+                    d = float(dist[h, i])
+                    if row[h] and d < best_d and _holds(fps[h], seen_c[i]):
+                        best, best_d = k, d
         if best < 0:
-            heads.append(i)
-            members.append(set())
-            best = len(heads) - 1
-        members[best].add(vi)
+            clusters.append([])
+            seen_in.append(set())
+            best = len(clusters) - 1
+        clusters[best].append(i)
+        seen_in[best].add(vi)
         labels[i] = best
     return labels
 
