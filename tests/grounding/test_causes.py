@@ -625,3 +625,12 @@ def test_any_of_several_descriptions(turns, want):
                 ("bin1", "trash can", (-3.6, 5, 0.3), (0.35, 0.35, 0.6), {"color": "red"}),
                 ("bin2", "trash can", (3.6, 5, 0.3), (0.35, 0.35, 0.6), {"color": "yellow"}))
     assert play(omap, *turns) == want
+
+
+def test_throwing_into_names_where_it_goes():
+    omap = room(("cup1", "cup", (0, 2, 0.8), (0.08, 0.08, 0.1), {"color": "red"}),
+                ("cup2", "cup", (1, 2, 0.8), (0.08, 0.08, 0.1), {"color": "blue"}),
+                ("bin1", "trash can", (0.2, 2.3, 0.3), (0.35, 0.35, 0.6)))
+    s = session_of(omap, "throw the red cup in the bin")
+    assert s.candidates == ["cup1"] and s.mission.action == "take" and s.mission.destination == "bin"
+    assert not s.ctx.resolutions[-1].not_understood

@@ -25,7 +25,8 @@ ACTIONS: list[tuple[str, str]] = [
     ("turn_off", r"\b(turn|switch|power)\s+(off|out)\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+off\b"),
     ("go_to", r"\b(take|bring|lead|walk|guide)\s+(me|us)\s+(over\s+)?to\b"),
     ("bring", r"\b(bring|fetch|grab|deliver)\b|(?<!left )(?<!right )\bhand\b(?!\s+side)|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
-    ("take", r"\b(take|carry|move|put|place)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)(?=.*\b(to|into|onto|in|on)\b)"),
+    ("take", r"\b(take|carry|move|put|place|throw|toss|dump|chuck|drop)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)"
+             r"(?=.*\b(to|into|onto|in|on)\b)"),
     # "move the stool behind the bench", "put the cup next to the laptop": where it goes, not 'to'
     ("take", r"\b(put|place|move|set)\b(?=.*\b(next\s+to|beside|behind|under|underneath|by|near|against|"
              r"in\s+front\s+of|on\s+top\s+of)\b)"),
@@ -102,7 +103,7 @@ def split_mission(text: str, voc: Vocabulary | None = None,
 # Where a carried object goes: "to the kitchen", "over to workbench2", "into the bin"; after a
 # putting verb also "on the shelf", "next to the door" ("put the cup on the table")
 _TO = re.compile(r"\b(?:(?:over|back|across|up|down|along|round|around)\s+)?(?:to|into|onto|in\s+to|on\s+to)\b", re.I)
-_PUT_VERB = re.compile(r"\b(put|place|set|leave|drop|stand|lay|hang|move)\b", re.I)
+_PUT_VERB = re.compile(r"\b(put|place|set|leave|drop|stand|lay|hang|move|throw|toss|dump|chuck)\b", re.I)
 _PUT_AT = re.compile(r"\b(?:(?:over|back|down|up)\s+)?(?:on\s+top\s+of|next\s+to|on|onto|in|into|inside|beside|by|under|"
                      r"underneath|behind|in\s+front\s+of|near)\b", re.I)
 _DEST_DET = re.compile(r"^\s*(?:the|my|our|your|his|her|their|a|an)\s+", re.I)
