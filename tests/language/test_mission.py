@@ -77,3 +77,18 @@ def test_the_request_clause_names_the_object():
 ])
 def test_odd_times_never_crash(text, time):
     assert parse_mission(text, now=NOW).time == time
+
+
+@pytest.mark.parametrize("text, action, category, destination", [
+    ("Take the red cup to the teacher's desk.", "take", "cup", "teacher's desk"),
+    ("bring the laptop over to the sofa please", "bring", "laptop", "sofa"),
+    ("put the mug on the shelf", "take", "cup", "shelf"),
+    ("move the chair next to the window", "take", "chair", "window"),
+    ("put the cup that is on the desk in the kitchen", "take", "cup", "kitchen"),
+    ("take the cup closest to the door", "take", "cup", None),  # 'to' of a relation
+    ("take the chair to the left of the sofa", "take", "chair", None),
+    ("carry the bin into the kitchen and come back", "take", "trash can", "kitchen"),
+])
+def test_where_a_carried_thing_goes(text, action, category, destination):
+    m = parse_mission(text, now=NOW)
+    assert (m.action, m.category, m.destination) == (action, category, destination)
