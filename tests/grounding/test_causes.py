@@ -634,3 +634,16 @@ def test_throwing_into_names_where_it_goes():
     s = session_of(omap, "throw the red cup in the bin")
     assert s.candidates == ["cup1"] and s.mission.action == "take" and s.mission.destination == "bin"
     assert not s.ctx.resolutions[-1].not_understood
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the table with no laptop", ["t3"]), ("the table without a laptop", ["t3"]),
+    ("the table without a laptop on it", ["t3"]), ("the table that doesn't have a laptop on it", ["t3"]),
+    ("the table that has no cup", ["t1", "t2"]), ("the table which does not have a cup", ["t1", "t2"]),
+    ("the table with a laptop", ["t1", "t2"]), ("the table that has a cup on it", ["t3"]),
+])
+def test_having_none_is_the_negated_with(text, want):
+    omap = room(*[(f"t{k}", "table", (3.0 * k, 4, 0.375), (1.2, 0.8, 0.75)) for k in (1, 2, 3)],
+                ("lap1", "laptop", (3, 4, 0.765), (0.34, 0.25, 0.03)), ("lap2", "laptop", (6, 4, 0.765), (0.34, 0.25, 0.03)),
+                ("cup1", "cup", (9, 4, 0.8), (0.08, 0.08, 0.1)), pose=(6, 0, NORTH))
+    assert play(omap, text) == want

@@ -235,6 +235,11 @@ RELATIONS = {
     "supporting": "supports", "holding": "supports", "carrying": "supports", "with": "with",
     "that has": "with", "which has": "with", "having": "with",
     "in front of": "front_of", "before": "front_of", "ahead of": "front_of", "facing away from": "facing_away",
+    "with its back to": "facing_away", "with its back towards": "facing_away", "with the back to": "facing_away",
+    "its back to": "facing_away", "turned away from": "facing_away", "back towards": "facing_away",
+    # having none of it: read as 'with', negated by the parser ("the table without a laptop")
+    "without": "with", "doesnt have": "with", "does not have": "with", "dont have": "with", "do not have": "with",
+    "that has no": "with", "which has no": "with", "has no": "with", "have no": "with", "with no": "with",
     "in the front of": "front_of", "right in front of": "front_of", "directly in front of": "front_of",
     "just in front of": "front_of", "opposite": "opposite", "opposite to": "opposite",
     "opposite of": "opposite", "across from": "opposite", "across the room from": "opposite",
@@ -322,7 +327,8 @@ VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the r
                 "where i am", "where i stand", "where you stand"}
 NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather than", "instead of",
              "excluding", "except for", "anything but", "isnt", "arent", "nor", "never", "no",
-             "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "without"}
+             "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "doesnt", "does not", "dont",
+             "do not"}
 # Words that carry no constraint; knowing them keeps them out of "not understood".
 FILLERS = set("""
 a an the please go to get me my i im i'm we you your yours it its it's is are was were be been

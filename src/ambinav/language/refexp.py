@@ -29,6 +29,8 @@ _OPENERS = {"no", "wait", "sorry", "hmm", "uh", "um", "oh", "ok", "okay", "well"
             "the", "one", "whichever", "is", "whichevers", "that", "which", "ones"}
 _MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
+_LACKS = {"without", "doesnt have", "does not have", "dont have", "do not have", "that has no", "which has no",
+          "has no", "have no", "with no"}
 _ANY_OF = {"either", "any", "each", "some"}
 _ON_TOP = {"on top", "on the top"}
 _RIGHT_BY = {"just", "immediately", "directly", "right"}
@@ -331,6 +333,10 @@ class _Parser:
         self.q.owners.append(t.text)
 
     def on_neg(self, t: Token, i: int) -> None:
+        if self.open is not None and self.open.kind == "rel" and self.anchor is not None \
+                and not self.anchor.has_head and not self.anchor.constraints and self.prev_sig == self.open.text:
+            self.open.negated = not self.open.negated  # "that has not a cup", "near no window"
+            return
         self.neg = "no" if t.text == "no" else "not"
 
     def on_corr(self, t: Token, i: int) -> None:
@@ -519,6 +525,8 @@ class _Parser:
         c = Constraint("rel", t.value, text=t.text)
         if self.neg:
             c.negated, self.neg = True, None
+        if t.value == "with" and t.text in _LACKS:
+            c.negated = not c.negated  # "without a laptop", "the table that has no cup"
         c.trailing = t.value in _SELECTING_RELS and owner is not head and not self._relative_clause(i)
         owner.constraints.append(c)
         self.open_anchor(c)
