@@ -1,21 +1,12 @@
-"""Colour names from rendered views: pixels inside each object's box, white-balanced, named in CIELAB."""
+"""Level-1 names every object's colour it can from its own mask pixels across views: large
+objects from pixels well inside their masks, small and thin ones (a book lying flat, a cup, a
+bottle) from the pixels they have."""
 
 import math
 
-import numpy as np
 import pytest
 
-from ambinav.mapping.colors import PROTOTYPES, name_colors, name_pixels, pick_name
-
-
-def test_prototypes_name_themselves_and_colourful_parts_win():
-    names = list(PROTOTYPES)
-    rgb = np.array([PROTOTYPES[n] for n in names], np.uint8)
-    assert [names[i] for i in name_pixels(rgb)] == names
-    # a yellow chair on a black base: 30 % yellow pixels, 70 % black
-    idx = np.array([names.index("yellow")] * 30 + [names.index("black")] * 70)
-    assert pick_name(idx) == "yellow"
-    assert pick_name(np.array([names.index("gray")] * 30 + [names.index("white")] * 70)) == "white"
+from ambinav.mapping.colornames import BASIC
 
 
 @pytest.fixture(scope="module")
@@ -24,26 +15,34 @@ def rendered(tmp_path_factory):
     from ambinav.mapping.sweep import load_sweep
     from ambinav.sim.render import render_scene
 
+    def thing(i, cat, xy, color, on="table-1"):
+        return {"id": f"{cat}-{i}", "category": cat, "position": list(xy), "yaw": 0.3, "color": color, "on": on}
+
     spec = {"name": "colours", "seed": 0, "room": {"polygon": [[0, 0], [6, 0], [6, 5], [0, 5]]},
             "objects": [{"id": "chair-1", "category": "chair", "position": [4.2, 1.6], "yaw": math.pi,
                          "color": "red"},
                         {"id": "chair-2", "category": "chair", "position": [4.2, 3.4], "yaw": math.pi,
                          "color": "blue"},
-                        {"id": "sofa-1", "category": "sofa", "position": [1.0, 2.5], "yaw": 0.0,
-                         "color": "green"}],
-            "snapshot_points": [{"id": "p1", "pose": [2.5, 2.5, 0.0]}]}
+                        {"id": "sofa-1", "category": "sofa", "position": [1.0, 2.5], "yaw": 0.0, "color": "green"},
+                        {"id": "table-1", "category": "table", "position": [2.5, 3.9], "yaw": 0.0,
+                         "size": [1.2, 0.7, 0.75], "color": "white"},
+                        thing(1, "book", (2.2, 3.8), "red"), thing(1, "cup", (2.6, 3.8), "yellow"),
+                        thing(1, "bottle", (2.9, 3.9), "green")],
+            "snapshot_points": [{"id": "p1", "pose": [2.5, 2.2, 0.0]}]}
     out = tmp_path_factory.mktemp("colours")
     sweeps = [load_sweep(p) for p in render_scene(spec, out, width=160, height=120)]
-    return build_object_map(sweeps), sweeps
+    return build_object_map(sweeps), {o["id"]: o["color"] for o in spec["objects"]}
 
 
 def test_rendered_objects_get_their_colours(rendered):
-    omap, sweeps = rendered
-    for o in omap.objects:
-        o.color = None
-    assert name_colors(omap, sweeps) == len(omap.objects)
+    omap, truth = rendered
     got = {o.extra["scene_id"]: o.color for o in omap.objects}
-    assert got == {"chair-1": "red", "chair-2": "blue", "sofa-1": "green"}
-    # colours already known are kept unless asked
-    omap.objects[0].color = "pink"
-    assert name_colors(omap, sweeps) == 0 and omap.objects[0].color == "pink"
+    assert set(got) == set(truth)
+    assert got == {sid: BASIC[c] for sid, c in truth.items()}
+
+
+def test_small_and_thin_objects_are_named_too(rendered):
+    # at 160x120 their masks are a few pixels thick: eroded by the usual margin, a cup keeps none
+    omap, _ = rendered
+    small = {o.category: o.color for o in omap.objects if o.category in ("book", "cup", "bottle")}
+    assert small == {"book": "red", "cup": "yellow", "bottle": "green"}

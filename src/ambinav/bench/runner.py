@@ -144,7 +144,6 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
     if item.scene is None or item.render is None:
         raise InputError(f"item {item.id!r} names neither a map nor a scene with its render folder.")
     from ambinav.bench.generate import render_stamp, visible_ids
-    from ambinav.mapping.colors import name_colors
     from ambinav.mapping.error import TruthObject, match
     from ambinav.mapping.level1 import build_object_map
     from ambinav.mapping.sweep import load_sweep
@@ -166,7 +165,6 @@ def load_space(ds: Dataset, item: Item, cfg: RunConfig, out: Path) -> Space:
         sweeps = [load_sweep(d) for d in sweep_dirs]
         omap = build_object_map(sweeps, detector=cfg.detector, segmenter=cfg.segmenter,
                                 projection=cfg.projection)
-        name_colors(omap, sweeps, projection=cfg.projection)  # only where Level-1 gave no colour
         omap.save(cache)
     omap.extra["sweeps"] = [str(d) for d in sweep_dirs]  # for resolvers that look at the views
     truth_xy = {o.id: np.asarray(o.position, float) for o in scene.objects}

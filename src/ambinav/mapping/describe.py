@@ -84,30 +84,43 @@ def describe(objects, labels: np.ndarray, obs, px: dict, points: np.ndarray, tab
 
 def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | None]:
     """The colour word of each of m objects from the pixels ``owner`` (n,) assigns them (-1:
-    none), those at least ``ERODE`` pixels inside their mask each way (edges mix in the
-    background), scaled by their view's exposure gain. Objects marked in ``rimmed`` (m,) bool
-    (displays) count only their rim where a detection has a mask (see ``_inward``)."""
+    none), scaled by their view's exposure gain: those at least ``ERODE`` pixels inside their
+    mask each way (edges mix in the background), or, for an object with fewer than
+    ``MIN_PIXELS`` of those across all its views (a book, a cup, a far table edge on: masks a
+    few pixels thick), the least eroded that leave enough. Objects marked in ``rimmed`` (m,)
+    bool (displays) count only their rim where a detection has a mask (see ``_inward``)."""
     det_j = table["det"]
-    keep = np.zeros(len(owner), bool)
+    depth_in = np.zeros(len(owner), np.int8)  # how many pixels inside its mask each way, up to ERODE
     rgb = np.zeros((len(owner), 3), np.uint8)
     for fi, (_, view) in enumerate(flat):  # one view's masks are one stack
         sel = np.flatnonzero((owner >= 0) & (px["view"] == fi))
         if not len(sel):
             continue
         u, v = px["u"][sel], px["v"][sel]
-        ok = np.ones(len(sel), bool)
+        inward = np.full(len(sel), ERODE, np.int8)
         if masks[fi] is not None:
             stack, j = masks[fi], det_j[px["det"][sel]]
             h, w = stack.shape[1:]
-            for du, dv in ((ERODE, 0), (-ERODE, 0), (0, ERODE), (0, -ERODE)):
-                ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
+            inward[:] = 0
+            ok = np.ones(len(sel), bool)
+            for e in range(1, ERODE + 1):
+                for du, dv in ((e, 0), (-e, 0), (0, e), (0, -e)):
+                    ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
+                inward[ok] = e
             if rimmed is not None and rimmed[owner[sel]].any():
                 # a display's bezel is thinner than the erosion: its rim is measured from the outline
                 rim = rimmed[owner[sel]]
                 dist, width = _inward(stack, j, u, v, rim)
-                ok = np.where(rim, (dist > 1.0) & (dist <= 1.0 + width), ok)
-        keep[sel] = ok
+                inward = np.where(rim, np.where((dist > 1.0) & (dist <= 1.0 + width), ERODE, -1), inward)
+        depth_in[sel] = inward
         rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
+    # per object the deepest erosion that leaves MIN_PIXELS pixels (0: every mask pixel)
+    at = owner >= 0
+    level = np.zeros(m, np.int8)
+    for e in range(ERODE, 0, -1):
+        enough = np.bincount(owner[at & (depth_in >= e)], minlength=m) >= MIN_PIXELS
+        level = np.where((level == 0) & enough, e, level)
+    keep = at & (depth_in >= level[np.maximum(owner, 0)])
     own, named = owner[keep], name_pixels(rgb[keep])
     if rimmed is not None and rimmed.any():
         # casings are black, gray or white; colour on a display's rim is its picture reaching the
