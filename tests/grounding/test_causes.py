@@ -647,3 +647,13 @@ def test_having_none_is_the_negated_with(text, want):
                 ("lap1", "laptop", (3, 4, 0.765), (0.34, 0.25, 0.03)), ("lap2", "laptop", (6, 4, 0.765), (0.34, 0.25, 0.03)),
                 ("cup1", "cup", (9, 4, 0.8), (0.08, 0.08, 0.1)), pose=(6, 0, NORTH))
     assert play(omap, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool behind the bench", ["far"]), ("the stool in front of the bench", ["near"]),
+    ("the stool on the far side of the bench", ["far"]),
+])
+def test_behind_an_anchor_at_the_robots_back_is_as_seen_turned_to_it(text, want):
+    omap = room(("bench1", "bench", (0, -3, 0.45), (2.0, 0.6, 0.9)),
+                ("near", "stool", (0, -2, 0.33), (0.35, 0.35, 0.65)), ("far", "stool", (0, -4, 0.33), (0.35, 0.35, 0.65)))
+    assert play(omap, text) == want

@@ -231,13 +231,26 @@ def _viewer_depth(ix: MapIndex, P, A, sign: float):
     The anchor's footprint is measured along and across the line of sight: a long workbench seen
     side on is shallow, so a stool just past it is behind it.
     """
-    fp, lp = ix.viewer_frame(P)
-    fa, la = ix.viewer_frame(A)
+    fp, lp, fa = _sight_frame(ix, P, A)
     deep, wide = _sight_extents(ix, A)
-    ahead = sign * (fa[None] - fp[:, None]) > 0.1 + 0.5 * deep[None]
-    aligned = np.abs(lp[:, None] - la[None]) <= np.maximum(0.5, wide[None] + 0.2)
+    ahead = sign * (fa[None] - fp) > 0.1 + 0.5 * deep[None]
+    aligned = np.abs(lp) <= np.maximum(0.5, wide[None] + 0.2)
     reach = FRONT_REACH + deep[None] + ix.half[P].min(axis=1)[:, None]
-    return ahead & aligned & (np.abs(fa[None] - fp[:, None]) <= reach)
+    return ahead & aligned & (np.abs(fa[None] - fp) <= reach)
+
+
+def _sight_frame(ix: MapIndex, P, A):
+    """Each of P along and across the viewer's line of sight to each anchor: ``(p, a)`` metres
+    along, ``(p, a)`` across, and ``(a,)`` the anchors' own distances - as seen turned towards the
+    anchor, so an anchor behind the robot has its far side farther away, not nearer."""
+    v = np.array([ix.viewpoint.x, ix.viewpoint.y])
+    d = ix.xy[A] - v
+    dist = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-6)
+    u = d / dist[:, None]  # (a, 2)
+    rp = ix.xy[P] - v  # (p, 2)
+    along = rp @ u.T
+    across = rp[:, :1] * u[None, :, 1] - rp[:, 1:] * u[None, :, 0]
+    return along, across, dist
 
 
 def _sight_extents(ix: MapIndex, A):
@@ -543,10 +556,9 @@ def _across(ix: MapIndex, P, A, sign: float):
     """By A and beyond it as the viewer sees it (sign +1, 'the far side of') or before it (-1)."""
     if ix.viewpoint is None:
         raise Unsupported("there is no viewpoint, so I do not know which side of it is the far one")
-    fp, _ = ix.viewer_frame(P)
-    fa, _ = ix.viewer_frame(A)
+    fp, _, fa = _sight_frame(ix, P, A)
     by = ix.gap(P, A) <= 2 * NEAR
-    return (by & (sign * (fp[:, None] - fa[None]) > 0.1)).any(axis=1)
+    return (by & (sign * (fp - fa[None]) > 0.1)).any(axis=1)
 
 
 def far_side_of(ix: MapIndex, P, A):
