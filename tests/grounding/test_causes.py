@@ -657,3 +657,8 @@ def test_behind_an_anchor_at_the_robots_back_is_as_seen_turned_to_it(text, want)
     omap = room(("bench1", "bench", (0, -3, 0.45), (2.0, 0.6, 0.9)),
                 ("near", "stool", (0, -2, 0.33), (0.35, 0.35, 0.65)), ("far", "stool", (0, -4, 0.33), (0.35, 0.35, 0.65)))
     assert play(omap, text) == want
+
+
+def test_the_one_left_of_it_is_the_one_beside_it(workshop4):
+    # s4 is the black stool on the right; of the stools left of it s3 stands beside it, the rest far off
+    assert play(workshop4, "a stool", "the black one", "no, the one left of it") == ["s3"]

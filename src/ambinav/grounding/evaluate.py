@@ -20,7 +20,7 @@ from ambinav.language import lexicon as lx
 from ambinav.language.refexp import NP, Constraint
 
 TIE_M = 0.1  # m: distances this close count as equally close
-DIRECTIONAL_MARGIN = 3.0  # m: "the plant right of the door" is the one beside it when the next is this much farther
+DIRECTIONAL_MARGIN = 2.0  # m: "the plant right of the door" is the one beside it when the next is this much farther
 CENTRE_MARGIN = 0.25  # m: of footprints tied for closest, a middle this much nearer decides
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
 TIE_REL = 0.05  # relative: sizes this close count as equal
