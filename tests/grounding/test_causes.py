@@ -662,3 +662,20 @@ def test_behind_an_anchor_at_the_robots_back_is_as_seen_turned_to_it(text, want)
 def test_the_one_left_of_it_is_the_one_beside_it(workshop4):
     # s4 is the black stool on the right; of the stools left of it s3 stands beside it, the rest far off
     assert play(workshop4, "a stool", "the black one", "no, the one left of it") == ["s3"]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the potted plant next to the door on its right", ["plant1"]),
+    ("the armchair situated over there on the right", ["arm3"]),
+    ("the armchair farthest away", ["arm1", "arm4"]), ("the armchair on the right farthest away", ["arm4"]),
+    ("the armchair directly opposite the door", ["arm1", "arm2", "arm3", "arm4"]),  # nothing is: all kept
+])
+def test_more_ways_of_saying_it(lounge4, text, want):
+    assert play(lounge4, text) == want
+
+
+def test_a_cart_with_a_suitcase_next_to_it():
+    omap = room(("cart1", "luggage cart", (0, 3, 0.9), (1.0, 0.6, 1.8)), ("cart2", "luggage cart", (4, 3, 0.9), (1.0, 0.6, 1.8)),
+                ("case1", "suitcase", (4, 3.7, 0.35), (0.45, 0.25, 0.7)))
+    assert play(omap, "the luggage cart with a suitcase next to it") == ["cart2"]
+    assert play(omap, "the luggage cart without a suitcase next to it") == ["cart1"]

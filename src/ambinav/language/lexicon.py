@@ -199,7 +199,8 @@ SUPERLATIVES = {
     "shortest": ("height", -1), "longest": ("length", 1), "widest": ("width", 1),
     "narrowest": ("width", -1),
     "closest": ("distance", -1), "nearest": ("distance", -1), "farthest": ("distance", 1),
-    "furthest": ("distance", 1), "most distant": ("distance", 1),
+    "furthest": ("distance", 1), "most distant": ("distance", 1), "farthest away": ("distance", 1),
+    "furthest away": ("distance", 1), "farther away": ("distance", 1), "further away": ("distance", 1),
     # comparatives pick one of two the same way ("the one nearer the window")
     "nearer": ("distance", -1), "closer": ("distance", -1), "farther": ("distance", 1),
     "further": ("distance", 1), "far": ("distance", 1),
@@ -235,6 +236,12 @@ RELATIONS = {
     "supporting": "supports", "holding": "supports", "carrying": "supports", "with": "with",
     "that has": "with", "which has": "with", "having": "with",
     "in front of": "front_of", "before": "front_of", "ahead of": "front_of", "facing away from": "facing_away",
+    "that faces away from": "facing_away", "which faces away from": "facing_away", "faces away from": "facing_away",
+    "that is facing away from": "facing_away", "directly opposite": "opposite", "right opposite": "opposite",
+    "directly across from": "opposite", "straight across from": "opposite", "over by": "near", "over near": "near",
+    "over next to": "near", "over at": "near",
+    "on its left": "left_side_of", "to its left": "left_side_of", "at its left": "left_side_of",
+    "on its right": "right_side_of", "to its right": "right_side_of", "at its right": "right_side_of",
     "with its back to": "facing_away", "with its back towards": "facing_away", "with the back to": "facing_away",
     "its back to": "facing_away", "turned away from": "facing_away", "back towards": "facing_away",
     # having none of it: read as 'with', negated by the parser ("the table without a laptop")
@@ -354,6 +361,7 @@ wait oops whoops sorry, excuse pardon hang mistake my bad immediately directly
 mind heading headed sit sitting wanna gonna gotta lemme kindly quickly slowly carefully
 clean wipe open close shut switch turn check inspect examine tidy bring fetch deliver give hand
 mr mrs ms miss dr prof professor mister throw toss dump chuck drop leave lay hang
+situated mounted hanging hung installed attached parked
 """.split())
 CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other": "other",
                "other one": "other", "the others": "other", "the other ones": "other",

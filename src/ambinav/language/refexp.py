@@ -492,6 +492,14 @@ class _Parser:
 
     def on_rel(self, t: Token, i: int) -> None:
         head = self.head
+        if "its" in t.text.split() and self.last_anchor is not None and head.has_head:
+            # "the plant next to the door, on its left": the plant, left of the door just named
+            c = Constraint("rel", t.value, anchors=[NP(pronoun=True, ref=self.last_anchor)], text=t.text)
+            if self.neg:
+                c.negated, self.neg = True, None
+            head.constraints.append(c)
+            self.anchor, self.open = None, None
+            return
         if not head.has_head and not self.pending and self.anchor is None and " " not in t.text \
                 and t.text in _WEAK_PREPOSITIONS:
             if not (self.followup and self._opens(i)):
@@ -779,3 +787,8 @@ def _rewrite_with(np: NP) -> None:
                 if ic.kind == "rel" and ic.value in ("on", "above") and bare:
                     inner.constraints.remove(ic)
                     c.value = "supports"
+                elif ic.kind == "rel" and ic.value in ("near", "under", "below") and ic.anchors \
+                        and ic.anchors[0].pronoun and c.value == "with":
+                    # "the cart with a suitcase next to it", "the table with a bag under it"
+                    inner.constraints.remove(ic)
+                    c.value = _INVERSE[ic.value]

@@ -166,6 +166,8 @@ class Vocabulary:
     def _lookup(self, p: str, n: int) -> Token | None:
         if p == ",":
             return Token("comma", p)
+        if p in _POINTING:
+            return Token("filler", p)  # "the chair over there": pointing, which the robot cannot see
         if _norm_id(p) in self.ids and (n == 1 or re.search(r"\d", p)):
             return Token("id", p, self.ids[_norm_id(p)])
         if p in lx.CORRECTIONS:
@@ -232,6 +234,9 @@ class Vocabulary:
         elif p in lx.NUMBERS:
             return Token("num", p, lx.NUMBERS[p])
         return None
+
+
+_POINTING = {"over there", "over here", "right there", "down there", "up there", "out there"}
 
 
 def _add_style(styles: dict[str, str], value: str) -> None:
