@@ -87,12 +87,13 @@ def backproject(u, v, depth, view, cams: Cameras, model: str = "pinhole") -> np.
     if np.any(view[1:] < view[:-1]):
         order = np.argsort(view, kind="stable")
         u, v, depth, view = u[order], v[order], depth[order], view[order]
-    bounds = np.flatnonzero(np.diff(view)) + 1
-    starts = np.concatenate([[0], bounds])
-    ends = np.concatenate([bounds, [n]])
+    # where each view's run starts: a search over the few view ids, not a pass over the points
+    ids = np.arange(int(view[0]), int(view[-1]) + 2)
+    edges = np.searchsorted(view, ids).tolist()
     fn = _pinhole if model == "pinhole" else _paper
-    for s, e in zip(starts.tolist(), ends.tolist(), strict=True):
-        fn(u[s:e], v[s:e], depth[s:e], int(view[s]), cams, out[s:e])
+    for i, s, e in zip(ids[:-1].tolist(), edges[:-1], edges[1:], strict=True):
+        if e > s:
+            fn(u[s:e], v[s:e], depth[s:e], i, cams, out[s:e])
     if order is not None:
         back = np.empty_like(out)
         back[order] = out
@@ -132,7 +133,7 @@ def project_points(xyz, cams: Cameras, i: int | None = None) -> tuple[np.ndarray
     views = np.arange(len(cams)) if i is None else np.array([i])
     T_cam_map = np.linalg.inv(cams.T_map_cam[views])  # (v, 4, 4)
     flat = xyz.reshape(-1, 3)
-    p = np.einsum("vij,nj->vni", T_cam_map[:, :3, :3], flat) + T_cam_map[:, None, :3, 3]  # (v, n, 3)
+    p = flat @ T_cam_map[:, :3, :3].transpose(0, 2, 1) + T_cam_map[:, None, :3, 3]  # (v, n, 3)
     z = p[..., 2]
     K = cams.K[views]
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -151,7 +151,7 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     # flat pixel indices: one 1-D lookup per image is much cheaper than (row, column) indexing
     lin_in, lin_out = r_in * W + c_in, r_out * W + c_out
     bounds = np.flatnonzero(np.diff(view)) + 1
-    for a, b in zip(np.r_[0, bounds].tolist(), np.r_[bounds, n].tolist(), strict=True):
+    for a, b in zip([0, *bounds.tolist()], [*bounds.tolist(), n], strict=True):
         fi, sel = int(view[a]), slice(a, b)
         d = depths[fi]
         if d is None:
@@ -283,9 +283,10 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     yaw = np.where(half, yaw - np.pi, yaw)
     ox_lo, ox_hi, oy_lo, oy_hi = (np.where(half, -ox_hi, ox_lo), np.where(half, -ox_lo, ox_hi),
                                   np.where(half, -oy_hi, oy_lo), np.where(half, -oy_lo, oy_hi))
-    axes = np.stack([np.c_[np.cos(yaw), np.sin(yaw)], np.c_[-np.sin(yaw), np.cos(yaw)]], axis=1)  # (n, 2, 2)
-    corners = np.stack([np.c_[ox_hi, oy_hi], np.c_[ox_lo, oy_hi], np.c_[ox_lo, oy_lo], np.c_[ox_hi, oy_lo]], 1)
-    out["visible"] = cam[:, None, :2] + np.einsum("nck,nkj->ncj", corners, axes)
+    cos, sin = np.cos(yaw), np.sin(yaw)
+    axes = np.stack([np.column_stack([cos, sin]), np.column_stack([-sin, cos])], axis=1)  # (n, 2, 2)
+    corners = np.stack([np.stack([ox_hi, ox_lo, ox_lo, ox_hi], 1), np.stack([oy_hi, oy_hi, oy_lo, oy_lo], 1)], 2)
+    out["visible"] = cam[:, None, :2] + corners @ axes
     out["yaw"] = yaw
     if estimator == "mean":
         lo_q, hi_q = _row_quantiles(np.stack([X, Y, Z]), keep, nk, (0.02, 0.98))
@@ -293,7 +294,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
             out["center"][:, k] = np.where(keep, A, 0).sum(axis=1) / safe
         out["size"] = np.maximum(hi_q - lo_q, 0.02).T.copy()
         return out
-    seen = np.c_[ox_hi - ox_lo, oy_hi - oy_lo]
+    seen = np.column_stack([ox_hi - ox_lo, oy_hi - oy_lo])
     rel = yaw - np.arctan2(ray[:, 1], ray[:, 0])
     c, s_ = np.abs(np.cos(rel)), np.abs(np.sin(rel))
     # Looking down on its top from in front, the camera sees the whole footprint of a table or
@@ -321,8 +322,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # Grow the seen extents to the footprint: into the unseen depth behind the visible surface,
     # or out of the image side that cuts the object; evenly where the near edge is hidden (a
     # chair behind a table) or both sides are cut.
-    far = np.einsum("nkj,nj->nk", axes, ray)
-    side = np.einsum("nkj,nj->nk", axes, perp)
+    far = (axes @ ray[:, :, None])[..., 0]
+    side = (axes @ perp[:, :, None])[..., 0]
     lateral = np.abs(side) > np.abs(far)
     one_side = (cuts["left"] != cuts["right"])[:, None]
     toward = np.where(far >= 0, 1.0, -1.0)
@@ -330,10 +331,10 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     toward = np.where(lateral, 0.0, toward)
     out_of = np.where(side >= 0, 1.0, -1.0) * np.where(cuts["left"], 1.0, -1.0)[:, None]
     toward = np.where(lateral & one_side, out_of, toward)
-    lo, hi = np.c_[ox_lo, oy_lo], np.c_[ox_hi, oy_hi]
+    lo, hi = np.column_stack([ox_lo, oy_lo]), np.column_stack([ox_hi, oy_hi])
     grow = np.maximum(dims - (hi - lo), 0.0)
     mid = (lo + hi) / 2 + toward * grow / 2  # (n, 2) centre in the own axes, camera at 0
-    xy = cam[:, :2] + np.einsum("nk,nkj->nj", mid, axes)
+    xy = cam[:, :2] + (mid[:, None, :] @ axes)[:, 0]
     ph = prior0[:, 2]
     bottom = np.where(has_prior & cuts["bottom"], np.maximum(0.0, np.minimum(bottom, top - ph)), bottom)
     top = np.where(has_prior & cuts["top"], np.maximum(top, bottom + ph), top)
@@ -341,7 +342,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     h = np.maximum(top - bottom, 0.02)
     dims = np.maximum(dims, 0.02)
     out["whole"] = whole
-    out.update(center=np.c_[xy, bottom + h / 2], size=np.c_[dims, h], yaw=yaw)
+    out.update(center=np.column_stack([xy, bottom + h / 2]), size=np.column_stack([dims, h]), yaw=yaw)
     return out
 
 
@@ -354,7 +355,7 @@ def _square_turn(turn, has_prior, prior, yaw, ex, ey, ray, across, sideways, nea
     if not square.any():
         return turn
     area = []
-    for q, seen in ((0.0, np.c_[ex, ey]), (np.pi / 2, np.c_[ey, ex])):
+    for q, seen in ((0.0, np.column_stack([ex, ey])), (np.pi / 2, np.column_stack([ey, ex]))):
         rel = yaw + q - np.arctan2(ray[:, 1], ray[:, 0])
         wide = prior[:, 0] * np.abs(np.sin(rel)) + prior[:, 1] * np.abs(np.cos(rel))
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -518,7 +519,7 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     center = np.stack([np.bincount(labels, w * obs.center[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
     size = np.stack([np.bincount(labels, w * obs.size[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
     order = np.lexsort((-w, labels))
-    first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]] if m else order
+    first = order[np.concatenate([[True], labels[order][1:] != labels[order][:-1]])] if m else order
     yaw = obs.yaw[first].astype(float)
     score = np.full(m, -np.inf)
     np.maximum.at(score, labels, obs.score)

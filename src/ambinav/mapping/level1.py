@@ -159,7 +159,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     # (row, column) indexing: one view's pixels are contiguous.
     z = np.zeros(len(flat_px), np.float32)
     inst = np.zeros(len(flat_px), np.int64)
-    pstart = np.r_[0, np.cumsum(counts)]
+    pstart = np.concatenate([[0], np.cumsum(counts)])
     dstart = np.searchsorted(fis, usable + [len(flat)])
     for fi, a, b in zip(usable, pstart[dstart[:-1]].tolist(), pstart[dstart[1:]].tolist(), strict=True):
         view = flat[fi][1]
@@ -168,17 +168,19 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
             inst[a:b] = take_flat(view.instances, flat_px[a:b])
     # The readings kept are those with a value (not 0, NaN, negative, inf or out of range).
     ok = (z > 0) & (z < MAX_RANGE)
-    cand = np.repeat(np.arange(len(fis)), counts)
-    placed = np.bincount(cand[ok], minlength=len(fis)) > 0
+    n_ok = np.concatenate([[0], np.cumsum(ok)])[pstart]
+    placed = np.diff(n_ok) > 0
     for i in np.flatnonzero(sampled & ~placed).tolist():
         say(i, "no valid depth in its mask.")
     pf, pj = fis[placed].tolist(), js[placed].tolist()
     table = {"view": fis[placed], "det": js[placed], "bbox": xyxy[placed],
              "category": np.array([str(flat_dets[f].category[j]) for f, j in zip(pf, pj, strict=True)], object),
              "score": np.array([flat_dets[f].score[j] for f, j in zip(pf, pj, strict=True)], float)}
-    cand = cand[ok]
-    keep, w = flat_px[ok], hw[cand, 1]
-    px = {"u": (keep % w).astype(np.int32), "v": (keep // w).astype(np.int32), "z": z[ok],
+    cand = np.repeat(np.arange(len(fis)), counts)[ok]
+    keep = flat_px[ok]
+    widths = np.unique(hw[:, 1])
+    v, u = np.divmod(keep, widths[0] if len(widths) == 1 else hw[cand, 1])
+    px = {"u": u.astype(np.int32), "v": v.astype(np.int32), "z": z[ok],
           "view": fis[cand].astype(np.int32), "det": (np.cumsum(placed) - 1)[cand].astype(np.int32),
           "inst": inst[ok]}
     return px, table, depths
@@ -204,10 +206,10 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
         stride = np.maximum(stride, np.ceil(np.sqrt(np.prod(hi - lo, axis=1) / max_points)).astype(int))
     first = -(-lo // stride[:, None]) * stride[:, None]
     sampled = ((hi - lo) >= 2).all(axis=1)
-    out, counts = [], np.zeros(n, int)
+    out, counts, lattice = [], np.zeros(n, int), np.zeros((n, 3), int)  # lattice: columns, stride, origin
     rows = np.flatnonzero(sampled)
-    for i, (a0, b0, a1, b1, cs, rs, k, w) in zip(rows.tolist(), np.c_[lo, hi, first, stride, hw[:, 1]][rows].tolist(),
-                                                  strict=True):
+    boxes = np.column_stack([lo, hi, first, stride, hw[:, 1]])[rows].tolist()
+    for i, (a0, b0, a1, b1, cs, rs, k, w) in zip(rows.tolist(), boxes, strict=True):
         mask, j = masks[i], int(js[i])
         if mask is None:
             nc = (a1 - cs + k - 1) // k
@@ -221,18 +223,23 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
                 k2 = max(min_stride, -(-k // 2), math.ceil(math.sqrt(found * k * k / max_points)))
                 if k2 < k:
                     k, rs, cs = k2, -(-b0 // k2) * k2, -(-a0 // k2) * k2
-            lattice = mask[j, rs:b1:k, cs:a1:k]
-            nc = lattice.shape[1]
-            idx = np.flatnonzero(np.ascontiguousarray(lattice))  # 1-D: far faster than a 2-D nonzero
-        # In place, the flat image index of lattice index idx = r nc + c: (r k + rs) w + c k + cs.
-        rr = idx // nc
-        rr *= w - nc
-        rr += idx
-        rr *= k
-        rr += rs * w + cs
-        out.append(rr)
-        counts[i] = len(rr)
-    return (np.concatenate(out) if out else np.zeros(0, int)), counts, sampled
+            grid = mask[j, rs:b1:k, cs:a1:k]
+            nc = grid.shape[1]
+            idx = np.flatnonzero(np.ascontiguousarray(grid))  # 1-D: far faster than a 2-D nonzero
+        out.append(idx)
+        counts[i] = len(idx)
+        lattice[i] = nc, k, rs * w + cs
+    if not out:
+        return np.zeros(0, int), counts, sampled
+    # The flat image index of lattice index idx = r nc + c is (r k + rs) w + c k + cs, for all at once.
+    idx = np.concatenate(out)
+    nc, k, origin = (np.repeat(c, counts) for c in lattice.T)
+    flat = idx // nc
+    flat *= np.repeat(hw[:, 1], counts) - nc
+    flat += idx
+    flat *= k
+    flat += origin
+    return flat, counts, sampled
 
 
 def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection, warnings):
@@ -286,12 +293,15 @@ def _prior_or_nan(category: str) -> np.ndarray:
 
 
 def _height_fn(cams: Cameras):
-    """Map heights of pixels (u, v) with z-depth z in views ``view`` (the pinhole model's third row)."""
-    K, R, t = cams.K, cams.T_map_cam[:, 2, :3], cams.T_map_cam[:, 2, 3]
+    """Map heights of pixels (u, v) with z-depth z in views ``view`` (the pinhole model's third
+    row): per view a plane in (u, v) scaled by z, ``z (a_u u + a_v v + a_0) + t``."""
+    fx, fy, cx, cy = cams.K.T
+    R, t = cams.T_map_cam[:, 2, :3], cams.T_map_cam[:, 2, 3]
+    coef = np.stack([R[:, 0] / fx, R[:, 1] / fy, R[:, 2] + R[:, 0] * (0.5 - cx) / fx + R[:, 1] * (0.5 - cy) / fy, t])
 
     def height(u, v, z, view):
-        fx, fy, cx, cy = K[view].T
-        return (R[view, 0] * (u + 0.5 - cx) / fx + R[view, 1] * (v + 0.5 - cy) / fy + R[view, 2]) * z + t[view]
+        a_u, a_v, a_0, t_ = coef[:, view]
+        return (a_u * u + a_v * v + a_0) * z + t_
     return height
 
 
