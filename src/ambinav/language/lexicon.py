@@ -361,7 +361,7 @@ wait oops whoops sorry, excuse pardon hang mistake my bad immediately directly
 mind heading headed sit sitting wanna gonna gotta lemme kindly quickly slowly carefully
 clean wipe open close shut switch turn check inspect examine tidy bring fetch deliver give hand
 mr mrs ms miss dr prof professor mister throw toss dump chuck drop leave lay hang
-situated mounted hanging hung installed attached parked
+situated mounted hanging hung installed attached parked leaning propped
 """.split())
 CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other": "other",
                "other one": "other", "the others": "other", "the other ones": "other",
