@@ -82,8 +82,9 @@ class MapResolver:
         if is_mostly_foreign(stripped):
             return self._unchanged(ix, keep, "I only understand English; please say it in English, "
                                              "like 'the chair by the window'.", [stripped[:40]])
-        # a dialogue whose earlier turns left nothing (an empty line, emoji, "the piano") starts now
-        first = cur is None or not cur
+        # None before the first turn; [] when the earlier turns left nothing (an empty line, emoji,
+        # "the piano"): either way the dialogue starts now
+        first = not cur
         mission = None
         body = stripped
         if first:
