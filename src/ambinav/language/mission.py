@@ -5,7 +5,9 @@
     ('take', 'cup', 'on the table', 'kitchen', 'at 3 pm')
 
 Times go through dateparser ("in ten minutes", "tomorrow morning", "at 3 pm"); the object's
-category through the synonym table ("seat" -> chair, "bin" -> trash can).
+category through the synonym table ("seat" -> chair, "bin" -> trash can). Where a carried thing
+goes ("to workbench2", "over to the teacher's desk", "put it on the shelf") is the destination,
+cut from the text that describes the object (``find_destination``).
 """
 
 from __future__ import annotations

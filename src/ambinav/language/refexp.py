@@ -6,7 +6,10 @@
 
 The parser is a tolerant left-to-right chunker, not a grammar: fillers are skipped, unknown
 words are collected (they lower the confidence), relations attach to the nearest noun phrase
-before them (right attachment) until "and" or a comma sends them back to the target.
+before them (right attachment) until "and" or a comma sends them back to the target. A turn
+that takes back its first words ("by the laptop... no, I mean the green one") is read from
+the words after; "X or Y" keeps Y in ``Query.alternatives``; an owner ("the teacher's desk")
+reads as 'the' and is listed in ``Query.owners``.
 """
 
 from __future__ import annotations
