@@ -679,3 +679,18 @@ def test_a_cart_with_a_suitcase_next_to_it():
                 ("case1", "suitcase", (4, 3.7, 0.35), (0.45, 0.25, 0.7)))
     assert play(omap, "the luggage cart with a suitcase next to it") == ["cart2"]
     assert play(omap, "the luggage cart without a suitcase next to it") == ["cart1"]
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("an armchair", "no the red one"), ["arm1", "arm2"]),  # a transcript: no comma after 'no'
+    (("an armchair", "the one on the right", "never mind, the one on the left"), ["arm2"]),
+    (("an armchair", "never mind the one on the left"), ["arm2"]),
+    (("an armchair", "forget it, the two on the right"), ["arm3", "arm4"]),
+    (("the armchair on the right no the one on the left",), ["arm2"]),
+    (("an armchair", "the one on the right scratch that the one on the left"), ["arm2"]),
+])
+def test_turning_an_answer_down_without_punctuation(turns, want):
+    omap = room(*[(f"arm{k}", "armchair", (x, y, 0.45), (0.8, 0.8, 0.9), {"color": c})
+                  for k, (x, y, c) in enumerate([(-3, 6, "red"), (-2, 3, "red"), (2, 3, "green"), (3, 6, "beige")],
+                                                start=1)], pose=(0, 0.5, NORTH))
+    assert play(omap, *turns) == want

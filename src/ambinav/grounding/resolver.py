@@ -313,7 +313,8 @@ def _same_attribute(old, new) -> bool:
     return old.selects and new.selects
 
 
-_CORRECTED = re.compile(r"^(sorry|oops|whoops|actually|rather|my bad|i meant|i mean|no|wait|hmm no)\b")
+_CORRECTED = re.compile(r"^(sorry|oops|whoops|actually|rather|my bad|i meant|i mean|no|wait|hmm no|never ?mind|"
+                        r"forget (it|that)|scratch that)\b")
 
 
 def _sounds_corrected(text: str) -> bool:

@@ -335,7 +335,9 @@ VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the r
 NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather than", "instead of",
              "excluding", "except for", "anything but", "isnt", "arent", "nor", "never", "no",
              "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "doesnt", "does not", "dont",
-             "do not"}
+             "do not", "never mind", "nevermind", "forget it", "forget that", "scratch that"}
+# Said first, they turn the last answer down rather than negate what follows ("never mind, the red one")
+INTERJECTIONS = {"never mind", "nevermind", "forget it", "forget that", "scratch that"}
 # Words that carry no constraint; knowing them keeps them out of "not understood".
 FILLERS = set("""
 a an the please go to get me my i im i'm we you your yours it its it's is are was were be been

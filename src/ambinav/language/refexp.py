@@ -34,6 +34,8 @@ _MODIFIERS = ("color", "adj", "style")
 _POS_PREPS = {"on": "on", "at": "near", "in": "in", "by": "near"}
 _LACKS = {"without", "doesnt have", "does not have", "dont have", "do not have", "that has no", "which has no",
           "has no", "have no", "with no"}
+_AFTER_NO = {"the", "a", "an", "this", "that", "its", "it", "i", "wait", "sorry", "actually", "not", "no", "one",
+             "thats", "im", "rather", "instead", "make"}
 _ANY_OF = {"either", "any", "each", "some"}
 _ON_TOP = {"on top", "on the top"}
 _RIGHT_BY = {"just", "immediately", "directly", "right"}
@@ -185,7 +187,7 @@ def _either_parse(text: str, voc: Vocabulary, followup: bool) -> Query | None:
 
 # A speaker taking back what they just said inside one turn ("the one by the laptop... no, I mean
 # the green one"): a strong marker anywhere after some words, a weak one only after a pause mark
-_STRONG_BACK = r"no[\s,.!]+wait|no[\s,.!]+i\s+mean[t]?|no[\s,.!]+sorry|sorry[\s,.!]+i\s+mean[t]?|i\s+mean[t]?|" \
+_STRONG_BACK = r"no(?=\s+(?:the|a|an|that|this|its)\s)|never\s*mind|forget\s+that|forget\s+it|no[\s,.!]+wait|no[\s,.!]+i\s+mean[t]?|no[\s,.!]+sorry|sorry[\s,.!]+i\s+mean[t]?|i\s+mean[t]?|" \
     r"or\s+rather|scratch\s+that|make\s+that|actually[\s,.!]+no|oops|whoops|my\s+bad"
 _TAKEN_BACK = re.compile(rf"(?:[.,;:!?\u2026\u2014-]+\s*|\s+)(?:{_STRONG_BACK})\b[\s,.!]*"
                          r"|(?:\.\.+|[,;:!?\u2026\u2014]|\s-)\s*(?:no|wait|sorry|actually|rather)\b[\s,.!]*", re.I)
@@ -336,6 +338,13 @@ class _Parser:
         self.q.owners.append(t.text)
 
     def on_neg(self, t: Token, i: int) -> None:
+        nxt = self.toks[i + 1].text if i + 1 < len(self.toks) else ""
+        opening = not self.head.constraints and not self.pending and self.anchor is None and not self.head.has_head
+        if opening and (t.text in lx.INTERJECTIONS or t.text == "no" and nxt in _AFTER_NO):
+            # "no the beige one" (a transcript has no comma), "never mind, the green one": the
+            # speaker turns the last answer down; nothing here is negated
+            self.q.leading_no = True
+            return
         if self.open is not None and self.open.kind == "rel" and self.anchor is not None \
                 and not self.anchor.has_head and not self.anchor.constraints and self.prev_sig == self.open.text:
             self.open.negated = not self.open.negated  # "that has not a cup", "near no window"
