@@ -128,28 +128,31 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     t = (np.arange(lines) + 0.5) / lines
     rows = (y1[:, None] + t * (y2 - y1)[:, None]).astype(int)[:, :, None]  # (n, K, 1)
     cols = (x1[:, None] + t * (x2 - x1)[:, None]).astype(int)[:, :, None]
-    k_in, k_out = np.arange(band), np.arange(1, band + 1)
-    c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, K, band)
-    # (4 sides, n, K, band) pixel rows and columns just inside and just outside each side
-    r_in = np.stack(np.broadcast_arrays(rows, rows, c(y1) + k_in, c(y2) - 1 - k_in))
-    c_in = np.stack(np.broadcast_arrays(c(x1) + k_in, c(x2) - 1 - k_in, cols, cols))
-    r_out = np.stack(np.broadcast_arrays(rows, rows, c(y1) - k_out, c(y2) - 1 + k_out))
-    c_out = np.stack(np.broadcast_arrays(c(x1) - k_out, c(x2) - 1 + k_out, cols, cols))
     order = np.argsort(view, kind="stable")  # one view's boxes as one slice (usually already so)
     if np.any(order != np.arange(n)):
         inv = np.argsort(order)
         return {k: v[inv] for k, v in find_cuts(depths, masks, boxes[order], view[order], det[order],
                                                  np.asarray(z_near)[order], height_of, band, lines,
                                                  margin, share).items()}
-    H, W = h[None, :, None, None], w[None, :, None, None]
-    r_in, c_in = np.clip(r_in, 0, H - 1), np.clip(c_in, 0, W - 1)
-    outside = (r_out < 0) | (r_out >= H) | (c_out < 0) | (c_out >= W)
-    r_out, c_out = np.clip(r_out, 0, H - 1), np.clip(c_out, 0, W - 1)
-    zi = np.full(r_in.shape, np.nan, np.float32)
-    zo = np.full(r_in.shape, np.nan, np.float32)
-    mi = np.ones(r_in.shape, bool)
-    # flat pixel indices: one 1-D lookup per image is much cheaper than (row, column) indexing
-    lin_in, lin_out = r_in * W + c_in, r_out * W + c_out
+    k_in = np.arange(band)
+    c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, K, band)
+    H, W = c(h), c(w)
+    # Per side, the rows and columns just inside and just outside it: one of them (n, K, 1)
+    # along the side, the other (n, 1, band) across it; clipped before they broadcast.
+    inside = [(rows, c(x1) + k_in), (rows, c(x2) - 1 - k_in), (c(y1) + k_in, cols), (c(y2) - 1 - k_in, cols)]
+    beyond = [(rows, c(x1) - 1 - k_in), (rows, c(x2) + k_in), (c(y1) - 1 - k_in, cols), (c(y2) + k_in, cols)]
+    shape4 = (4, n, lines, band)
+    clip = lambda a, hi: np.minimum(np.maximum(a, 0), hi - 1)  # noqa: E731 - np.clip is slow on small arrays
+    lin_in = np.stack([clip(r, H) * W + clip(q, W) for r, q in inside])  # (4, n, K, band)
+    lin_out = np.stack([clip(r, H) * W + clip(q, W) for r, q in beyond])
+    # only the coordinate across a side can leave the image (the lines along it lie in the box)
+    outside = np.stack([np.broadcast_to(a, shape4[1:]) for a in (beyond[0][1] < 0, beyond[1][1] >= W,
+                                                                 beyond[2][0] < 0, beyond[3][0] >= H)])
+    r_out = np.broadcast_to(clip(beyond[3][0], H), shape4[1:])  # the bottom's, for the floor test
+    c_out = np.broadcast_to(clip(beyond[3][1], W), shape4[1:])
+    zi = np.full(shape4, np.nan, np.float32)
+    zo = np.full(shape4, np.nan, np.float32)
+    mi = np.ones(shape4, bool)
     bounds = np.flatnonzero(np.diff(view)) + 1
     for a, b in zip([0, *bounds.tolist()], [*bounds.tolist(), n], strict=True):
         fi, sel = int(view[a]), slice(a, b)
@@ -172,9 +175,8 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     edge = np.where(no_mask[None, :, None], np.asarray(z_near, np.float32)[None, :, None], edge)
     near = (zo > 0) & (zo < edge[..., None] - margin)  # False for NaN (no reading) too
     if height_of is not None and near[3].any():  # only below an object is the floor nearer
-        idx = np.nonzero(near[3])
-        above = height_of(c_out[3][idx], r_out[3][idx], zo[3][idx], view[idx[0]]) > FLOOR_CUT + 0.03
-        near[3][tuple(i[~above] for i in idx)] = False
+        with np.errstate(invalid="ignore"):
+            near[3] &= height_of(c_out, r_out, zo[3], c(view)) > FLOOR_CUT + 0.03
     reach = np.isfinite(edge)
     hit = near[..., 0]
     for k in range(1, band):
@@ -459,7 +461,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     grown = obs.size[:, :2] + 2 * obs.tol[:, None]
     fps = footprints(obs.center, grown, obs.yaw).astype(np.float32)
     # Pairs that could be one object at all: same category, footprints' circles touch.
-    dist = np.linalg.norm(obs.center[:, None, :2] - obs.center[None, :, :2], axis=2)
+    dist = np.hypot(obs.center[:, None, 0] - obs.center[None, :, 0], obs.center[:, None, 1] - obs.center[None, :, 1])
     gap = dist - obs.tol[:, None] - obs.tol[None, :]
     radius = np.hypot(obs.size[:, 0], obs.size[:, 1])
     side = obs.size[:, :2].min(axis=1)

@@ -168,8 +168,10 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
             inst[a:b] = take_flat(view.instances, flat_px[a:b])
     # The readings kept are those with a value (not 0, NaN, negative, inf or out of range).
     ok = (z > 0) & (z < MAX_RANGE)
-    n_ok = np.concatenate([[0], np.cumsum(ok)])[pstart]
-    placed = np.diff(n_ok) > 0
+    placed = np.zeros(len(fis), bool)  # a detection with a valid reading
+    filled = counts > 0
+    if filled.any():
+        placed[filled] = np.logical_or.reduceat(ok, pstart[:-1][filled])
     for i in np.flatnonzero(sampled & ~placed).tolist():
         say(i, "no valid depth in its mask.")
     pf, pj = fis[placed].tolist(), js[placed].tolist()
@@ -179,8 +181,8 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     cand = np.repeat(np.arange(len(fis)), counts)[ok]
     keep = flat_px[ok]
     widths = np.unique(hw[:, 1])
-    v, u = np.divmod(keep, widths[0] if len(widths) == 1 else hw[cand, 1])
-    px = {"u": u.astype(np.int32), "v": v.astype(np.int32), "z": z[ok],
+    v, u = np.divmod(keep.astype(np.int32), np.int32(widths[0]) if len(widths) == 1 else hw[cand, 1].astype(np.int32))
+    px = {"u": u, "v": v, "z": z[ok],
           "view": fis[cand].astype(np.int32), "det": (np.cumsum(placed) - 1)[cand].astype(np.int32),
           "inst": inst[ok]}
     return px, table, depths
