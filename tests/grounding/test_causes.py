@@ -694,3 +694,9 @@ def test_turning_an_answer_down_without_punctuation(turns, want):
                   for k, (x, y, c) in enumerate([(-3, 6, "red"), (-2, 3, "red"), (2, 3, "green"), (3, 6, "beige")],
                                                 start=1)], pose=(0, 0.5, NORTH))
     assert play(omap, *turns) == want
+
+
+def test_an_owner_without_its_apostrophe(school):
+    # speech transcripts drop the apostrophe: "the teachers desk"
+    assert play(school, "the whiteboard closest to the teachers desk") == ["wb2"]
+    assert play(school, "the cup on the teachers desk") == ["cupA"]

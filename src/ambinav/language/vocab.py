@@ -116,6 +116,10 @@ class Vocabulary:
                 tok = Token("poss", said[i])
             out.append(tok)
             i += n
+        for k in range(len(out) - 2, -1, -1):
+            if out[k].kind == "unknown" and out[k].text.endswith("s") and len(out[k].text) > 3 \
+                    and out[k + 1].kind == "cat" and k > 0 and out[k - 1].text in ("the", "my", "our", "your"):
+                out[k] = Token("poss", out[k].text)  # "the teachers desk": a transcript drops the apostrophe
         for k in range(len(out) - 1, 0, -1):
             if out[k].kind == "poss" and out[k - 1].kind == "unknown":
                 out[k - 1] = Token("poss", out[k - 1].text)  # "John Smith's": the whole name owns it
