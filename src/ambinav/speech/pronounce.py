@@ -21,15 +21,40 @@ def model_dir() -> Path:
 
 
 @functools.lru_cache(maxsize=1)
-def cmudict() -> dict[str, str]:
-    table: dict[str, str] = {}
+def cmudict_variants() -> dict[str, list[str]]:
+    """Every CMUdict pronunciation of a word, the main one first ("the": DH AH, DH IY, DH IH)."""
+    table: dict[str, list[str]] = {}
     with open(model_dir() / "cmudict-en-us.dict", encoding="utf-8") as f:
         for line in f:
             word, _, phones = line.strip().partition(" ")
-            if "(" in word:  # alternative pronunciations: keep the first
-                continue
-            table.setdefault(word, phones)
+            table.setdefault(word.split("(")[0], []).append(phones.strip())
     return table
+
+
+@functools.lru_cache(maxsize=1)
+def cmudict() -> dict[str, str]:
+    return {w: v[0] for w, v in cmudict_variants().items()}
+
+
+# Fillers said other ways than CMUdict's one reading: "hmm" as a hum. (A bare long "M" and
+# "um"/"uh" as ER M/ER were tried too: more insertions, dev WER up.)
+FILLER_VARIANTS = {"hmm": ["HH AH M"], "hm": ["HH AH M"]}
+
+
+def variants(word: str) -> list[str]:
+    """The pronunciations of ``word``: CMUdict's main one, the fillers', and non-rhotic readings.
+
+    CMUdict's other variants ("the" DH IY, "to" T IH, "a" EY) are left out: with them the
+    development set's word error rate rose from 11.3 % to 13.6 % (more short words to confuse).
+    """
+    word = word.lower()
+    base = [pronounce(word)] + FILLER_VARIANTS.get(word, [])
+    out: list[str] = []
+    for ph in base:
+        for v in (ph, non_rhotic(ph)):
+            if v not in out:
+                out.append(v)
+    return out
 
 
 # Digraphs first, then single letters; vowels get their most common short reading.
@@ -100,7 +125,7 @@ def non_rhotic(phones: str) -> str:
 
 
 def write_dictionary(words: list[str], path: str | Path) -> Path:
-    """A PocketSphinx dictionary of just these words, with a non-rhotic variant where it differs.
+    """A PocketSphinx dictionary of just these words with their variants (``variants``).
 
     A small dictionary loads in milliseconds (the full CMUdict takes seconds) and keeps the
     search to the domain's words.
@@ -108,10 +133,7 @@ def write_dictionary(words: list[str], path: str | Path) -> Path:
     path = Path(path)
     lines = []
     for w in sorted(set(words) - {"<s>", "</s>"}):
-        ph = pronounce(w)
-        lines.append(f"{w} {ph}")
-        alt = non_rhotic(ph)
-        if alt != ph:
-            lines.append(f"{w}(2) {alt}")
+        for k, ph in enumerate(variants(w)):
+            lines.append(f"{w} {ph}" if k == 0 else f"{w}({k + 1}) {ph}")
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path

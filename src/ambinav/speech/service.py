@@ -6,7 +6,10 @@
 
 The transcript is never sent to the dialogue from here: callers show it (editable) and the user
 sends it, so a garbled transcript cannot choose an object unseen. ``unknown`` lists the words the
-map's parser would not understand, for the caller to highlight.
+map's parser would not understand, for the caller to highlight; ``unsure`` says the engine's own
+confidence was low (or words were not understood), and the message then asks to check the words.
+``context`` (the dialogue's DialogueContext) lets the recogniser expect answers to the robot's
+last question.
 """
 
 from __future__ import annotations
@@ -17,8 +20,9 @@ import threading
 from ambinav.errors import InputError
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.speech.audio import SpeechError, decode_audio
-from ambinav.speech.stt import SpeechToText, make_stt
+from ambinav.speech.stt import SpeechToText, Transcript, make_stt
 
+UNSURE_BELOW = 0.01  # PocketSphinx's posterior of the words; chosen on the development set
 _ENGINES: dict[str, SpeechToText] = {}
 _LOCK = threading.Lock()
 
@@ -39,21 +43,34 @@ def engine(spec: str = "sphinx", omap: ObjectMap | None = None) -> SpeechToText:
 
 
 def transcribe_for_dialogue(audio_bytes: bytes, omap: ObjectMap | None, stt: str = "sphinx",
-                            name: str = "the recording") -> dict:
+                            name: str = "the recording", context=None) -> dict:
     """Transcribe one recorded turn; user problems come back as ``ok: False`` with one sentence.
 
-    Keys: ok, text (for the editable turn), raw, engine, seconds, audio (levels), unknown, message.
-    Backend failures (a remote service down) raise AmbinavError like everywhere else.
+    Keys: ok, text (for the editable turn), raw, engine, seconds, audio (levels), confidence,
+    context, unknown, unsure, message. Backend failures (a remote service down) raise
+    AmbinavError like everywhere else.
     """
     try:
         audio = decode_audio(audio_bytes, name)
-        tr = engine(stt, omap).transcribe(audio)
+        tr = engine(stt, omap).transcribe(audio, context)
     except SpeechError as e:
         return {"ok": False, "text": "", "message": str(e), "engine": stt}
     out = tr.to_dict()
-    out.update(ok=True, unknown=unknown_words(tr.text, omap),
-               message="Check the words, edit them if needed, then send.")
+    doubt = unsure(tr, omap)
+    out.update(ok=True, unknown=unknown_words(tr.text, omap), unsure=doubt,
+               message=("I am not sure I heard that right: check the words, edit them, then send." if doubt
+                        else "Check the words, edit them if needed, then send."))
     return out
+
+
+def unsure(tr: Transcript, omap: ObjectMap | None) -> bool:
+    """Whether a transcript should be checked with extra care before it is sent.
+
+    True when the engine's confidence is below UNSURE_BELOW or the parser does not know a word.
+    """
+    if tr.confidence is not None and tr.confidence < UNSURE_BELOW:
+        return True
+    return bool(unknown_words(tr.text, omap))
 
 
 def unknown_words(text: str, omap: ObjectMap | None) -> list[str]:

@@ -29,13 +29,16 @@ from pathlib import Path
 
 from ambinav.mapping.objectmap import ObjectMap
 from ambinav.speech.audio import Audio, add_noise, check_speech, pad
-from ambinav.speech.lm import domain_model, model_key
-from ambinav.speech.stt import Transcript, _nothing, clean_text, register_stt
+from ambinav.speech.lm import context_model, domain_model, model_key
+from ambinav.speech.stt import Transcript, _nothing, clean_text, expected_answers, register_stt
+from ambinav.speech.vocab import answer_sentences
 
 CHUNK = 4096
 FLOOR_DB = 40.0  # the added noise floor, below the speech power (swept 30/40/50 dB on the dev set)
 MAX_DECODERS = 8  # each holds the acoustic model (tens of MB); older maps are reloaded on use
-_DECODERS: OrderedDict[tuple, tuple] = OrderedDict()  # (lm, dict) -> (decoder, initial cmn, lock)
+MAX_SEARCHES = 8  # context models loaded per decoder (a few MB each)
+# (lm, dict) -> (decoder, initial cmn, lock, {context lm path: search name})
+_DECODERS: OrderedDict[tuple, tuple] = OrderedDict()
 _GLOBAL_LOCK = threading.Lock()
 
 
@@ -65,8 +68,32 @@ def _decoder(lm: str | None, dic: str | None):
             if lm is not None:
                 kw.update(hmm=str(model_dir() / "en-us" / "en-us"), lm=lm, dict=dic)
             dec = pocketsphinx.Decoder(**kw)
-            _DECODERS[key] = (dec, dec.get_cmn(False), threading.Lock())
+            _DECODERS[key] = (dec, dec.get_cmn(False), threading.Lock(), OrderedDict())
         return _DECODERS[key]
+
+
+def use_search(dec, searches: OrderedDict, lm: Path | None) -> str:
+    """Activate the context model ``lm`` (loading it once) or, for None, the map's own model.
+
+    Call with the decoder's lock held. Words of the context the dictionary lacks are added.
+    """
+    import pocketsphinx
+
+    if lm is None:
+        dec.activate_search("_default")
+        return "_default"
+    key = str(lm)
+    if key in searches:
+        searches.move_to_end(key)
+    else:
+        while len(searches) >= MAX_SEARCHES:
+            dec.remove_search(searches.popitem(last=False)[1])
+        name = f"context{abs(hash(key)) % 10**12}"
+        model = pocketsphinx.NGramModel(dec.config, dec.logmath, key)
+        dec.add_lm(name, model)
+        searches[key] = name
+    dec.activate_search(searches[key])
+    return searches[key]
 
 
 def decode_pcm(dec, cmn0: str, pcm: bytes, passes: int = 2) -> str:
@@ -118,16 +145,28 @@ class SphinxSTT:
         lm, dic = domain_model(self.omap, self.cache_dir)
         return _decoder(str(lm), str(dic))
 
-    def transcribe(self, audio: Audio) -> Transcript:
+    def context_model(self, context) -> Path | None:
+        """The model of this dialogue state: the map's, plus the answers to the robot's last question."""
+        labels, ids = expected_answers(context)
+        if self.general or not (labels or ids):
+            return None
+        return context_model(self.omap, answer_sentences(labels, ids), self.cache_dir)
+
+    def transcribe(self, audio: Audio, context=None) -> Transcript:
+        """``context``: the DialogueContext the answer belongs to (None: any turn of this map)."""
         stats = check_speech(audio)
-        dec, cmn0, lock = self.decoder()
+        dec, cmn0, lock, searches = self.decoder()
         t0 = time.perf_counter()
+        lm = self.context_model(context)
         with lock:
+            use_search(dec, searches, lm)
             raw = decode_pcm(dec, cmn0, noise_floor(pad(audio)).pcm16(), self.passes)
+            prob = dec.get_prob() if raw else 0.0
         text = clean_text(raw, self.omap)
         if not text:
             raise _nothing(self.name)
-        return Transcript(text, raw, self.name, time.perf_counter() - t0, stats)
+        return Transcript(text, raw, self.name, time.perf_counter() - t0, stats, confidence=round(float(prob), 4),
+                          context=lm is not None)
 
 
 @register_stt("sphinx-general")

@@ -33,16 +33,20 @@ class Transcript:
     engine: str
     seconds: float = 0.0  # decoding time
     audio: dict = field(default_factory=dict)  # level statistics of check_speech
+    confidence: float | None = None  # the engine's posterior of the words, when it has one
+    context: bool = False  # decoded with the model of the robot's last question
 
     def to_dict(self) -> dict:
         return {"text": self.text, "raw": self.raw, "engine": self.engine,
-                "seconds": round(self.seconds, 3), "audio": self.audio}
+                "seconds": round(self.seconds, 3), "audio": self.audio,
+                "confidence": self.confidence, "context": self.context}
 
 
 class SpeechToText(Protocol):
     name: str
 
-    def transcribe(self, audio: Audio) -> Transcript: ...
+    def transcribe(self, audio: Audio, context=None) -> Transcript:
+        """``context``: the dialogue's DialogueContext (what the robot just asked), or None."""
 
     def set_map(self, omap: ObjectMap | None) -> None: ...
 
@@ -96,8 +100,33 @@ def join_ids(text: str, omap: ObjectMap | None) -> str:
     return text
 
 
+def expected_answers(context, max_ids: int = 12) -> tuple[list[str], list[str]]:
+    """(choice labels, candidate ids) the robot's last question offered; empty when it asked nothing.
+
+    ``context`` is an ambinav.dialogue.base.DialogueContext (or None). A real robot knows its own
+    question, so the recogniser may expect its answers.
+    """
+    res = context.resolutions[-1] if context is not None and getattr(context, "resolutions", None) else None
+    if res is None or not res.question:
+        return [], []
+    labels = [str(c["label"]) for c in res.choices if c.get("label")]
+    ids = list(res.candidates) if len(res.candidates) <= max_ids else []
+    return labels, ids
+
+
 def _nothing(engine: str) -> SpeechError:
     return SpeechError(f"I did not catch that: {engine} recognised no words.")
+
+
+def whisper_prompt(omap: ObjectMap | None, context=None) -> str | None:
+    """Whisper's prompt: the map's categories, and the robot's last question when it asked one."""
+    parts = []
+    if omap and omap.objects:
+        parts.append("Commands to a robot about the " + ", ".join(omap.categories) + ".")
+    res = context.resolutions[-1] if context is not None and getattr(context, "resolutions", None) else None
+    if res is not None and res.question:
+        parts.append(res.question)
+    return " ".join(parts) or None
 
 
 class RemoteSTT:
@@ -115,7 +144,7 @@ class RemoteSTT:
     def set_map(self, omap: ObjectMap | None) -> None:
         self.omap = omap
 
-    def transcribe(self, audio: Audio) -> Transcript:
+    def transcribe(self, audio: Audio, context=None) -> Transcript:
         import openai
 
         stats = check_speech(audio)
@@ -125,8 +154,9 @@ class RemoteSTT:
         client = openai.OpenAI(**kwargs)
         request = {"model": self.endpoint.model, "file": ("speech.wav", audio.wav_bytes(), "audio/wav"),
                    "language": "en"}
-        if self.omap and self.omap.objects:  # Whisper's prompt nudges it towards the map's words
-            request["prompt"] = "Commands to a robot about the " + ", ".join(self.omap.categories) + "."
+        prompt = whisper_prompt(self.omap, context)
+        if prompt:  # Whisper's prompt nudges it towards the map's words and the question's answers
+            request["prompt"] = prompt
         t0 = time.perf_counter()
         try:
             out = client.audio.transcriptions.create(**request)
@@ -162,10 +192,10 @@ class FasterWhisperSTT:
     def set_map(self, omap: ObjectMap | None) -> None:
         self.omap = omap
 
-    def transcribe(self, audio: Audio) -> Transcript:
+    def transcribe(self, audio: Audio, context=None) -> Transcript:
         stats = check_speech(audio)
         t0 = time.perf_counter()
-        prompt = ", ".join(self.omap.categories) if self.omap and self.omap.objects else None
+        prompt = whisper_prompt(self.omap, context)
         segments, _ = self.model.transcribe(audio.samples, language="en", initial_prompt=prompt)
         raw = " ".join(s.text for s in segments).strip()
         text = clean_text(raw, self.omap)

@@ -284,3 +284,55 @@ def domain_corpus(omap: ObjectMap | None = None, n: int = 8000, seed: int = 0) -
         text = s.rng.choice(kinds)()
         out.append(re.sub(r"\s+", " ", text).strip())
     return [t for t in out if t]
+
+
+# How people answer "Do you mean A, B or C?": a choice as offered, shortened, or with a lead-in.
+ANSWER_LEADS = [("", 12), ("i mean", 2), ("yes", 2), ("no", 2), ("the", 0), ("hmm", 1), ("um", 1),
+                ("okay", 0.5), ("its", 1), ("i want", 0.5), ("no i mean", 1), ("yes please", 0.5)]
+ANSWER_TAILS = [("", 12), ("please", 2), ("thanks", 0.5), ("thank you", 0.5)]
+
+
+def _said(label: str) -> str:
+    text = re.sub(r"[^\w\s']", " ", label.lower())
+    return " ".join(spoken_id(w) if re.search(r"\d", w) else w for w in text.split())
+
+
+def answer_forms(label: str) -> list[str]:
+    """A choice's label and the short forms people give it: "a black one" -> "the black one", "black"."""
+    if re.fullmatch(r"[a-z]+[_-]?\d+[a-z]?", label.lower().strip()):
+        return [spoken_id(label)]  # a map id offered as the choice ("a1")
+    said = _said(label)
+    words = said.split()
+    if not words:
+        return []
+    forms = [said]
+    if words[0] in ("a", "an"):
+        forms.append(" ".join(["the"] + words[1:]))
+    if words[0] == "one":  # "one by t1" -> "the one by t1"
+        forms.append(" ".join(["the"] + words))
+    if len(words) == 3 and words[0] in ("a", "an", "the") and words[2] in ("one", "ones"):
+        forms.append(words[1])  # "a black one" -> "black"
+    if words[0] in ("the", "a", "an") and len(words) > 2 and words[1] == "one":
+        forms.append(" ".join(words[2:]))  # "the one on the left" -> "on the left"
+    return forms
+
+
+def answer_sentences(labels: list[str], ids: list[str] = (), n: int = 600, seed: int = 0) -> list[str]:
+    """Sentences answering a question that offered ``labels`` about the candidates ``ids``.
+
+    The domain model of one dialogue state: added to the map's corpus, they make the answers
+    the robot just asked for likelier than other sentences, without ruling anything out.
+    """
+    forms = [f for label in labels for f in answer_forms(label)]
+    forms += [f for i in ids for f in (spoken_id(i), f"go to {spoken_id(i)}", f"number {spoken_id(i)}")]
+    if not forms:
+        return []
+    rng = random.Random(seed)
+    out = []
+    for k in range(n):
+        body = forms[k % len(forms)]
+        lead = _pick(rng, ANSWER_LEADS)
+        if lead == "the":
+            lead = ""
+        out.append(" ".join(f"{lead} {body} {_pick(rng, ANSWER_TAILS)}".split()))
+    return out
