@@ -700,3 +700,16 @@ def test_an_owner_without_its_apostrophe(school):
     # speech transcripts drop the apostrophe: "the teachers desk"
     assert play(school, "the whiteboard closest to the teachers desk") == ["wb2"]
     assert play(school, "the cup on the teachers desk") == ["cupA"]
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("the red armchair, I mean the one closer to you",), ["arm2"]),  # explains: both hold
+    (("an armchair", "the red one, I mean the one closer to you"), ["arm2"]),
+    (("the armchair on the left, I mean the green one",), ["arm3"]),  # both name nothing: taken back
+    (("the red armchair... no, I mean the one closer to you",), ["arm2", "arm3"]),  # 'no': taken back
+])
+def test_a_bare_i_mean_explains_unless_both_name_nothing(turns, want):
+    omap = room(*[(f"arm{k}", "armchair", (x, y, 0.45), (0.8, 0.8, 0.9), {"color": c})
+                  for k, (x, y, c) in enumerate([(-3, 6, "red"), (-2, 3, "red"), (2, 3, "green"), (3, 6, "beige")],
+                                                start=1)], pose=(0, 0.5, NORTH))
+    assert play(omap, *turns) == want

@@ -174,6 +174,11 @@ class MapResolver:
             # "the green armchair or the beige one": what any of the descriptions names
             alt_pool = pool if alt.categories == np_.categories else self._kind_pool(ix, alt, cur_idx, first)
             got = np.union1d(got, ev.apply(alt.constraints, alt_pool, alt)).astype(int)
+        if len(got) == 0 and q.retracted is not None:
+            # "the armchair by the vase, I mean the beige one" and no beige one is by the vase
+            np_ = q.retracted
+            got = ev.apply(np_.constraints, pool, np_)
+            q.self_corrected = q.retracted_text
         notes += [_sentence(n) for n in ev.notes]
         if len(got) == 0:
             said = _constraint_text(body)

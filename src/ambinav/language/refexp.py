@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import copy
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from ambinav.language import lexicon as lx
 from ambinav.language.vocab import Token, Vocabulary
@@ -122,6 +122,10 @@ class Query:
     owners: list[str] = field(default_factory=list)  # "teacher" of "the teacher's desk": not judged
     self_corrected: str | None = None  # "the red one... no, the blue one": the part taken back
     alternatives: list[NP] = field(default_factory=list)  # "... or the beige one": any of them will do
+    # "the red one, I mean the one by the vase" is read as both; this is the second alone, for when
+    # both together name nothing (then the first words were taken back after all)
+    retracted: NP | None = None
+    retracted_text: str | None = None
 
     @property
     def confidence(self) -> float:
@@ -193,20 +197,26 @@ _TAKEN_BACK = re.compile(rf"(?:[.,;:!?\u2026\u2014-]+\s*|\s+)(?:{_STRONG_BACK})\
                          r"|(?:\.\.+|[,;:!?\u2026\u2014]|\s-)\s*(?:no|wait|sorry|actually|rather)\b[\s,.!]*", re.I)
 
 
-def _taken_back(text: str) -> tuple[str, str] | None:
-    """(what was taken back, what replaces it) at the last marker with words on both sides, or None."""
+def _taken_back(text: str) -> tuple[str, str, str] | None:
+    """(what was taken back, what replaces it, the marker) at the last marker with words on both
+    sides, or None."""
     if not isinstance(text, str) or len(text) > 400:
         return None
     last = None
     for m in _TAKEN_BACK.finditer(text):
         before, after = text[:m.start()], text[m.end():]
         if re.search(r"[a-z0-9]", before, re.I) and re.search(r"[a-z0-9]", after, re.I):
-            last = (before, after)
+            last = (before, after, m.group(0))
     return last
 
 
-def _corrected_parse(text: str, before: str, after: str, voc: Vocabulary, followup: bool) -> Query | None:
-    """The replacing words, of the kind the taken-back words named when they name none."""
+def _corrected_parse(text: str, before: str, after: str, marker: str, voc: Vocabulary,
+                     followup: bool) -> Query | None:
+    """The replacing words, of the kind the taken-back words named when they name none.
+
+    A bare "I mean" explains rather than retracts ("the black chair, I mean the one by the
+    window"): what it does not restate still holds.
+    """
     first = _Parser(voc.tokenize(before), before, voc, followup).run()
     if not (first.np.has_head or first.np.constraints):
         return None  # "I mean the high one" after nothing: no words were taken back
@@ -214,12 +224,30 @@ def _corrected_parse(text: str, before: str, after: str, voc: Vocabulary, follow
     if not (q.np.has_head or q.np.constraints):
         return None
     np_ = q.np
-    if not (np_.categories or np_.ids or np_.missing or np_.place) and first.np.categories:
+    no_kind = not (np_.categories or np_.ids or np_.missing or np_.place)
+    if no_kind and first.np.categories:
         np_.categories, np_.noun = first.np.categories, first.np.noun
         np_.plural = np_.plural or first.np.plural
+    if no_kind and not first.np.ids and re.fullmatch(r"[\s,.;:!?\u2026\u2014-]*i\s+mean[t]?[\s,.!]*", marker, re.I):
+        kept = [c for c in first.np.constraints if not any(_restates(c, n) for n in np_.constraints)]
+        if kept:
+            q.retracted = replace(np_, constraints=list(np_.constraints))  # if the two together name nothing
+            q.retracted_text = before.strip()
+            np_.constraints = kept + np_.constraints
+        q.text, q.unknown = text, first.unknown + q.unknown
+        return q
     q.text, q.self_corrected = text, before.strip()
     q.unknown = first.unknown + q.unknown
     return q
+
+
+def _restates(old: Constraint, new: Constraint) -> bool:
+    """True when ``new`` says again what ``old`` said: a colour a colour, a size a size, a place a place."""
+    if old.kind in ("color", "style") or new.kind in ("color", "style"):
+        return old.kind == new.kind
+    if old.kind == new.kind == "adj":
+        return old.value[0] == new.value[0]
+    return old.kind == new.kind == "rel" or (old.selects and new.selects)
 
 
 class _Parser:
