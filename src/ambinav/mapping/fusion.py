@@ -232,7 +232,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     src = start[:-1, None] + (col * counts[:, None]) // np.maximum(take, 1)[:, None]
     PT = np.ascontiguousarray(np.asarray(P, np.float32).T) if len(P) else np.zeros((3, 1), np.float32)
     src = np.where(pad, 0, np.minimum(src, PT.shape[1] - 1))
-    X, Y, Z = (np.where(pad, np.float32(np.nan), a.take(src)) for a in PT)  # (n, M) each
+    # padding: 0 in x, y (finite, so that masked sums stay plain products), NaN in the height
+    X, Y, Z = (np.where(pad, np.float32(fill), a.take(src)) for a, fill in zip(PT, (0.0, 0.0, np.nan), strict=True))
     rows = np.arange(n)
     if estimator == "mean":
         keep = np.isfinite(Z)
@@ -241,15 +242,17 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     dx, dy = X - cam[:, :1].astype(np.float32), Y - cam[:, 1:2].astype(np.float32)
     if estimator != "mean":
         # Outliers along the ray: keep the gap-free run of ranges that holds the median.
-        r = np.where(keep, np.hypot(dx, dy), np.float32(np.inf))
+        r = np.where(keep, np.sqrt(dx * dx + dy * dy), np.float32(np.inf))  # np.hypot is several times slower
         rs = np.sort(r, axis=1)
         nv = keep.sum(axis=1)
         with np.errstate(invalid="ignore"):
             gaps = np.diff(rs, axis=1) > DEPTH_GAP  # the jump to the padding counts too
-        idx = np.arange(M - 1)
-        mid = (nv // 2)[:, None]
-        lo = np.where(gaps & (idx < mid), idx, -1).max(axis=1, initial=-1)
-        hi = np.where(gaps & (idx >= mid), idx, M - 1).min(axis=1, initial=M - 1)
+        # the last gap before the median and the first after it (few gaps: work on their list)
+        g_row, g_col = np.nonzero(gaps)
+        before = g_col < (nv // 2)[g_row]
+        lo, hi = np.full(n, -1), np.full(n, M - 1)
+        np.maximum.at(lo, g_row[before], g_col[before])
+        np.minimum.at(hi, g_row[~before], g_col[~before])
         r_min = np.where(lo >= 0, rs[rows, np.clip(lo + 1, 0, M - 1)], -np.inf)
         keep &= (r >= r_min[:, None]) & (r <= rs[rows, hi][:, None])
     nk = keep.sum(axis=1)
@@ -262,7 +265,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # the extent across the mean ray (image left positive) and the heights in the same sort.
     yaw = _fit_yaw(dx, dy, keep)
     cy, sy = np.cos(yaw).astype(np.float32)[:, None], np.sin(yaw).astype(np.float32)[:, None]
-    ray = np.stack([np.where(keep, dx, 0).sum(axis=1), np.where(keep, dy, 0).sum(axis=1)], 1) / safe[:, None]
+    kept = keep.astype(np.float32)
+    ray = np.stack([np.einsum("ij,ij->i", dx, kept), np.einsum("ij,ij->i", dy, kept)], 1) / safe[:, None]
     ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
     perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
     px_, py_ = perp.astype(np.float32).T

@@ -208,7 +208,7 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
         stride = np.maximum(stride, np.ceil(np.sqrt(np.prod(hi - lo, axis=1) / max_points)).astype(int))
     first = -(-lo // stride[:, None]) * stride[:, None]
     sampled = ((hi - lo) >= 2).all(axis=1)
-    out, counts, lattice = [], np.zeros(n, int), np.zeros((n, 3), int)  # lattice: columns, stride, origin
+    out, lattice = [], []  # lattice: columns, stride, origin
     rows = np.flatnonzero(sampled)
     boxes = np.column_stack([lo, hi, first, stride, hw[:, 1]])[rows].tolist()
     for i, (a0, b0, a1, b1, cs, rs, k, w) in zip(rows.tolist(), boxes, strict=True):
@@ -229,15 +229,17 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
             nc = grid.shape[1]
             idx = np.flatnonzero(np.ascontiguousarray(grid))  # 1-D: far faster than a 2-D nonzero
         out.append(idx)
-        counts[i] = len(idx)
-        lattice[i] = nc, k, rs * w + cs
+        lattice.append((len(idx), nc, k, rs * w + cs))
+    counts = np.zeros(n, int)
     if not out:
         return np.zeros(0, int), counts, sampled
+    lattice = np.array(lattice, int)
+    counts[rows] = lattice[:, 0]
     # The flat image index of lattice index idx = r nc + c is (r k + rs) w + c k + cs, for all at once.
     idx = np.concatenate(out)
-    nc, k, origin = (np.repeat(c, counts) for c in lattice.T)
+    nc, k, origin = (np.repeat(c, lattice[:, 0]) for c in lattice[:, 1:].T)
     flat = idx // nc
-    flat *= np.repeat(hw[:, 1], counts) - nc
+    flat *= np.repeat(hw[rows, 1], lattice[:, 0]) - nc
     flat += idx
     flat *= k
     flat += origin
@@ -388,7 +390,9 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
             boxes_in.setdefault((r.sweep, r.view, o.category), []).append(r.bbox)
     uv, z = project_points(corners, cams)  # (V, m, 8, 2), (V, m, 8)
     image = cams.size[:, None, :]
-    lo, hi = np.maximum(uv.min(axis=2), 0), np.minimum(uv.max(axis=2), image)  # (V, m, 2) clipped boxes
+    u, v = uv[..., 0], uv[..., 1]  # (V, m, 8): reduced over their last axis, much faster than over a middle one
+    lo = np.maximum(np.stack([u.min(axis=2), v.min(axis=2)], axis=2), 0)  # (V, m, 2) clipped boxes
+    hi = np.minimum(np.stack([u.max(axis=2), v.max(axis=2)], axis=2), image)
     wh = hi - lo
     shows = ((z.min(axis=2) > 0.2) & (wh >= 6).all(axis=2)
              & (wh.prod(axis=2) >= min_area * image.prod(axis=2)))  # (V, m)
