@@ -22,6 +22,7 @@ AMBINAV = [sys.executable, "-m", "ambinav.cli"]
 def test_transcribe_for_dialogue(spoken, omap):
     out = transcribe_for_dialogue(spoken("go to the red chair"), omap)
     assert out["ok"] and out["text"] == "go to the red chair" and out["unknown"] == []
+    assert isinstance(out["unsure"], bool) and 0.0 < out["confidence"] <= 1.0 and out["context"] is False
 
 
 def test_bad_audio_is_a_message_not_an_error(omap):

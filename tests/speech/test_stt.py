@@ -105,3 +105,68 @@ def test_word_errors_normalise_spelling_and_numbers():
     assert word_errors("the red chair", "the chair") == (1, 3)
     assert word_errors("the chair", "the red chair") == (1, 2)
     assert word_errors("", "noise") == (1, 0)
+
+
+def test_noise_floor_fills_digital_silence():
+    import numpy as np
+
+    from ambinav.speech.audio import Audio, pad
+    from ambinav.speech.sphinx import FLOOR_DB, noise_floor
+
+    rng = np.random.default_rng(1)
+    speech = Audio((0.1 * rng.standard_normal(16000)).astype(np.float32), 16000)
+    padded = pad(speech)
+    out = noise_floor(padded)
+    quiet = out.samples[:4000]  # the padding: digital zeros before
+    assert np.all(padded.samples[:4000] == 0) and np.all(quiet != 0)
+    level = 10 * np.log10(np.mean(speech.samples ** 2) / np.mean(quiet ** 2))
+    assert abs(level - FLOOR_DB) < 1.0
+    assert np.array_equal(out.samples, noise_floor(padded).samples)  # the same recording decodes the same way
+
+
+def test_answer_sentences_expect_the_offered_choices():
+    from ambinav.speech.vocab import answer_forms, answer_sentences
+
+    assert answer_forms("a black one") == ["a black one", "the black one", "black"]
+    assert answer_forms("one by t1") == ["one by t one", "the one by t one"]
+    assert answer_forms("a1") == ["a one"]
+    assert "on the left" in answer_forms("the one on the left")
+    said = answer_sentences(["a black one", "the one on the left"], ["c8"], n=200)
+    assert len(said) == 200 and any("c eight" in s for s in said)
+    assert sum(s.endswith("black one") for s in said) > 10
+
+
+@needs_espeak
+def test_the_question_s_model_hears_its_answers(sphinx, spoken, omap):
+    from ambinav.dialogue.session import DialogueSession
+    from ambinav.speech.stt import expected_answers
+
+    s = DialogueSession(omap, "map")
+    assert expected_answers(s.ctx) == ([], [])  # nothing asked yet: the map's own model
+    s.turn("go to the chair")
+    labels, ids = expected_answers(s.ctx)
+    assert labels and labels == [c["label"] for c in s.ctx.resolutions[-1].choices]
+    said = answer_forms_of(labels[-1])
+    tr = sphinx.transcribe(decode_audio(spoken(said, "en-us+m1")), s.ctx)
+    assert tr.context and word_errors(said, tr.raw)[0] == 0, tr.raw
+    assert tr.confidence is not None and 0.0 < tr.confidence <= 1.0
+    plain = sphinx.transcribe(decode_audio(spoken("go to the chair")), None)
+    assert not plain.context
+
+
+def answer_forms_of(label: str) -> str:
+    return label.replace("a ", "the ", 1) if label.startswith("a ") else label
+
+
+def test_unsure_marks_low_confidence_and_answers_about_other_objects(omap):
+    from ambinav.dialogue.session import DialogueSession
+    from ambinav.speech.service import UNSURE_BELOW, unsure
+    from ambinav.speech.stt import Transcript
+
+    s = DialogueSession(omap, "map")
+    s.turn("go to the chair")
+    sure = UNSURE_BELOW * 10
+    assert not unsure(Transcript("the one by the door", "", "sphinx", confidence=sure), omap, s.ctx)
+    assert unsure(Transcript("the one by the door", "", "sphinx", confidence=UNSURE_BELOW / 2), omap, s.ctx)
+    assert unsure(Transcript("go to the sofa", "", "sphinx", confidence=sure), omap, s.ctx)  # no chair is a sofa
+    assert not unsure(Transcript("go to the sofa", "", "sphinx", confidence=sure), omap, None)

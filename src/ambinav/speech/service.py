@@ -22,7 +22,9 @@ from ambinav.mapping.objectmap import ObjectMap
 from ambinav.speech.audio import SpeechError, decode_audio
 from ambinav.speech.stt import SpeechToText, Transcript, make_stt
 
-UNSURE_BELOW = 0.01  # PocketSphinx's posterior of the words; chosen on the development set
+# PocketSphinx's posterior of the words. On the development set 0.003 marks 37 % of the turns
+# with a recognition error and 6 % of the correct ones (0.01: 55 % and 20 %).
+UNSURE_BELOW = 0.003
 _ENGINES: dict[str, SpeechToText] = {}
 _LOCK = threading.Lock()
 
@@ -56,21 +58,31 @@ def transcribe_for_dialogue(audio_bytes: bytes, omap: ObjectMap | None, stt: str
     except SpeechError as e:
         return {"ok": False, "text": "", "message": str(e), "engine": stt}
     out = tr.to_dict()
-    doubt = unsure(tr, omap)
+    doubt = unsure(tr, omap, context)
     out.update(ok=True, unknown=unknown_words(tr.text, omap), unsure=doubt,
                message=("I am not sure I heard that right: check the words, edit them, then send." if doubt
                         else "Check the words, edit them if needed, then send."))
     return out
 
 
-def unsure(tr: Transcript, omap: ObjectMap | None) -> bool:
+def unsure(tr: Transcript, omap: ObjectMap | None, context=None) -> bool:
     """Whether a transcript should be checked with extra care before it is sent.
 
-    True when the engine's confidence is below UNSURE_BELOW or the parser does not know a word.
+    True when the engine's confidence is below UNSURE_BELOW, the parser does not know a word,
+    or, in a dialogue (``context``), the words would leave none of the current candidates (an
+    answer misheard as another kind of object: "the green bottle" for "I mean a high chair").
     """
     if tr.confidence is not None and tr.confidence < UNSURE_BELOW:
         return True
-    return bool(unknown_words(tr.text, omap))
+    if unknown_words(tr.text, omap):
+        return True
+    before = getattr(context, "candidates", None)
+    if omap is None or not before:
+        return False
+    from ambinav.dialogue.base import make_resolver
+
+    after = make_resolver("map").resolve(tr.text, context).candidates
+    return not set(after) & set(before)
 
 
 def unknown_words(text: str, omap: ObjectMap | None) -> list[str]:
