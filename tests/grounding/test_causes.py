@@ -713,3 +713,12 @@ def test_a_bare_i_mean_explains_unless_both_name_nothing(turns, want):
                   for k, (x, y, c) in enumerate([(-3, 6, "red"), (-2, 3, "red"), (2, 3, "green"), (3, 6, "beige")],
                                                 start=1)], pose=(0, 0.5, NORTH))
     assert play(omap, *turns) == want
+
+
+def test_a_size_word_is_a_filter_before_the_side_picks():
+    # VisDia meeting-room-2, interactive: "the brown high one on the right" kept all ten chairs once
+    # the size word was judged after the side had picked one
+    omap = room(*[(f"c{k}", "chair", (x, 4, h / 2), (0.5, 0.5, h), {"color": col})
+                  for k, (x, h, col) in enumerate([(-3, 1.2, "brown"), (-1, 1.2, "brown"), (1, 0.9, "brown"),
+                                                   (3, 1.2, "black")])])
+    assert play(omap, "a chair", "the brown high one on the right") == ["c1"]

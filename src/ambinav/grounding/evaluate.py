@@ -87,9 +87,13 @@ class Evaluator:
         if np_ is not None and len(S) > 1 and not self.fixed:
             constraints = self.attach(constraints, S, np_)
         ordered = [c for c in constraints if not c.selects] + [c for c in constraints if c.selects]
-        if np_ is not None and np_.one and not np_.categories and not np_.ids:
+        if np_ is not None and np_.one and not np_.categories and not np_.ids and len(S) \
+                and len(np.unique(self.ix.cat[S].astype(str))) > 1:
             # "the small thing on the desk": of things of any kind, small among those on the desk
-            ordered = [c for c in ordered if c.kind != "adj"] + [c for c in ordered if c.kind == "adj"]
+            # (after the other filters, before any selection)
+            filters = [c for c in ordered if not c.selects]
+            ordered = [c for c in filters if c.kind != "adj"] + [c for c in filters if c.kind == "adj"] + \
+                [c for c in ordered if c.selects]
         for k, c in enumerate(ordered):
             if c.selects and self.before_selection is None and np_ is not None:
                 self.before_selection = S  # what "the other one" may mean afterwards
