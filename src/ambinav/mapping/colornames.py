@@ -114,7 +114,8 @@ def exposure_gain(rgb: np.ndarray, q: float = 0.9, target: float = 235.0, max_ga
     the brightest channel over every ``step``-th pixel, saturated lamps left out) near white:
     indoor light and exposure darken every colour by about as much, and rooms are mostly light
     walls. Never below 1."""
-    top = rgb[::step, ::step].max(axis=2).ravel()
+    sub = rgb[::step, ::step]
+    top = np.maximum(np.maximum(sub[..., 0], sub[..., 1]), sub[..., 2]).ravel()  # not .max(axis=2): slow on 3
     lit = top[top < 250]
     ref = float(np.partition(lit, int(q * (len(lit) - 1)))[int(q * (len(lit) - 1))]) if lit.size else 255.0
     return min(max(target / max(ref, 1.0), 1.0), max_gain)

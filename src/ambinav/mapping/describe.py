@@ -28,7 +28,7 @@ from ambinav.mapping.colornames import (
     vote,
 )
 from ambinav.mapping.facing import fronts
-from ambinav.mapping.fusion import FLOOR_CUT, footprint
+from ambinav.mapping.fusion import FLOOR_CUT, footprint, take_flat
 
 BOX_MARGIN = 0.05  # m; a point this far outside its object's box still describes it
 ERODE = 2  # pixels; colour comes from this far inside the mask
@@ -55,17 +55,20 @@ def describe(objects, labels: np.ndarray, obs, px: dict, points: np.ndarray, tab
     sizes = np.array([ob.size for ob in objects])
     yaws = np.array([ob.yaw for ob in objects], float)
     k = np.maximum(owner, 0)
-    d = points[:, :2] - centers[k, :2]
-    c, s = np.cos(yaws[k]), np.sin(yaws[k])
-    half = sizes[k] / 2 + BOX_MARGIN
+    d = points - centers.astype(np.float32)[k]  # float32 like the points: half the memory to gather
+    c, s = np.cos(yaws).astype(np.float32)[k], np.sin(yaws).astype(np.float32)[k]
+    half = (sizes / 2 + BOX_MARGIN).astype(np.float32)[k]
     inside = ((owner >= 0) & (np.abs(c * d[:, 0] + s * d[:, 1]) <= half[:, 0])
               & (np.abs(c * d[:, 1] - s * d[:, 0]) <= half[:, 1]) & (points[:, 2] > FLOOR_CUT)
-              & (np.abs(points[:, 2] - centers[k, 2]) <= half[:, 2]))
+              & (np.abs(d[:, 2]) <= half[:, 2]))
     rimmed = np.array([ob.category in RIMMED for ob in objects])
-    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks, rimmed=rimmed)
-    viewers = np.array([cams.centers[obs.view[labels == i], :2].mean(axis=0) for i in range(m)])
-    side = screen_sides(np.where(rimmed[np.maximum(det_obj, 0)] & (det_obj >= 0), det_obj, -1)[px["det"]],
-                        px, table, flat, masks)[obs.row]  # (n,) per observation
+    gains = [exposure_gain(view.rgb) if np.any(px["view"] == fi) else 1.0 for fi, (_, view) in enumerate(flat)]
+    display = rimmed[k] & (owner >= 0)  # (N,) pixels of displays: their distance to the mask's outline
+    inward = _display_inward(display, px, table, masks)
+    words = _colors(np.where(inside, owner, -1), m, px, table, flat, masks, gains, rimmed, inward)
+    counts = np.maximum(np.bincount(labels, minlength=m), 1)[:, None]
+    viewers = np.stack([np.bincount(labels, cams.centers[obs.view, i], minlength=m) for i in (0, 1)], 1) / counts
+    side = screen_sides(display, px, table, flat, gains, inward)[obs.row]  # (n,) per observation
     seen_from = np.zeros((m, 2))  # sum of unit vectors to the cameras that saw the screen, minus the back's
     ray = cams.centers[obs.view, :2] - centers[labels, :2]
     ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
@@ -82,38 +85,42 @@ def describe(objects, labels: np.ndarray, obs, px: dict, points: np.ndarray, tab
             ob.footprint = footprint(ob.center, ob.size, ob.yaw)
 
 
-def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | None]:
+def _colors(owner, m: int, px, table, flat, masks, gains, rimmed, inward) -> list[str | None]:
     """The colour word of each of m objects from the pixels ``owner`` (n,) assigns them (-1:
-    none), scaled by their view's exposure gain: those at least ``ERODE`` pixels inside their
-    mask each way (edges mix in the background), or, for an object with fewer than
-    ``MIN_PIXELS`` of those across all its views (a book, a cup, a far table edge on: masks a
-    few pixels thick), the least eroded that leave enough. Objects marked in ``rimmed`` (m,)
-    bool (displays) count only their rim where a detection has a mask (see ``_inward``)."""
+    none), scaled by their view's exposure gain (``gains``, per view): those at least ``ERODE``
+    pixels inside their mask each way (edges mix in the background), or, for an object with
+    fewer than ``MIN_PIXELS`` of those across all its views (a book, a cup, a far table edge
+    on: masks a few pixels thick), the least eroded that leave enough. Objects marked in
+    ``rimmed`` (m,) bool (displays) count only their rim where a detection has a mask, by the
+    pixels' ``inward`` (dist, width) (see ``_display_inward``)."""
     det_j = table["det"]
     depth_in = np.zeros(len(owner), np.int8)  # how many pixels inside its mask each way, up to ERODE
     rgb = np.zeros((len(owner), 3), np.uint8)
+    dist, width = inward
     for fi, (_, view) in enumerate(flat):  # one view's masks are one stack
         sel = np.flatnonzero((owner >= 0) & (px["view"] == fi))
         if not len(sel):
             continue
         u, v = px["u"][sel], px["v"][sel]
-        inward = np.full(len(sel), ERODE, np.int8)
+        inside = np.full(len(sel), ERODE, np.int8)
         if masks[fi] is not None:
-            stack, j = masks[fi], det_j[px["det"][sel]]
+            stack = masks[fi]
             h, w = stack.shape[1:]
-            inward[:] = 0
+            at_row, at_col = det_j[px["det"][sel]] * (h * w) + v * w, det_j[px["det"][sel]] * (h * w) + u
+            inside[:] = 0
             ok = np.ones(len(sel), bool)
             for e in range(1, ERODE + 1):
-                for du, dv in ((e, 0), (-e, 0), (0, e), (0, -e)):
-                    ok &= stack[j, np.clip(v + dv, 0, h - 1), np.clip(u + du, 0, w - 1)]
-                inward[ok] = e
-            if rimmed is not None and rimmed[owner[sel]].any():
+                for du in (e, -e):
+                    ok &= take_flat(stack, at_row + np.clip(u + du, 0, w - 1))
+                    ok &= take_flat(stack, at_col + np.clip(v + du, 0, h - 1) * w)
+                inside[ok] = e
+            rim = rimmed[owner[sel]]
+            if rim.any():
                 # a display's bezel is thinner than the erosion: its rim is measured from the outline
-                rim = rimmed[owner[sel]]
-                dist, width = _inward(stack, j, u, v, rim)
-                inward = np.where(rim, np.where((dist > 1.0) & (dist <= 1.0 + width), ERODE, -1), inward)
-        depth_in[sel] = inward
-        rgb[sel] = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
+                on_rim = (dist[sel] > 1.0) & (dist[sel] <= 1.0 + width[sel])
+                inside = np.where(rim, np.where(on_rim, ERODE, -1), inside)
+        depth_in[sel] = inside
+        rgb[sel] = np.clip(view.rgb.reshape(-1, 3)[v * view.rgb.shape[1] + u].astype(np.float32) * gains[fi], 0, 255)
     # per object the deepest erosion that leaves MIN_PIXELS pixels (0: every mask pixel)
     at = owner >= 0
     level = np.zeros(m, np.int8)
@@ -122,7 +129,7 @@ def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | No
         level = np.where((level == 0) & enough, e, level)
     keep = at & (depth_in >= level[np.maximum(owner, 0)])
     own, named = owner[keep], name_pixels(rgb[keep])
-    if rimmed is not None and rimmed.any():
+    if rimmed.any():
         # casings are black, gray or white; colour on a display's rim is its picture reaching the
         # edge, so it counts only when the rim shows too little casing to name
         casing = named < 3  # words() starts with black, gray, white
@@ -132,24 +139,26 @@ def _colors(owner, m: int, px, table, flat, masks, rimmed=None) -> list[str | No
     return vote(own, named, m)
 
 
-def screen_sides(display: np.ndarray, px: dict, table: dict, flat: list, masks: list) -> np.ndarray:
+def screen_sides(display: np.ndarray, px: dict, table: dict, flat: list, gains: list, inward) -> np.ndarray:
     """(d,) per detection of ``table``: +1 where it shows a display's screen (the inside of its
     mask, past the rim, coloured or much brighter than the rim: the picture), -1 where it shows
     its back (the inside plain casing like the rim), 0 where it cannot tell (no mask, too few
-    pixels, not a display). ``display`` (N,) >= 0 marks the sampled pixels of displays."""
+    pixels, not a display). ``display`` (N,) bool marks the sampled pixels of displays, with
+    their ``inward`` (dist, width) (``_display_inward``; NaN without a mask)."""
     side = np.zeros(len(table["det"]), int)
+    dist, width = inward
     for fi, (_, view) in enumerate(flat):
-        sel = np.flatnonzero((display >= 0) & (px["view"] == fi))
-        if not len(sel) or masks[fi] is None:
+        sel = np.flatnonzero(display & (px["view"] == fi) & np.isfinite(dist))
+        if not len(sel):
             continue
         u, v, det = px["u"][sel], px["v"][sel], px["det"][sel]
-        dist, width = _inward(masks[fi], table["det"][det], u, v, np.ones(len(sel), bool))
-        rgb = np.clip(view.rgb[v, u].astype(np.float32) * exposure_gain(view.rgb), 0, 255)
+        rgb = np.clip(view.rgb[v, u].astype(np.float32) * gains[fi], 0, 255)
         chroma = name_pixels(rgb.astype(np.uint8)) >= 3  # not black, gray or white
         level = rgb.mean(axis=1)
+        d_in, w_in = dist[sel], width[sel]
         for d in np.unique(det).tolist():
             at = det == d
-            inner, rim = at & (dist > 1.0 + width), at & (dist > 1.0) & (dist <= 1.0 + width)
+            inner, rim = at & (d_in > 1.0 + w_in), at & (d_in > 1.0) & (d_in <= 1.0 + w_in)
             if np.count_nonzero(inner) < MIN_INSIDE or np.count_nonzero(rim) < MIN_INSIDE // 2:
                 continue
             share, brighter = chroma[inner].mean(), level[inner].mean() - level[rim].mean()
@@ -158,6 +167,20 @@ def screen_sides(display: np.ndarray, px: dict, table: dict, flat: list, masks: 
             elif share < PLAIN_CHROMA and abs(brighter) < PLAIN_LEVEL:
                 side[d] = -1
     return side
+
+
+def _display_inward(display: np.ndarray, px: dict, table: dict, masks: list) -> tuple[np.ndarray, np.ndarray]:
+    """(dist, width) (N,) for the sampled pixels marked ``display`` (N,) bool: see ``_inward``
+    (NaN elsewhere and where the detection has no mask)."""
+    dist, width = np.full(len(display), np.nan), np.full(len(display), np.nan)
+    views = px["view"]
+    for fi in np.unique(views[display]).tolist():
+        if masks[fi] is None:
+            continue
+        sel = np.flatnonzero(display & (views == fi))
+        dist[sel], width[sel] = _inward(masks[fi], table["det"][px["det"][sel]], px["u"][sel], px["v"][sel],
+                                        np.ones(len(sel), bool))
+    return dist, width
 
 
 def _inward(stack: np.ndarray, j: np.ndarray, u: np.ndarray, v: np.ndarray,
