@@ -471,34 +471,39 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     side = obs.size[:, :2].min(axis=1)
     cat = np.unique(np.asarray(obs.category), return_inverse=True)[1].reshape(-1)
     maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
-    rows = maybe.T.tolist()  # rows[i][h]: plain lists, the greedy loop is Python
+    # the loop is Python over plain lists: per observation only the ones it could pair with
+    partners: list[list[int]] = [[] for _ in range(n)]
+    for h, i in zip(*(a.tolist() for a in np.nonzero(maybe & ~np.eye(n, dtype=bool))), strict=True):
+        partners[i].append(h)
     seen_c = obs.visible.mean(axis=1)  # (n, 2) centre of each observation's seen points
     views, cut = obs.view.tolist(), obs.truncated.tolist()
-    clusters: list[list[int]] = []  # the observations of each cluster, most trusted first
+    cluster = [-1] * n  # of each observation placed so far
+    head = [False] * n  # the first (most trusted) member of its cluster
     seen_in: list[set] = []  # the images each cluster was seen in
     for i in order.tolist():
-        best, best_d = -1, math.inf
-        row, vi = rows[i], views[i]
-        for k, members in enumerate(clusters):
-            if vi in seen_in[k]:
+        best = None  # (distance, cluster) of the nearest member that admits it
+        vi = views[i]
+        for h in partners[i]:
+            k = cluster[h]
+            if k < 0 or vi in seen_in[k]:
                 continue
-            h = members[0]
             d = float(dist[h, i])
-            if row[h] and d < best_d and (gap[h, i] < 0.5 * min(side[h], side[i])
-                                          or overlap(fps[h], fps[i]) >= min_overlap or _holds(fps[h], seen_c[i])):
-                best, best_d = k, d
-            elif cut[i]:  # a cut view's own box is poor: what it saw may lie in another member's box
-                for h in members[1:]:
-                    d = float(dist[h, i])
-                    if row[h] and d < best_d and _holds(fps[h], seen_c[i]):
-                        best, best_d = k, d
-        if best < 0:
-            clusters.append([])
+            if best is not None and (d, k) >= best:
+                continue
+            if head[h]:
+                fits = (gap[h, i] < 0.5 * min(side[h], side[i]) or overlap(fps[h], fps[i]) >= min_overlap
+                        or _holds(fps[h], seen_c[i]))
+            else:  # a cut view's own box is poor: what it saw may lie in another member's box
+                fits = cut[i] and _holds(fps[h], seen_c[i])
+            if fits:
+                best = (d, k)
+        if best is None:
+            best = (0.0, len(seen_in))
             seen_in.append(set())
-            best = len(clusters) - 1
-        clusters[best].append(i)
-        seen_in[best].add(vi)
-        labels[i] = best
+            head[i] = True
+        cluster[i] = best[1]
+        seen_in[best[1]].add(vi)
+    labels[:] = cluster
     return labels
 
 
