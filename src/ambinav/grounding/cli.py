@@ -246,7 +246,8 @@ def chat(
     if voice or wav:
         from ambinav.speech.voice import VoiceTurns
 
-        turns = VoiceTurns(omap, stt=stt, wavs=wav, tts=tts, echo=lambda t: console.print(t, markup=False))
+        turns = VoiceTurns(omap, stt=stt, wavs=wav, tts=tts, echo=lambda t: console.print(t, markup=False),
+                           context=lambda: session.ctx)  # the recogniser expects answers to the last question
         read, say = turns.read, turns.say
     try:
         while True:

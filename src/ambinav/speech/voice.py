@@ -1,6 +1,7 @@
 """Spoken turns for ``ambinav chat --voice``: push-to-talk on the microphone, or WAV files.
 
-    turns = VoiceTurns(omap, wavs=[Path("turn1.wav"), Path("turn2.wav")], tts="espeak")
+    turns = VoiceTurns(omap, wavs=[Path("turn1.wav"), Path("turn2.wav")], tts="espeak",
+                       context=lambda: session.ctx)   # expect answers to the robot's last question
     text = turns.read("you> ")          # shows what was heard; Enter sends it, typing replaces it
     turns.say("Which chair do you mean?")
 
@@ -29,8 +30,10 @@ class VoiceTurns:
 
     def __init__(self, omap: ObjectMap, stt: str = "sphinx", wavs: list[Path] | None = None,
                  tts: str = "espeak", echo: Callable[[str], None] = print,
-                 ask: Callable[[str], str] = input, interactive: bool | None = None):
+                 ask: Callable[[str], str] = input, interactive: bool | None = None,
+                 context: Callable[[], object] | None = None):
         self.omap, self.stt, self.tts = omap, stt, tts
+        self.context = context  # -> the dialogue's current DialogueContext
         self.wavs = list(wavs or [])
         self.from_files = bool(self.wavs)  # files given: the dialogue ends with the last one
         self.echo, self.ask = echo, ask
@@ -44,12 +47,15 @@ class VoiceTurns:
             if isinstance(audio, str):  # typed instead of spoken
                 return audio
             data, name = audio
-            out = transcribe_for_dialogue(data, self.omap, self.stt, name)
+            ctx = self.context() if self.context is not None else None
+            out = transcribe_for_dialogue(data, self.omap, self.stt, name, context=ctx)
             if not out["ok"]:
                 self.echo(out["message"])
                 self.say("I did not catch that.")
                 continue
             note = f"  (not understood: {', '.join(out['unknown'])})" if out["unknown"] else ""
+            if out.get("unsure") and not note:
+                note = "  (not sure I heard that right)"
             self.echo(f"heard: {out['text']}{note}")
             if not self.interactive:
                 return out["text"]

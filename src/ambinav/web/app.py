@@ -274,7 +274,8 @@ def create_app(cfg: ConsoleConfig, token: str, *, console: Console | None = None
 
         body = await request.body()
         omap = con._need_map().omap
-        return await run_in_threadpool(transcribe_for_dialogue, body, omap, stt_from_env())
+        ctx = con.speech_context(request.query_params.get("dialogue"))  # ?dialogue=ID: expect its answers
+        return await run_in_threadpool(transcribe_for_dialogue, body, omap, stt_from_env(), "the recording", ctx)
 
     @app.post("/api/sweeps", status_code=202, summary="Take a new sweep where the robot stands and re-map")
     def sweep():

@@ -392,6 +392,12 @@ class Console:
                 "transcript": d.transcript, "target": d.target, "mission": d.mission,
                 "candidates": (d.transcript.get("turns") or [{}])[-1].get("candidates", []) if d.turns else []}
 
+    def speech_context(self, did: str | None):
+        """The DialogueContext of a dialogue held in this process (None: unknown or not yet resumed),
+        for the speech recogniser to expect answers to the robot's last question."""
+        session = self._sessions.get(did) if did else None
+        return session.ctx if session is not None else None
+
     def say(self, did: str, text: str) -> dict:
         """One user turn: the robot's resolution; a single target queues (or re-targets) the mission."""
         text = " ".join(str(text).split())

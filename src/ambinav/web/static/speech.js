@@ -75,7 +75,9 @@
     if (token) headers["Authorization"] = "Bearer " + token;
     let out;
     try {
-      const resp = await fetch("/api/speech", { method: "POST", headers, body: blob });
+      const did = sessionStorage.getItem("ambinav-dialogue");  // the recogniser expects answers to its question
+      const url = "/api/speech" + (did ? "?dialogue=" + encodeURIComponent(did) : "");
+      const resp = await fetch(url, { method: "POST", headers, body: blob });
       out = await resp.json();
       if (!resp.ok) { note.textContent = out.error || "The speech service failed."; return; }
     } catch (e) {
@@ -86,7 +88,8 @@
     input.value = out.text;
     input.focus();
     const unknown = (out.unknown || []).length ? ` (not understood: ${out.unknown.join(", ")})` : "";
-    note.textContent = `Heard: “${out.text}”${unknown}. Check or edit it, then Send.`;
+    const doubt = out.unsure && !unknown ? " I am not sure I heard that right." : "";
+    note.textContent = `Heard: “${out.text}”${unknown}.${doubt} Check or edit it, then Send.`;
   }
 
   btn.addEventListener("click", () => {
