@@ -228,12 +228,16 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     M = max(min(int(counts.max(initial=0)), max_points), 2)
     take = np.minimum(counts, M)
     col = np.arange(M)
-    pad = col >= take[:, None]  # (n, M)
-    src = start[:-1, None] + (col * counts[:, None]) // np.maximum(take, 1)[:, None]
-    PT = np.ascontiguousarray(np.asarray(P, np.float32).T) if len(P) else np.zeros((3, 1), np.float32)
-    src = np.where(pad, 0, np.minimum(src, PT.shape[1] - 1))
-    # padding: 0 in x, y (finite, so that masked sums stay plain products), NaN in the height
-    X, Y, Z = (np.where(pad, np.float32(fill), a.take(src)) for a, fill in zip(PT, (0.0, 0.0, np.nan), strict=True))
+    # exactly (col counts) // take: a float quotient is never within rounding of the next integer
+    src = start[:-1, None] + ((col * counts[:, None]) / np.maximum(take, 1)[:, None]).astype(np.int64)
+    # the points as rows x, y, z with one more column for the padding: x, y 0 (finite, so that
+    # masked sums stay plain products), the height NaN
+    N = len(P)
+    PT = np.empty((3, N + 1), np.float32)
+    PT[:, :N] = np.asarray(P, np.float32).T
+    PT[:, N] = 0.0, 0.0, np.nan
+    src = np.where(col >= take[:, None], N, src)  # (n, M)
+    X, Y, Z = (a.take(src) for a in PT)
     rows = np.arange(n)
     if estimator == "mean":
         keep = np.isfinite(Z)
@@ -242,7 +246,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     dx, dy = X - cam[:, :1].astype(np.float32), Y - cam[:, 1:2].astype(np.float32)
     if estimator != "mean":
         # Outliers along the ray: keep the gap-free run of ranges that holds the median.
-        r = np.where(keep, np.sqrt(dx * dx + dy * dy), np.float32(np.inf))  # np.hypot is several times slower
+        # ranges (np.hypot is several times slower), dropped entries at infinity
+        r = np.sqrt(dx * dx + dy * dy) + np.where(keep, np.float32(0.0), np.float32(np.inf))
         rs = np.sort(r, axis=1)
         nv = keep.sum(axis=1)
         with np.errstate(invalid="ignore"):
@@ -270,8 +275,16 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
     perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
     px_, py_ = perp.astype(np.float32).T
-    As = _sorted_rows(np.stack([dx * cy + dy * sy, dy * cy - dx * sy, dx * px_[:, None] + dy * py_[:, None], Z]),
-                      keep)
+    As = np.empty((4, n, M), np.float32)  # filled in place, sorted in place: one buffer
+    np.multiply(dx, cy, out=As[0])
+    As[0] += dy * sy
+    np.multiply(dy, cy, out=As[1])
+    As[1] -= dx * sy
+    np.multiply(dx, px_[:, None], out=As[2])
+    As[2] += dy * py_[:, None]
+    As[3] = Z
+    As += np.where(keep, np.float32(0.0), np.float32(np.inf))  # dropped entries to the end: far faster than As[:, ~keep] = inf
+    As.sort(axis=-1)
     (ox_lo, oy_lo, s_lo, _), (ox_hi, oy_hi, s_hi, _) = _pick(As, nk, 0.02), _pick(As, nk, 0.98)
     bottom, top = _pick(As[3], nk, 0.01), _pick(As[3], nk, 0.99)
     # The own x axis is the prior's: the rectangle's side whose length ratio agrees with it.
