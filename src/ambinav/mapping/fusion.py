@@ -253,11 +253,13 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
         with np.errstate(invalid="ignore"):
             gaps = np.diff(rs, axis=1) > DEPTH_GAP  # the jump to the padding counts too
         # the last gap before the median and the first after it (few gaps: work on their list)
-        g_row, g_col = np.nonzero(gaps)
+        g_row, g_col = np.divmod(np.flatnonzero(gaps), M - 1)  # row-major: each row's gaps in order
         before = g_col < (nv // 2)[g_row]
         lo, hi = np.full(n, -1), np.full(n, M - 1)
-        np.maximum.at(lo, g_row[before], g_col[before])
-        np.minimum.at(hi, g_row[~before], g_col[~before])
+        r_b, c_b, r_a, c_a = g_row[before], g_col[before], g_row[~before], g_col[~before]
+        last = np.flatnonzero(np.diff(r_b, append=-1) != 0)  # a row's last gap before its median
+        first = np.flatnonzero(np.diff(r_a, prepend=-1) != 0)  # and its first one after
+        lo[r_b[last]], hi[r_a[first]] = c_b[last], c_a[first]
         r_min = np.where(lo >= 0, rs[rows, np.clip(lo + 1, 0, M - 1)], -np.inf)
         keep &= (r >= r_min[:, None]) & (r <= rs[rows, hi][:, None])
     nk = keep.sum(axis=1)
