@@ -317,7 +317,11 @@ def answer_forms(label: str) -> list[str]:
     return forms
 
 
-def answer_sentences(labels: list[str], ids: list[str] = (), n: int = 600, seed: int = 0) -> list[str]:
+ANSWER_SENTENCES = 5000  # beside the map's 8000; dev set WER 9.6 % with 600, 9.2 % with 2000, 8.6 % with 5000
+
+
+def answer_sentences(labels: list[str], ids: list[str] = (), n: int = ANSWER_SENTENCES,
+                     seed: int = 0) -> list[str]:
     """Sentences answering a question that offered ``labels`` about the candidates ``ids``.
 
     The domain model of one dialogue state: added to the map's corpus, they make the answers
