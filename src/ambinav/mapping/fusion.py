@@ -479,6 +479,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     labels = np.full(n, -1, int)
     grown = obs.size[:, :2] + 2 * obs.tol[:, None]
     fps = footprints(obs.center, grown, obs.yaw).astype(np.float32)
+    own = footprints(obs.center, obs.size, obs.yaw).astype(np.float32)  # not grown: for the members' test
     # Pairs that could be one object at all: same category, footprints' circles touch.
     dist = np.hypot(obs.center[:, None, 0] - obs.center[None, :, 0], obs.center[:, None, 1] - obs.center[None, :, 1])
     gap = dist - obs.tol[:, None] - obs.tol[None, :]
@@ -509,7 +510,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
                 fits = (gap[h, i] < 0.5 * min(side[h], side[i]) or overlap(fps[h], fps[i]) >= min_overlap
                         or _holds(fps[h], seen_c[i]))
             else:  # a cut view's own box is poor: what it saw may lie in another member's box
-                fits = cut[i] and _holds(fps[h], seen_c[i])
+                fits = cut[i] and _holds(own[h], seen_c[i])
             if fits:
                 best = (d, k)
         if best is None:
