@@ -311,15 +311,17 @@ def _height_fn(cams: Cameras):
 
 def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     """Per detection, the most frequent non-zero instance value under its pixels, and its count."""
-    sel = px["inst"] > 0
-    if not sel.any():
+    inst, det = px["inst"], px["det"]
+    top = int(inst.max(initial=0))
+    if top == 0:
         return [(0, 0)] * n
-    inst, det = px["inst"][sel], px["det"][sel]
-    values = np.flatnonzero(np.bincount(inst))  # few distinct values: a small table
-    code = np.zeros(int(values[-1]) + 1, np.int64)
-    code[values] = np.arange(len(values))
-    code = code[inst]
-    counts = np.bincount(det * len(values) + code, minlength=n * len(values)).reshape(n, len(values))
+    if (top + 1) * n <= 1 << 20:  # one count table (detection, value), value 0 left out
+        values = np.arange(top + 1)
+        counts = np.bincount(det * (top + 1) + inst, minlength=n * (top + 1)).reshape(n, top + 1)
+    else:  # large instance values: number the ones present first
+        values, code = np.unique(inst, return_inverse=True)
+        counts = np.bincount(det * len(values) + code.reshape(-1), minlength=n * len(values)).reshape(n, -1)
+    counts[:, values == 0] = 0
     best = counts.argmax(axis=1)
     top = counts[np.arange(n), best]
     return [(int(values[b]), int(c)) if c else (0, 0) for b, c in zip(best.tolist(), top.tolist(), strict=True)]
