@@ -45,6 +45,8 @@ BASE_TOL = 0.03  # m; what two views of one object disagree by at close range
 NOISE_TOL = 0.004  # m per m^2 of range: depth noise and the mask's edge grow with distance
 MIN_WHOLE = 3  # objects of a category seen whole that make a room's own size prior
 MIN_SHRINK = 0.3  # the prior is scaled down at most this far to fit a narrow silhouette
+UNION_SHARE, UNION_GAIN = 1.3, 0.3  # the views' union is this much (share and m) longer: the union decides
+UNION_SHORT = 0.8  # ... when the uncut views' estimate is below this share of the category's usual length
 
 
 def size_prior(category: str) -> np.ndarray | None:
@@ -546,22 +548,45 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     center = np.stack([np.bincount(labels, w * obs.center[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
     size = np.stack([np.bincount(labels, w * obs.size[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
     order = np.lexsort((-w, labels))
-    first = order[np.concatenate([[True], labels[order][1:] != labels[order][:-1]])] if m else order
+    starts = np.concatenate([[0], np.cumsum(count)[:-1]]) if m else np.zeros(0, int)
+    first = order[starts]
     yaw = obs.yaw[first].astype(float)
-    score = np.full(m, -np.inf)
-    np.maximum.at(score, labels, obs.score)
-    for k in np.flatnonzero(~has_full & (count > 1)).tolist():  # cut in every view: the union
-        center[k], size[k], yaw[k], score[k] = fuse_cluster(obs, np.flatnonzero(labels == k))
+    score = np.maximum.reduceat(obs.score[order], starts) if m else np.zeros(0)
+    # An uncut view that saw only part of the object (hidden by what no detector found) is
+    # outreached by the union of what all views saw: the union decides, as for an object cut
+    # in every view.
+    c, s = np.cos(yaw)[labels, None], np.sin(yaw)[labels, None]
+    rel = obs.visible - center[labels, None, :2]  # (n, 4, 2)
+    spans = []
+    for a in (rel[..., 0] * c + rel[..., 1] * s, rel[..., 1] * c - rel[..., 0] * s):  # (n, 4) along, across
+        lo = np.minimum.reduceat(a.min(axis=1)[order], starts) if m else np.zeros(0)
+        spans.append((np.maximum.reduceat(a.max(axis=1)[order], starts) if m else np.zeros(0)) - lo)
+    union_long, est_long = np.maximum(*spans), size[:, :2].max(axis=1)
+    # beyond what the views' own position errors spread the union by
+    spread = 2 * (np.maximum.reduceat(obs.tol[order], starts) if m else np.zeros(0))
+    # and only where the uncut views' estimate is short of the category's usual size: a long
+    # union of a small thing is two things, or one seen in wildly different places
+    names, group = np.unique(obs.category[first], return_inverse=True)
+    usual = np.array([np.nan if (p := size_prior(str(c))) is None else p[:2].max() for c in names])[group]
+    with np.errstate(invalid="ignore"):
+        short = est_long < UNION_SHORT * usual
+    outreached = has_full & (count > 1) & short & (union_long > UNION_SHARE * est_long + spread) & (
+        union_long > est_long + UNION_GAIN + spread)
+    for k in np.flatnonzero((~has_full & (count > 1)) | outreached).tolist():  # the union
+        center[k], size[k], yaw[k], score[k] = fuse_cluster(obs, np.flatnonzero(labels == k), union=True)
     return center, size, yaw, score
 
 
-def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
+def fuse_cluster(obs: Observations, idx: np.ndarray,
+                 union: bool = False) -> tuple[np.ndarray, np.ndarray, float, float]:
     """(center (3,), size (3,), yaw, score) of one cluster's observations ``idx``.
 
     Untruncated views are trusted over views cut by the image border when there are any. An
     object too large for any one view (a long table across three views, cut in each) shows
     more of itself in the union of the views' seen footprints: when that union's rectangle is
     longer than the weighted estimate, its footprint is used (each side at least the estimate's).
+    ``union`` asks for that test even when some view is uncut (``fuse_clusters`` does when the
+    union outreaches the uncut views' estimate: they saw only part of it).
     """
     full = idx[~obs.truncated[idx]]
     use = full if len(full) else idx
@@ -570,7 +595,7 @@ def fuse_cluster(obs: Observations, idx: np.ndarray) -> tuple[np.ndarray, np.nda
     size = (obs.size[use] * w[:, None]).sum(axis=0)
     best = use[np.argmax(obs.weight[use])]
     yaw = float(obs.yaw[best])
-    if len(idx) > 1 and not len(full):
+    if len(idx) > 1 and (union or not len(full)):
         (cx, cy), (a, b), ang = cv2.minAreaRect(obs.visible[idx].reshape(-1, 2).astype(np.float32))
         if max(a, b) > 1.02 * max(size[0], size[1]):
             long_x = (size[0] >= size[1]) == (a >= b)  # keep the object's own x on its longer side
