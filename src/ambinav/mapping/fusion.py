@@ -47,6 +47,7 @@ MIN_WHOLE = 3  # objects of a category seen whole that make a room's own size pr
 MIN_SHRINK = 0.3  # the prior is scaled down at most this far to fit a narrow silhouette
 UNION_SHARE, UNION_GAIN = 1.3, 0.3  # the views' union is this much (share and m) longer: the union decides
 UNION_SHORT = 0.8  # ... when the uncut views' estimate is below this share of the category's usual length
+UNION_FAT = 0.15  # m; ... and the union no wider than the estimate by more than this
 
 
 def size_prior(category: str) -> np.ndarray | None:
@@ -558,10 +559,15 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     c, s = np.cos(yaw)[labels, None], np.sin(yaw)[labels, None]
     rel = obs.visible - center[labels, None, :2]  # (n, 4, 2)
     spans = []
+    # what the cut views saw (an uncut view that disagrees with another is a mismatch, not evidence)
     for a in (rel[..., 0] * c + rel[..., 1] * s, rel[..., 1] * c - rel[..., 0] * s):  # (n, 4) along, across
-        lo = np.minimum.reduceat(a.min(axis=1)[order], starts) if m else np.zeros(0)
-        spans.append((np.maximum.reduceat(a.max(axis=1)[order], starts) if m else np.zeros(0)) - lo)
-    union_long, est_long = np.maximum(*spans), size[:, :2].max(axis=1)
+        lo = np.where(full, np.inf, a.min(axis=1))
+        hi = np.where(full, -np.inf, a.max(axis=1))
+        spans.append((np.maximum.reduceat(hi[order], starts) - np.minimum.reduceat(lo[order], starts))
+                     if m else np.zeros(0))
+    x_long = size[:, 0] >= size[:, 1]
+    union_long, union_wide = np.where(x_long, spans[0], spans[1]), np.where(x_long, spans[1], spans[0])
+    est_long, est_wide = size[:, :2].max(axis=1), size[:, :2].min(axis=1)
     # beyond what the views' own position errors spread the union by
     spread = 2 * (np.maximum.reduceat(obs.tol[order], starts) if m else np.zeros(0))
     # and only where the uncut views' estimate is short of the category's usual size: a long
@@ -570,8 +576,9 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     usual = np.array([np.nan if (p := size_prior(str(c))) is None else p[:2].max() for c in names])[group]
     with np.errstate(invalid="ignore"):
         short = est_long < UNION_SHORT * usual
+    # and the union longer, not fatter: views that leak onto neighbours or disagree spread it both ways
     outreached = has_full & (count > 1) & short & (union_long > UNION_SHARE * est_long + spread) & (
-        union_long > est_long + UNION_GAIN + spread)
+        union_long > est_long + UNION_GAIN + spread) & (union_wide <= est_wide + UNION_FAT + spread)
     for k in np.flatnonzero((~has_full & (count > 1)) | outreached).tolist():  # the union
         center[k], size[k], yaw[k], score[k] = fuse_cluster(obs, np.flatnonzero(labels == k), union=True)
     return center, size, yaw, score
