@@ -220,7 +220,7 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
             # Sampled by its box, a mask that fills little of it (a table half hidden by
             # chairs keeps a thin top) falls apart into range gaps: resample it by its own
             # pixel count, at most twice as densely.
-            if max_points:
+            if max_points and k > min_stride:  # (at the finest stride there is nothing to resample)
                 found = np.count_nonzero(mask[j, rs:b1:k, cs:a1:k])
                 k2 = max(min_stride, -(-k // 2), math.ceil(math.sqrt(found * k * k / max_points)))
                 if k2 < k:
