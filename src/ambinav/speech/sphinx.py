@@ -2,21 +2,28 @@
 
     stt = SphinxSTT(omap)                  # builds the domain model on first use (~1 s)
     stt.transcribe(load_audio("go.wav"))   # Transcript(text='go to the red chair', ...)
+    stt.transcribe(audio, session.ctx)     # expecting the answers to the robot's last question
     stt.set_map(new_map)                   # the model is rebuilt only if ids/categories/colours changed
 
-Each utterance is decoded twice from the model's initial cepstral mean: the first pass only
-adapts the live mean normalisation to this speaker and microphone, the second one is kept. On
-short commands this lowers the word error rate noticeably (a first pass starts from a mean
-fitted to other recordings), and it makes the result independent of earlier utterances.
+Each utterance is decoded PASSES (4) times from the model's initial cepstral mean: the first
+passes only adapt the live mean normalisation to this speaker and microphone, the last one is
+kept. On short commands this lowers the word error rate a lot (a first pass starts from a mean
+fitted to other recordings; PocketSphinx's batch mean over the utterance did no better than two
+passes), and it makes the result independent of earlier utterances.
 Audio goes in 4096-byte chunks with 0.3 s of silence around it: one ``full_utt`` buffer came
 back truncated ("go" for "go to the chair").
 
-Before decoding, a noise floor 40 dB below the speech is added (``noise_floor``). A microphone
+Before decoding, a noise floor 35 dB below the speech is added (``noise_floor``). A microphone
 never records digital zeros, but synthesised or gated audio does (espeak-ng pads and separates
 words with them), and PocketSphinx's log-energy features of an all-zero frame are extreme values
 that throw the live mean normalisation and the first and last phones: on a development set of
 our own (simulated-user dialogues in generated rooms) this alone took the word error rate from
 23.5 % to 10.9 %. A real recording's own floor is usually louder, so there it changes little.
+
+With a DialogueContext (``transcribe(audio, ctx)``) the utterance is decoded with the model of
+that dialogue state: the map's corpus plus answers to the robot's last question (its choices as
+offered and shortened, the candidates' ids; ``vocab.answer_sentences``), built once per question
+(~0.4 s) and kept as a second search of the same decoder. A real robot knows what it asked.
 """
 
 from __future__ import annotations
@@ -34,7 +41,8 @@ from ambinav.speech.stt import Transcript, _nothing, clean_text, expected_answer
 from ambinav.speech.vocab import answer_sentences
 
 CHUNK = 4096
-FLOOR_DB = 40.0  # the added noise floor, below the speech power (swept 30/40/50 dB on the dev set)
+FLOOR_DB = 35.0  # the added noise floor, below the speech power (swept 30-50 dB on the dev set)
+PASSES = 4  # decoding passes, the last one kept (dev set WER 8.6 % with 2, 6.4 % with 3, 5.9 % with 4)
 MAX_DECODERS = 8  # each holds the acoustic model (tens of MB); older maps are reloaded on use
 MAX_SEARCHES = 8  # context models loaded per decoder (a few MB each)
 # (lm, dict) -> (decoder, initial cmn, lock, {context lm path: search name})
@@ -123,7 +131,7 @@ class SphinxSTT:
     name = "sphinx"
 
     def __init__(self, arg: str | None = None, omap: ObjectMap | None = None, general: bool = False,
-                 cache_dir: str | Path | None = None, passes: int = 2):
+                 cache_dir: str | Path | None = None, passes: int = PASSES):
         self.omap = omap
         self.general = general
         self.cache_dir = Path(cache_dir) if cache_dir else default_cache()
