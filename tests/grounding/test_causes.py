@@ -722,3 +722,76 @@ def test_a_size_word_is_a_filter_before_the_side_picks():
                   for k, (x, h, col) in enumerate([(-3, 1.2, "brown"), (-1, 1.2, "brown"), (1, 0.9, "brown"),
                                                    (3, 1.2, "black")])])
     assert play(omap, "a chair", "the brown high one on the right") == ["c1"]
+
+
+# -- round 5: causes found by probing a lab and a kitchen-living room (this file's own rooms) ----------
+
+@pytest.fixture(scope="module")
+def lab5():
+    stool = (0.4, 0.4, 0.7)
+    return room(("bench1", "workbench", (-2, 3, 0.45), (2, 0.8, 0.9), {"color": "grey"}),
+                ("bench2", "workbench", (2, 3, 0.45), (2, 0.8, 0.9), {"color": "white"}),
+                ("s1", "stool", (-2.6, 2.2, 0.35), stool, {"color": "red"}),
+                ("s2", "stool", (-1.4, 2.2, 0.35), stool, {"color": "blue"}),
+                ("s3", "stool", (1.8, 2.2, 0.35), stool, {"color": "blue"}),
+                ("s4", "stool", (2.7, 2.2, 0.45), (0.4, 0.4, 0.95), {"color": "black"}),
+                ("hood1", "fume hood", (-3, 6.5, 1.15), (1.5, 0.8, 2.3), {"front": -NORTH}),
+                ("hood2", "fume hood", (3, 6.5, 1.15), (1.5, 0.8, 2.3), {"front": -NORTH}),
+                ("fridge1", "refrigerator", (-4.4, 6.5, 0.9), (0.7, 0.7, 1.8)),
+                ("mic1", "microscope", (-2.4, 3, 1.1), (0.3, 0.3, 0.4)),
+                ("laptop1", "laptop", (2.3, 3, 0.92), (0.35, 0.25, 0.03)),
+                ("oven1", "oven", (4.5, 5, 0.45), (0.6, 0.6, 0.9)),
+                ("counter1", "counter", (4.5, 3.5, 0.45), (0.6, 2, 0.9)),
+                ("mug1", "cup", (4.5, 3.5, 0.95), (0.08, 0.08, 0.1)),
+                ("mug2", "cup", (2.0, 3.1, 0.95), (0.08, 0.08, 0.1)))
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the stool", "the blue one on the right", "no sorry, the left one"), ["s2"]),
+    (("go to the stool", "the blue one on the right", "actually the left one"), ["s2"]),
+    (("go to the stool", "the blue one on the right", "sorry, the one on the left"), ["s2"]),
+    (("the red stool", "not that one, the black one"), ["s4"]),  # a new filter still opens the kind
+])
+def test_a_corrected_pick_picks_again_among_what_the_last_pick_chose_from(lab5, turns, want):
+    assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool nearest the fridge but not the red one", ["s2"]),
+    ("the stool closest to the fridge, but not the red one", ["s2"]),
+])
+def test_but_not_goes_back_to_the_target(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("the blue stool on the left", "no the other blue one"), ["s3"]),  # no comma after 'no'
+    (("go to the fume hood", "the other one, not by the fridge"), ["hood2"]),
+    (("go to the fume hood", "the other one not next to the fridge"), ["hood2"]),
+])
+def test_the_other_one_with_what_it_is_or_is_not(lab5, turns, want):
+    assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("go to stool number 3", ["s3"]), ("stool no 2 please", ["s2"]), ("the stool #4", ["s4"]),
+])
+def test_a_number_after_the_kind_is_its_label(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("what's on the grey workbench", ["mic1"]), ("whatever is on the white bench", ["laptop1", "mug2"]),
+    ("go to what is on top of the grey bench", ["mic1"]),
+])
+def test_whats_on_it_is_the_thing_there(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the cooker", ["oven1"]), ("the stove", ["oven1"]), ("the cup on the kitchen counter", ["mug1"]),
+    ("the mug on the worktop", ["mug1"]), ("the cup on the kitchen worktop", ["mug1"]),
+])
+def test_kitchen_words(lab5, text, want):
+    # British/US names of the oven and counter; 'kitchen' before a kind says which, not where
+    assert play(lab5, text) == want

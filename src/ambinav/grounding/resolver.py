@@ -114,7 +114,10 @@ class MapResolver:
         cur_idx = np.array([ix.pos[i] for i in keep if i in ix.pos], int)
         prev = ctx.resolutions[-2].candidates if len(ctx.resolutions) >= 2 else None
         correction = q.correction or ("not_that" if q.leading_no and len(keep) == 1 else None)
-        if correction == "not_that" and len(keep) > 1 and np_.constraints and len(cur_idx):
+        if correction is None and len(keep) == 1 and not first and np_.constraints and not np_.categories \
+                and all(c.selects for c in np_.constraints) and _sounds_corrected(body):
+            correction = "not_that"  # "actually the right one" after the one on the left: another pick
+        if correction in ("not_that", "other") and len(keep) > 1 and np_.constraints and len(cur_idx):
             # "not that one, the green one" to a question over several: nothing was singled out to
             # turn down - the description picks among them when it can
             among = cur_idx[np.isin(ix.cat[cur_idx], np_.categories)] if np_.categories else cur_idx
@@ -127,9 +130,13 @@ class MapResolver:
         if correction and not first:
             before = np.array([ix.pos[i] for i in (prev or []) if i in ix.pos], int)
             alt = getattr(ctx.resolutions[-1], "alternatives", None) if ctx.resolutions else None
-            if alt and not np.isin([ix.pos[i] for i in alt if i in ix.pos], cur_idx).all():
+            from_alt = bool(alt) and not np.isin([ix.pos[i] for i in alt if i in ix.pos], cur_idx).all()
+            if from_alt:
                 before = np.array([ix.pos[i] for i in alt if i in ix.pos], int)
-            if np_.constraints or np_.categories:
+            # "the blue one on the right" -> "no sorry, the left one": another pick among what the
+            # last pick chose from (the blue ones); a new filter ("the red one") opens the kind
+            only_picks = from_alt and not np_.categories and all(c.selects for c in np_.constraints)
+            if (np_.constraints or np_.categories) and not only_picks:
                 # "not that one, the red one": anything else of that kind
                 before = ix.where(np_.categories or sorted(set(ix.cat[cur_idx].tolist())))
             if len(before) == 0 or np.isin(before, cur_idx).all():

@@ -67,6 +67,14 @@ SYNONYMS: dict[str, tuple[str, ...]] = {
     "brolly": ("umbrella",),
     "printer": ("copier",),
     "projector screen": ("screen",),
+    "cooker": ("oven", "stove"),
+    "stove": ("oven", "cooker"),
+    "oven": ("stove", "cooker"),
+    "range": ("oven", "stove"),
+    "hob": ("stove", "oven", "cooker"),
+    "worktop": ("counter",),
+    "countertop": ("counter",),
+    "work surface": ("counter",),
 }
 DESK_TABLE = {"desk": ("table",), "table": ("desk",)}
 

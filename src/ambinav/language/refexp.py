@@ -368,7 +368,7 @@ class _Parser:
     def on_neg(self, t: Token, i: int) -> None:
         nxt = self.toks[i + 1].text if i + 1 < len(self.toks) else ""
         opening = not self.head.constraints and not self.pending and self.anchor is None and not self.head.has_head
-        if opening and (t.text in lx.INTERJECTIONS or t.text == "no" and nxt in _AFTER_NO):
+        if opening and (t.text in lx.INTERJECTIONS or t.text == "no" and (nxt in _AFTER_NO or nxt.startswith("the "))):
             # "no the beige one" (a transcript has no comma), "never mind, the green one": the
             # speaker turns the last answer down; nothing here is negated
             self.q.leading_no = True
@@ -377,6 +377,9 @@ class _Parser:
                 and not self.anchor.has_head and not self.anchor.constraints and self.prev_sig == self.open.text:
             self.open.negated = not self.open.negated  # "that has not a cup", "near no window"
             return
+        if t.text.startswith("but") and self.anchor is not None and self.anchor.has_head:
+            # "the stool nearest the fridge but not the red one": 'but' goes back to the target
+            self.close_anchor()
         self.neg = "no" if t.text == "no" else "not"
 
     def on_corr(self, t: Token, i: int) -> None:
@@ -542,8 +545,9 @@ class _Parser:
             return
         if not head.has_head and not self.pending and self.anchor is None and " " not in t.text \
                 and t.text in _WEAK_PREPOSITIONS:
-            if not (self.followup and self._opens(i)):
+            if not (self.followup and self._opens(i)) and not (self.neg and self.q.correction):
                 return  # "look at the chair", "go over to the sofa": not a relation yet
+            # ("the other one, not by the fridge": a negated place describes the one meant)
             head.one = True  # a reply "on the long table": the one on it, of the candidates
         if not head.has_head and self.anchor is None and " " in t.text and not self.pending:
             # Fronted: "next to the window, there is a chair ..." -> the target comes later.

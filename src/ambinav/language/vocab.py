@@ -123,6 +123,9 @@ class Vocabulary:
         for k in range(len(out) - 1, 0, -1):
             if out[k].kind == "poss" and out[k - 1].kind == "unknown":
                 out[k - 1] = Token("poss", out[k - 1].text)  # "John Smith's": the whole name owns it
+        for k in range(len(out) - 1):
+            if out[k].kind == "place" and out[k + 1].kind in ("cat", "noun"):
+                out[k] = Token("filler", out[k].text)  # "the kitchen counter": which counter, not where
         return _modal_can(_merge_ids(out, self), words)
 
     def spelled(self, word: str) -> str:
@@ -298,6 +301,13 @@ def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
     while i < len(tokens):
         t = tokens[i]
         nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        m = re.fullmatch(r"#(\d+[a-z]?)", t.text) if out and out[-1].kind == "cat" else None
+        kind_ids = [oid for oid in _suffix_ids(voc, m.group(1))
+                    if voc.id_categories.get(oid) in out[-1].value[0]] if m else []
+        if len(kind_ids) == 1:  # "the stool #4" for the stool labelled s4
+            out[-1] = Token("id", f"{out[-1].text} {t.text}", kind_ids[0])
+            i += 1
+            continue
         if nxt is not None and nxt.kind in ("num", "unknown") and re.fullmatch(r"\d+[a-z]?", nxt.text):
             key = _norm_id(t.text + nxt.text)
             if key in voc.ids:
@@ -308,6 +318,13 @@ def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
                          if t.kind == "cat" and voc.id_categories.get(oid) in t.value[0]]
             if len(same_kind) == 1:  # "chair 5" for the chair labelled c5
                 out.append(Token("id", f"{t.text} {nxt.text}", same_kind[0]))
+                i += 2
+                continue
+            numbered = t.text in ("number", "no", "num", "nr") and out and out[-1].kind == "cat"
+            kind_ids = [oid for oid in _suffix_ids(voc, nxt.text)
+                        if numbered and voc.id_categories.get(oid) in out[-1].value[0]]
+            if len(kind_ids) == 1:  # "stool number 3" for the stool labelled stool3
+                out[-1] = Token("id", f"{out[-1].text} {t.text} {nxt.text}", kind_ids[0])
                 i += 2
                 continue
             if t.kind in ("cat", "noun", "unknown") or t.text in ("number", "no", "id", "label", "labeled",
@@ -341,6 +358,11 @@ def _suffix_ids(voc: Vocabulary, digits: str) -> list[str]:
 _EMOJI = re.compile("[\U0001F000-\U0001FAFF\u2600-\u27BF\u2B00-\u2BFF\uFE0F\u200D]")
 
 
+# "what's on the bench", "whatever is under the laptop": the thing there (said before a preposition)
+_WHAT_IS = re.compile(r"\b(?:what|whatever|whats|whatevers)(?: is| s|s)?\s+(?=(?:on|under|underneath|beneath|in|inside|"
+                      r"above|below|behind|next|beside|near|by|between|on top)\b)")
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -350,6 +372,7 @@ def normalize(text: str) -> str:
     t = _EMOJI.sub(" ", t)
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
     t = re.sub(r"-(?!\d)", " ", t)
+    t = _WHAT_IS.sub("the thing thats ", t)
     t = re.sub(r"[,;:]", " , ", t)
     t = re.sub(r"[^\w\s,#\-]", " ", t)
     return re.sub(r"\s+", " ", t).strip()
