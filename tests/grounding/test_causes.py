@@ -795,3 +795,28 @@ def test_whats_on_it_is_the_thing_there(lab5, text, want):
 def test_kitchen_words(lab5, text, want):
     # British/US names of the oven and counter; 'kitchen' before a kind says which, not where
     assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the bench under the laptop", ["bench2"]), ("what's under the microscope", ["bench1"]),
+    ("the workbench beneath the microscope", ["bench1"]),
+])
+def test_what_a_thing_rests_on_is_under_it(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool nearest the fridge that isn't red", ["s2"]),  # fridges have no colour here: the stool's
+    ("the stool closest to the fridge which is blue", ["s2"]),
+])
+def test_a_clause_after_a_selections_anchor_may_describe_the_target(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the stool", "the one you're closest to"), ["s2"]),
+    (("the stool I'm nearest",), ["s2"]),
+    (("go to the stool", "the one you are nearest to, please"), ["s2"]),
+])
+def test_the_one_you_are_closest_to(lab5, turns, want):
+    assert play(lab5, *turns) == want

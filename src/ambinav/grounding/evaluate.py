@@ -113,12 +113,14 @@ class Evaluator:
         closest to the door"), as does an empty target reading.
         """
         for k, c in enumerate(constraints):
-            if c.kind != "rel" or not c.anchors or c.selects:
+            if c.kind not in ("rel", "super") or not c.anchors:
                 continue
             a = c.anchors[0]
             t = a.constraints[-1] if a.constraints else None
             if t is None or not t.trailing or np_.plural:
                 continue
+            if c.selects and t.kind not in ("color", "adj", "style"):
+                continue  # "the stool nearest the window that isn't red": a clause may go back; a selection stays
             moved_anchor = replace(a, constraints=a.constraints[:-1])
             moved_rel = replace(c, anchors=[moved_anchor, *c.anchors[1:]])
             moved = [*constraints[:k], moved_rel, *constraints[k + 1:], replace(t, trailing=False)]

@@ -186,7 +186,8 @@ def _under_matrix(ix: MapIndex, P, A):
 def under(ix: MapIndex, P, A):
     if ix.flat:
         raise Unsupported("the map has no heights, so I cannot tell what is under what")
-    return _under_matrix(ix, P, A).any(axis=1)
+    # "the bench under the laptop": what it rests on is under it too
+    return _under_matrix(ix, P, A).any(axis=1) | supports(ix, P, A)
 
 
 def above(ix: MapIndex, P, A):

@@ -363,6 +363,12 @@ _WHAT_IS = re.compile(r"\b(?:what|whatever|whats|whatevers)(?: is| s|s)?\s+(?=(?
                       r"above|below|behind|next|beside|near|by|between|on top)\b)")
 
 
+# "the one you're closest to", "the stool I am nearest": nearest to you / to me
+_WHO_IS_NEAR = re.compile(r"\b(youre|you are|im|i am|were|we are)\s+((?:the\s+)?(?:closest|nearest|closer|nearer))"
+                          r"(?:\s+to)?(?!\s+(?:to|the|a|an|that|this|it|its|those|these|me|you|us)\b)(?=\s*(?:,|$|\w))")
+_SPEAKER = {"youre": "you", "you are": "you", "im": "me", "i am": "me", "were": "us", "we are": "us"}
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -373,6 +379,7 @@ def normalize(text: str) -> str:
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
     t = re.sub(r"-(?!\d)", " ", t)
     t = _WHAT_IS.sub("the thing thats ", t)
+    t = _WHO_IS_NEAR.sub(lambda m: f"{m.group(2)} to {_SPEAKER[m.group(1)]}", t)
     t = re.sub(r"[,;:]", " , ", t)
     t = re.sub(r"[^\w\s,#\-]", " ", t)
     return re.sub(r"\s+", " ", t).strip()
