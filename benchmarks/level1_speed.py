@@ -4,7 +4,8 @@ against the paper's Eq. 1 as a naive per-pixel Python loop.
     .venv/bin/python benchmarks/level1_speed.py            # a table
     .venv/bin/python benchmarks/level1_speed.py --json     # {"vectorised_ms", "naive_ms", "ratio", ...}
 
-The sweep is a simulator render of the generated meeting-room-1 (cached in --cache); the
+The sweep is a simulator render of the generated meeting-room-1 (cached in --cache under a
+hash of the generated scene and the render settings: a changed generator renders anew); the
 `sim` detector and segmenter run once, untimed. Times are process CPU time, so that other
 jobs on a shared machine do not count.
 
@@ -84,16 +85,27 @@ def mask_pixels(sweep, detections):
     return [np.concatenate(c) for c in zip(*parts, strict=True)]
 
 
-def rendered_sweep(cache: Path):
-    from ambinav.mapping.sweep import load_sweep
+RENDER = {"space": "meeting-room-1", "seed": 0, "width": 640, "height": 480, "noise": True, "omega": 8}
 
-    sweep_dir = cache / "render" / "p1"
-    if not (sweep_dir / "sweep.json").is_file():
-        from ambinav.sim.generate import generate_scene
+
+def rendered_sweep(cache: Path, settings: dict = RENDER):
+    """The benchmark's sweep: the generated scene rendered with ``settings``, cached under a key
+    of the scene's JSON and the settings, so a changed generator renders anew instead of timing
+    a stale sweep."""
+    import hashlib
+
+    from ambinav.mapping.sweep import load_sweep
+    from ambinav.sim.generate import generate_scene
+
+    scene = generate_scene(settings["space"], seed=settings["seed"])
+    key = hashlib.sha256(json.dumps([scene, settings], sort_keys=True).encode()).hexdigest()[:12]
+    root = cache / f"{settings['space']}-{key}"
+    if not (root / "p1" / "sweep.json").is_file():
         from ambinav.sim.render import render_scene
 
-        render_scene(generate_scene("meeting-room-1", seed=0), cache / "render", width=640, height=480)
-    return load_sweep(sweep_dir)
+        render_scene(scene, root, noise=settings["noise"], omega=settings["omega"],
+                     width=settings["width"], height=settings["height"])
+    return load_sweep(root / "p1")
 
 
 def main(argv=None) -> int:
@@ -110,6 +122,7 @@ def main(argv=None) -> int:
 
     sweep = rendered_sweep(args.cache)
     dets, _ = perceive([sweep], "sim", "sim")
+    n_dets = sum(len(d) for d in dets[0])
     n_pixels = sum(int(d.mask.sum()) for d in dets[0] if d.mask is not None)
     map_detections([sweep], dets)  # warm-up (imports, caches)
 
@@ -134,12 +147,13 @@ def main(argv=None) -> int:
     proj_ms = timed(lambda: backproject(u, v, z, vi, cams, "paper"))
     res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1),
            "projection_all_pixels_ms": round(proj_ms, 2), "projection_ratio": round(naive_ms / proj_ms, 1),
-           "description_ms": round(full_ms - vec_ms, 2)}
+           "description_ms": round(full_ms - vec_ms, 2), "detections": n_dets, "mask_pixels": n_pixels,
+           "objects": len(omap.objects)}
     if args.json:
         print(json.dumps(res))
     else:
         print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
-              f"{sum(len(d) for d in dets[0])} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
+              f"{n_dets} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
         print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (target <= 50)")
         print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms  (medians over {args.rounds} rounds)")
         print(f"ratio:                           {res['ratio']:8.1f} x  (target >= 50)")
