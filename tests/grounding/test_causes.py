@@ -820,3 +820,30 @@ def test_a_clause_after_a_selections_anchor_may_describe_the_target(lab5, text, 
 ])
 def test_the_one_you_are_closest_to(lab5, turns, want):
     assert play(lab5, *turns) == want
+
+
+@pytest.fixture(scope="module")
+def four_corners():
+    plants = [(f"p{k}", "plant", (x, y, 0.5), (0.5, 0.5, 1.0))
+              for k, (x, y) in enumerate([(-4.5, 7.5), (4.5, 7.5), (-4.5, 0.5), (4.5, 0.5)], start=1)]
+    return room(*plants, ("p5", "plant", (0, 4, 0.5), (0.5, 0.5, 1.0)), ("t", "table", (0, 6, 0.4), (2, 1, 0.8)),
+                pose=(0, 1.5, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the plant in the top left corner", ["p1"]), ("the plant in the back right corner", ["p2"]),
+    ("the plant in the front left corner", ["p3"]), ("um the plant in the near right-hand corner", ["p4"]),
+    ("the plant in the far left corner", ["p1"]), ("the plant at the bottom right hand corner", ["p4"]),
+    ("the plant in the left corner at the back", ["p1"]),
+])
+def test_which_corner_of_the_room(four_corners, text, want):
+    # 'top' of a room seen from its door is its far end, 'bottom' the near end
+    assert play(four_corners, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the plant on the left at the back", ["p1"]), ("the plant at the back on the right", ["p2"]),
+    ("the plant on the left in the back", ["p1"]), ("the one on the right, at the back", ["p2"]),
+])
+def test_two_sides_of_two_axes_are_both_kept(four_corners, text, want):
+    assert play(four_corners, text) == want

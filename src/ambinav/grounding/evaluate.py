@@ -99,8 +99,11 @@ class Evaluator:
                 self.before_selection = S  # what "the other one" may mean afterwards
             # "the armchair on the right that's farther from you": a side said before another
             # selection is the group on that side, which the next one picks from
+            # ("the plant on the left at the back": the left ones, the back one among them; a depth
+            # said first picks the farthest or nearest, which ties across a row)
             group = c.kind == "pos" and c.value in ("left", "right", "front", "back") and \
-                any(d.selects and d.kind != "pos" for d in ordered[k + 1:])
+                any(d.selects and (d.kind != "pos" or _axis(c.value) == "x" and _axis(d.value) == "depth")
+                    for d in ordered[k + 1:])
             S = self.apply_one(c, S, np_, group=group)
         return S
 
@@ -651,6 +654,11 @@ def _phrase(a: NP) -> str:
     """'the red chair': an anchor with its colour and size words."""
     words = [c.text for c in a.constraints if c.kind in ("color", "adj", "style") and not c.negated]
     return " ".join(["the", *words, a.noun]) if a.noun and not a.ids else a.describe()
+
+
+def _axis(side) -> str | None:
+    """Which way a viewer side runs: 'x' (left/right), 'depth' (front/back), None for others."""
+    return {"left": "x", "right": "x", "front": "depth", "back": "depth"}.get(side) if isinstance(side, str) else None
 
 
 def _pick(S: np.ndarray, score: np.ndarray, count: int, tol: float) -> np.ndarray:

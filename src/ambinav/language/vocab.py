@@ -369,6 +369,19 @@ _WHO_IS_NEAR = re.compile(r"\b(youre|you are|im|i am|were|we are)\s+((?:the\s+)?
 _SPEAKER = {"youre": "you", "you are": "you", "im": "me", "i am": "me", "were": "us", "we are": "us"}
 
 
+# "in the top left corner", "the back right-hand corner": a corner, then which one as the viewer sees it
+_CORNER = re.compile(r"\b(in|at|into|by|from|near) (?:the|a) (?:(far|back|top|upper|rear|near|front|bottom|lower"
+                     r"|close) )?(left|right)(?: hand)? corner\b(?! of\b)")
+_FAR_END = {"far": "at the back", "back": "at the back", "top": "at the back", "upper": "at the back",
+            "rear": "at the back", "near": "at the front", "front": "at the front", "bottom": "at the front",
+            "lower": "at the front", "close": "at the front"}
+
+
+def _corner(m: re.Match) -> str:
+    depth = f" {_FAR_END[m.group(2)]}" if m.group(2) else ""
+    return f"in the corner{depth} on the {m.group(3)}"
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -379,6 +392,7 @@ def normalize(text: str) -> str:
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
     t = re.sub(r"-(?!\d)", " ", t)
     t = _WHAT_IS.sub("the thing thats ", t)
+    t = _CORNER.sub(_corner, t)
     t = _WHO_IS_NEAR.sub(lambda m: f"{m.group(2)} to {_SPEAKER[m.group(1)]}", t)
     t = re.sub(r"[,;:]", " , ", t)
     t = re.sub(r"[^\w\s,#\-]", " ", t)
