@@ -847,3 +847,34 @@ def test_which_corner_of_the_room(four_corners, text, want):
 ])
 def test_two_sides_of_two_axes_are_both_kept(four_corners, text, want):
     assert play(four_corners, text) == want
+
+
+@pytest.fixture(scope="module")
+def boardroom():
+    chair = (0.5, 0.5, 0.9)
+    seats = [("c1", (-1.5, 3.1), "black", NORTH), ("c2", (0, 3.1), "black", NORTH), ("c3", (1.5, 3.1), "red", NORTH),
+             ("c4", (-1.5, 4.9), "blue", -NORTH), ("c5", (0, 4.9), "black", -NORTH),
+             ("c6", (1.5, 4.9), "blue", -NORTH), ("c7", (-2.6, 4), "grey", 0.0), ("c8", (2.6, 4), "grey", math.pi)]
+    return room(("table1", "table", (0, 4, 0.375), (4, 1.2, 0.75)),
+                *[(oid, "chair", (x, y, 0.45), chair, {"color": col, "front": f}) for oid, (x, y), col, f in seats],
+                ("tv1", "tv", (3.95, 4, 1.2), (0.1, 1.2, 0.7), {"front": math.pi}),
+                ("w1", "window", (-4.95, 2, 1.5), (0.06, 1.2, 1.2)), ("w2", "window", (-4.95, 5, 1.5), (0.06, 1.2, 1.2)),
+                ("bin1", "trash can", (4.5, 0.3, 0.35), (0.4, 0.4, 0.7)), pose=(0, 0.5, NORTH))
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("the chair at the end of the table near the tv",), ["c8"]),
+    (("the chair at the end of the table by the tv",), ["c8"]),
+    (("the chair at the end of the table beside the tv",), ["c8"]),
+])
+def test_a_relation_no_anchor_meets_describes_the_target(boardroom, turns, want):
+    # no table is near the tv: 'near the tv' is said of the chair
+    assert play(boardroom, *turns) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the chair", "number 5"), ["c5"]), (("go to the chair", "#5"), ["c5"]),
+    (("go to the chair", "the one labelled 7"), ["c7"]),
+])
+def test_a_bare_number_is_the_one_label_ending_so(boardroom, turns, want):
+    assert play(boardroom, *turns) == want

@@ -120,6 +120,14 @@ class Evaluator:
                 continue
             a = c.anchors[0]
             t = a.constraints[-1] if a.constraints else None
+            if t is not None and not t.trailing and t.kind == "rel" and t.anchors and not t.selects \
+                    and t.value not in ("from", "taken_from") \
+                    and not t.negated and self._names_nothing(a) and not self._names_nothing(
+                        replace(a, constraints=a.constraints[:-1])):
+                # "the chair at the end of the table near the tv" and no table is near the tv: the
+                # last relation describes the chair
+                t = replace(t, trailing=True)
+                a = replace(a, constraints=[*a.constraints[:-1], t])
             if t is None or not t.trailing or np_.plural:
                 continue
             if c.selects and t.kind not in ("color", "adj", "style"):
@@ -135,6 +143,14 @@ class Evaluator:
                               f"not {_phrase(a)}")
                 return self.attach(moved, S, np_)
         return constraints
+
+    def _names_nothing(self, a: NP) -> bool:
+        """True when an anchor phrase of a kind names no object of the map (judged quietly)."""
+        if not a.categories or a.ids or a.pronoun or a.viewer or a.place:
+            return False
+        ev = Evaluator(self.ix, self.listing)
+        ev.fixed = True
+        return len(ev.select(a, None)) == 0
 
     def _reading(self, constraints: list[Constraint], S: np.ndarray, np_: NP) -> np.ndarray:
         """The objects one attachment reading leaves, by a quiet evaluator that attaches nothing."""

@@ -330,10 +330,15 @@ def _merge_ids(tokens: list[Token], voc: Vocabulary) -> list[Token]:
             if t.kind in ("cat", "noun", "unknown") or t.text in ("number", "no", "id", "label", "labeled",
                                                                   "labelled", "tag", "tagged", "marked"):
                 # An id-shaped word the map does not have: report it instead of guessing.
+                said_label = t.text in ("number", "no", "id", "label", "labeled", "labelled", "tag", "tagged", "marked")
                 out.append(Token("badid", f"{t.text}{nxt.text}", _suffix_ids(voc, nxt.text)
-                                 if t.kind not in ("cat", "noun", "unknown") else []))
+                                 if said_label or t.kind not in ("cat", "noun", "unknown") else []))
                 i += 2
                 continue
+        if t.kind == "unknown" and t.text.startswith("#") and re.fullmatch(r"#\d+[a-z]?", t.text):
+            out.append(Token("badid", t.text, _suffix_ids(voc, t.text[1:])))  # "#5": the one label ending so
+            i += 1
+            continue
         if t.kind == "unknown" and re.fullmatch(r"[a-z]+[_\-]?\d+[a-z]?", t.text):
             out.append(Token("badid", t.text, []))
             i += 1
