@@ -878,3 +878,27 @@ def test_a_relation_no_anchor_meets_describes_the_target(boardroom, turns, want)
 ])
 def test_a_bare_number_is_the_one_label_ending_so(boardroom, turns, want):
     assert play(boardroom, *turns) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("the fume hood, the fridge or the oven",), ["fridge1", "hood1", "hood2", "oven1"]),
+    (("go to the stool", "the red one, the black one, or the one on the left"), ["s1", "s4"]),
+    (("go to the stool", "the red, the black or the second one from the left"), ["s1", "s2", "s4"]),
+    (("the fridge or the oven or the microscope or the laptop or the counter",),
+     ["counter1", "fridge1", "laptop1", "mic1", "oven1"]),
+])
+def test_a_list_of_alternatives(lab5, turns, want):
+    # 'A, B or C' is three alternatives; five joined by 'or' are five
+    assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("the second one along", ["s2"]), ("third one along from the left", ["s3"]),
+    ("the second one along from the right", ["s3"]),
+])
+def test_counting_along_a_row(lab5, reply, want):
+    s = DialogueSession(lab5)
+    s.turn("go to the stool")
+    res = s.turn(reply)
+    assert sorted(res.candidates) == want
+    assert "along" not in res.reply  # nothing left unexplained

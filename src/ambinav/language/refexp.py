@@ -155,11 +155,19 @@ def parse(text: str, voc: Vocabulary, followup: bool = False) -> Query:
 _OR = re.compile(r"\s*,?\s+or\s+(?!rather\b|so\b|something\b|anything\b|not\b)", re.I)
 
 
+_LIST_COMMA = re.compile(r"\s*,\s*")
+_LIST_ITEM = re.compile(r"\s*(?:either\s+)?(?:the|a|an|one|that|this)\b", re.I)
+
+
 def _either_parse(text: str, voc: Vocabulary, followup: bool) -> Query | None:
     """'the green armchair or the beige one', 'the chair by the door or the window': the first
     description, with the others as ``alternatives`` (any of them will do), or None."""
     parts = _OR.split(text)
-    if len(parts) < 2 or len(parts) > 4 or len(text) > 400:
+    if len(parts) >= 2:
+        listed = _LIST_COMMA.split(parts[0])
+        if len(listed) > 1 and all(_LIST_ITEM.match(p) for p in listed):
+            parts = listed + parts[1:]  # "the sofa, the armchair or the lamp": a list of three
+    if len(parts) < 2 or len(parts) > 6 or len(text) > 400:
         return None
     first_text = re.sub(r"^\s*(either|whether)\s+", "", parts[0], flags=re.I)
     q = _Parser(voc.tokenize(first_text), first_text, voc, followup).run()

@@ -387,6 +387,10 @@ def _corner(m: re.Match) -> str:
     return f"in the corner{depth} on the {m.group(3)}"
 
 
+# "the second one along (from the left)": counting along the row, no anchor
+_ALONG = re.compile(r"\b(ones?)\s+along\b(?=\s*(?:$|,|from\b|please\b|then\b|to the\b|on the\b))")
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -398,6 +402,7 @@ def normalize(text: str) -> str:
     t = re.sub(r"-(?!\d)", " ", t)
     t = _WHAT_IS.sub("the thing thats ", t)
     t = _CORNER.sub(_corner, t)
+    t = _ALONG.sub(r"\1", t)
     t = _WHO_IS_NEAR.sub(lambda m: f"{m.group(2)} to {_SPEAKER[m.group(1)]}", t)
     t = re.sub(r"[,;:]", " , ", t)
     t = re.sub(r"[^\w\s,#\-]", " ", t)
