@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from operator import itemgetter
 
 import numpy as np
 
@@ -235,17 +236,22 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
         return np.zeros(0, int), counts, sampled
     lattice = np.array(lattice, int)
     counts[rows] = lattice[:, 0]
-    # The flat image index of lattice index idx = r nc + c is (r k + rs) w + c k + cs, for all at once.
+    # The flat image index of lattice index idx = r nc + c is (r k + rs) w + c k + cs
+    # = r k (w - nc) + idx k + origin, for all at once, in int32 (images below 2^31 pixels); the
+    # row r = idx // nc by a float quotient, exact while (idx + 0.5) / nc stays farther from an
+    # integer (0.5 / nc) than the quotient's rounding (float32 below 2^22 positions).
     idx = np.concatenate(out)
-    nc, k, origin = (np.repeat(c, lattice[:, 0]) for c in lattice[:, 1:].T)
-    flat = idx // nc
-    flat *= np.repeat(hw[rows, 1], lattice[:, 0]) - nc
-    flat += idx
-    flat *= k
+    i32 = np.int32
+    nc, step, k, origin = (np.repeat(c.astype(i32), lattice[:, 0]) for c in (
+        lattice[:, 1], lattice[:, 2] * (hw[rows, 1] - lattice[:, 1]), lattice[:, 2], lattice[:, 3]))
+    ii = idx.astype(i32)
+    half = np.float32(0.5) if len(ii) and ii.max() < 1 << 22 else 0.5
+    flat = ((ii + half) / nc).astype(i32)
+    flat *= step
+    ii *= k
+    flat += ii
     flat += origin
     return flat, counts, sampled
-
-
 def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, projection, warnings):
     """Observations (one per placed detection) and each one's dominant (instance value, pixels)."""
     fis, js, boxes, cats, scores = (table[k] for k in ("view", "det", "bbox", "category", "score"))
@@ -331,22 +337,27 @@ def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.nd
     """One object per cluster of observations (in cluster order) and each observation's cluster."""
     labels = associate(obs)
     centers, sizes, yaws, scores = fuse_clusters(obs, labels)
-    views: list[list[ViewRef]] = [[] for _ in range(len(centers))]
-    votes: list[Counter] = [Counter() for _ in range(len(centers))]
+    m = len(centers)
+    views: list[list[ViewRef]] = [[] for _ in range(m)]
+    votes: list[dict] = [{} for _ in range(m)]
+    # plain lists: element access on numpy arrays costs far more than the work here
+    view_of, label_of, bboxes = obs.view.tolist(), labels.tolist(), obs.bbox.tolist()
     for i in np.lexsort((obs.det, obs.view, labels)).tolist():
-        si, view = flat[obs.view[i]]
-        k = labels[i]
-        views[k].append(ViewRef(sweeps[si].id, view.index, obs.bbox[i].tolist()))
+        si, view = flat[view_of[i]]
+        k = label_of[i]
+        views[k].append(ViewRef(sweeps[si].id, view.index, bboxes[i]))
         value, count = inst[i]
         scene_id = sweeps[si].instance_ids.get(value) if value else None
         if scene_id is not None:
-            votes[k][scene_id] += count
-    first = {int(k): i for i, k in reversed(list(enumerate(labels.tolist())))}
+            votes[k][scene_id] = votes[k].get(scene_id, 0) + count
+    first = {k: i for i, k in reversed(list(enumerate(label_of)))}
     fps = footprints(centers, sizes, yaws)
-    objects = [MapObject(id="", category=str(obs.category[first[k]]), center=centers[k], size=sizes[k],
-                         yaw=float(yaws[k]), score=float(scores[k]), views=views[k], footprint=fps[k],
-                         extra={"scene_id": votes[k].most_common(1)[0][0]} if votes[k] else {})
-               for k in range(len(centers))]
+    cats, yaw_of, score_of = obs.category.tolist(), yaws.tolist(), scores.tolist()
+    # the most votes, the first counted among equals (as Counter.most_common)
+    objects = [MapObject(id="", category=str(cats[first[k]]), center=centers[k], size=sizes[k],
+                         yaw=float(yaw_of[k]), score=float(score_of[k]), views=views[k], footprint=fps[k],
+                         extra={"scene_id": max(votes[k].items(), key=itemgetter(1))[0]} if votes[k] else {})
+               for k in range(m)]
     return objects, labels
 
 
