@@ -902,3 +902,20 @@ def test_counting_along_a_row(lab5, reply, want):
     res = s.turn(reply)
     assert sorted(res.candidates) == want
     assert "along" not in res.reply  # nothing left unexplained
+
+
+@pytest.mark.parametrize("text, action, when", [
+    ("at half past three bring me a cup", "bring", "2026-12-12T15:30"),
+    ("Take the bottle to the bin at quarter to five", "take", "2026-12-12T16:45"),
+    ("at a quarter past 10 check the window", "check", "2026-12-12T10:15"),
+    ("shut the window at 7:30pm", "close", "2026-12-12T19:30"),
+    ("at 7:30 open the door", "open", "2026-12-12T19:30"),  # 07:30 has passed: the next 7:30
+    ("would you mind checking the fridge", "check", None),
+])
+def test_clock_times_in_words_and_polite_ing_forms(text, action, when):
+    import datetime as dt
+
+    from ambinav.language.mission import parse_mission
+    m = parse_mission(text, now=dt.datetime(2026, 12, 12, 9, 0))
+    assert (m.action, m.time) == (action, when)
+    assert m.quantity == 1  # 'half past three' is no three of them

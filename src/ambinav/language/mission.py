@@ -33,9 +33,11 @@ ACTIONS: list[tuple[str, str]] = [
     ("take", r"\b(put|place|move|set)\b(?=.*\b(next\s+to|beside|behind|under|underneath|by|near|against|"
              r"in\s+front\s+of|on\s+top\s+of)\b)"),
     ("clean", r"\b(clean|wipe|tidy|dust|mop|vacuum|sweep|wash)\w*\b"),
-    ("close", r"\b(close|shut|draw)\b"),
-    ("open", r"\bopen\b"),
-    ("check", r"\b(check|inspect|examine|look\s+at|have\s+a\s+look|take\s+a\s+look|verify|monitor)\b"),
+    ("close", r"\b(close|shut|draw|closing|shutting)\b"),
+    ("open", r"\bopen(ing)?\b"),
+    # "would you mind checking the fridge": the -ing form after a polite opener
+    ("check", r"\b(check(ing)?|inspect(ing)?|examin(e|ing)|look(ing)?\s+at|ha(ve|ving)\s+a\s+look|"
+              r"tak(e|ing)\s+a\s+look|verify(ing)?|monitor)\b"),
     ("find", r"\b(find|locate|search|look\s+for|where\s+is|where\s+s|show\s+me|point\s+to|spot)\b"),
     ("go_to", r"\b(go|navigate|drive|head|move|come|walk|visit|approach|reach|get)\b"),
 ]
@@ -43,7 +45,8 @@ _TIME_CUE = re.compile(
     # strong cues only: "by the window" or "in front of" must not wake the date parser
     r"\b(tomorrow|today|tonight|noon|midnight|morning|afternoon|"
     r"evening|am|pm|a\.m|p\.m|o'?clock|minutes?|mins?|hours?|hrs?|seconds?|monday|tuesday|wednesday|"
-    r"thursday|friday|saturday|sunday|later|\d{1,2}:\d{2})\b", re.I)
+    r"thursday|friday|saturday|sunday|later|\d{1,2}:\d{2})\b"
+    r"|\d{1,2}:\d{2}|\d\s*(am|pm)\b|\b(half|quarter)\s+(past|to)\b", re.I)
 _PERIODS = {"morning": 9, "afternoon": 15, "evening": 19, "tonight": 20, "night": 21, "noon": 12,
             "midday": 12, "lunchtime": 12}
 
@@ -245,6 +248,7 @@ def find_time(text: str, now: dt.datetime | None = None) -> tuple[dt.datetime | 
                 r"\d|noon|midnight|morning|afternoon|evening|tonight|tomorrow|today|monday|tuesday|"
                 r"wednesday|thursday|friday|saturday|sunday", span.lower()):
             continue
+        when = _next_on_the_clock(when, span, now)
         m = re.search(r"\b(morning|afternoon|evening|tonight|night|noon|midday|lunchtime)\b", span.lower())
         if m and not re.search(r"\d", span):
             when = when.replace(hour=_PERIODS[m.group(1)], minute=0)
@@ -269,7 +273,37 @@ def _tails(span: str, most: int = 2) -> list[str]:
 def _spelled_out(text: str) -> str:
     """Phrases dateparser does not read, in words it does ("half an hour" -> "30 minutes")."""
     t = re.sub(r"\bhalf an hour\b", "30 minutes", text, flags=re.I)
-    return re.sub(r"\ba quarter of an hour\b", "15 minutes", t, flags=re.I)
+    t = re.sub(r"\ba quarter of an hour\b", "15 minutes", t, flags=re.I)
+    return _PAST_TO.sub(_clock, t)
+
+
+_PAST_TO = re.compile(r"\b(?:a\s+)?(half|quarter)\s+(past|to)\s+(\w+)\b", re.I)
+
+
+def _clock(m: re.Match) -> str:
+    """'half past three' -> '3:30', 'quarter to five' -> '4:45' (dateparser reads neither)."""
+    w = m.group(3).lower()
+    h = int(w) if w.isdigit() else (lx.number_word(w) or (0, ""))[0] if (lx.number_word(w) or (0, ""))[1] == "cardinal" \
+        else None
+    if h is None or not 1 <= h <= 12:
+        return m.group(0)
+    mins = 30 if m.group(1).lower() == "half" else 15
+    if m.group(2).lower() == "to":
+        h, mins = (h - 1) or 12, 60 - mins
+    return f"{h}:{mins:02d}"
+
+
+def _next_on_the_clock(when: dt.datetime, span: str, now: dt.datetime) -> dt.datetime:
+    """A clock time said without am/pm ('at 7:30', 'half past three'): the next time the clock
+    shows it, in the morning or the afternoon."""
+    if re.search(r"\b(am|pm|a\.m|p\.m|morning|afternoon|evening|tonight|night|noon|midnight|tomorrow|today|"
+                 r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)\b|\d(am|pm)\b", span.lower()) \
+            or not re.search(r"\d{1,2}:\d{2}|\b(half|quarter)\s+(past|to)\b", span.lower()) or when.hour > 12:
+        return when
+    h12 = when.hour % 12
+    options = [now.replace(hour=h12 + k, minute=when.minute, second=0, microsecond=0) + dt.timedelta(days=d)
+               for d in (0, 1) for k in (0, 12)]
+    return min(t for t in options if t > now)
 
 
 def _action_clause(text: str, voc: Vocabulary) -> str:
