@@ -159,7 +159,7 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     # Depth (and instance value) at each pixel by one flat lookup per image, much cheaper than
     # (row, column) indexing: one view's pixels are contiguous.
     z = np.zeros(len(flat_px), np.float32)
-    inst = np.zeros(len(flat_px), np.int64)
+    inst = np.zeros(len(flat_px), np.int32)  # uint16 instance values
     pstart = np.concatenate([[0], np.cumsum(counts)])
     dstart = np.searchsorted(fis, usable + [len(flat)])
     for fi, a, b in zip(usable, pstart[dstart[:-1]].tolist(), pstart[dstart[1:]].tolist(), strict=True):
@@ -179,13 +179,14 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     table = {"view": fis[placed], "det": js[placed], "bbox": xyxy[placed],
              "category": np.array([str(flat_dets[f].category[j]) for f, j in zip(pf, pj, strict=True)], object),
              "score": np.array([flat_dets[f].score[j] for f, j in zip(pf, pj, strict=True)], float)}
-    cand = np.repeat(np.arange(len(fis)), counts)[ok]
-    keep = flat_px[ok]
+    # Per point its view and detection row, in int32; no selection where every reading counts.
+    sel = (lambda a: a) if ok.all() else (lambda a: a[ok])  # noqa: E731
+    i32 = np.int32
+    keep = sel(flat_px)
     widths = np.unique(hw[:, 1])
-    v, u = np.divmod(keep.astype(np.int32), np.int32(widths[0]) if len(widths) == 1 else hw[cand, 1].astype(np.int32))
-    px = {"u": u, "v": v, "z": z[ok],
-          "view": fis[cand].astype(np.int32), "det": (np.cumsum(placed) - 1)[cand].astype(np.int32),
-          "inst": inst[ok]}
+    v, u = np.divmod(keep, i32(widths[0]) if len(widths) == 1 else sel(np.repeat(hw[:, 1].astype(i32), counts)))
+    px = {"u": u, "v": v, "z": sel(z), "view": sel(np.repeat(fis.astype(i32), counts)),
+          "det": sel(np.repeat((np.cumsum(placed) - 1).astype(i32), counts)), "inst": sel(inst)}
     return px, table, depths
 
 
