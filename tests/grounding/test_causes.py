@@ -919,3 +919,29 @@ def test_clock_times_in_words_and_polite_ing_forms(text, action, when):
     m = parse_mission(text, now=dt.datetime(2026, 12, 12, 9, 0))
     assert (m.action, m.time) == (action, when)
     assert m.quantity == 1  # 'half past three' is no three of them
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the stool", "blue", "left"), ["s2"]), (("go to the stool", "right"), ["s4"]),
+    (("go to the stool", "the blue ones", "right"), ["s3"]),
+])
+def test_a_one_word_side_reply(lab5, turns, want):
+    assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the workbench", "the one on this side"), ["bench1", "bench2"]),  # both as near: a tie
+    (("go to the stool", "the one on the far side of the grey bench"), ["s1", "s2", "s3", "s4"]),  # none is
+    (("go to the fume hood", "on this side"), ["hood1", "hood2"]),
+    (("a cup", "the one on the near side"), ["mug2"]),
+    (("a cup", "the one on the far side"), ["mug1"]),
+])
+def test_this_side_and_the_far_side(lab5, turns, want):
+    assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("a cup", "none of the ones on the counter"), ["mug2"]), (("a stool", "neither of the blue ones"), ["s1", "s4"]),
+])
+def test_none_of_them(lab5, turns, want):
+    assert play(lab5, *turns) == want

@@ -312,6 +312,8 @@ POSITIONS = {
     "in the back": "back", "at the back": "back", "in the rear": "back", "at the rear": "back",
     "in the corner": "corner", "in a corner": "corner", "in the corners": "corner",
     "at the end": "end", "at the end of the row": "end", "at the edge": "end",
+    # the near and far halves as the speaker sees them ("no, the one on this side")
+    "on this side": "front", "on the near side": "front", "on the far side": "back", "on the closer side": "front",
     "on the far left": "left", "at the far left": "left", "to the far left": "left", "far left": "left",
     "on the very left": "left", "furthest left": "left",
     # the extreme of a row as the viewer sees it ("the one furthest to the right")
@@ -343,7 +345,8 @@ VIEWER_WORDS = {"you", "me", "us", "robot", "yourself", "myself", "here", "the r
 NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather than", "instead of",
              "excluding", "except for", "anything but", "isnt", "arent", "nor", "never", "no",
              "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "doesnt", "does not", "dont",
-             "do not", "never mind", "nevermind", "forget it", "forget that", "scratch that"}
+             "do not", "never mind", "nevermind", "forget it", "forget that", "scratch that", "none of",
+             "neither of", "not any of"}
 # Said first, they turn the last answer down rather than negate what follows ("never mind, the red one")
 INTERJECTIONS = {"never mind", "nevermind", "forget it", "forget that", "scratch that"}
 # Words that carry no constraint; knowing them keeps them out of "not understood".

@@ -485,6 +485,10 @@ class _Parser:
                 self.pending.append(c)  # "nearest the right table": the side picks the anchor
                 return
             self.add(c)
+        elif self.followup and self.next_kind(i) is None and self.anchor is None and not self.head.has_head \
+                and t.text in ("left", "right", "front", "back", "rear"):
+            # a one-word reply ("brown", then "left"): the one on that side
+            self.head.constraints.append(Constraint("pos", {"rear": "back"}.get(t.text, t.text), text=t.text))
 
     def _last_unanchored(self) -> Constraint | None:
         np = self.cur()
