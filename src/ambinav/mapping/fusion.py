@@ -26,6 +26,7 @@ Position estimate of one detection (``estimator="robust"``, the default):
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -50,12 +51,18 @@ UNION_SHORT = 0.8  # ... when the uncut views' estimate is below this share of t
 UNION_FAT = 0.15  # m; ... and the union no wider than the estimate by more than this
 
 
+@functools.cache
 def size_prior(category: str) -> np.ndarray | None:
-    """(3,) default extents along the object's own x (front), y, z for a known category."""
+    """(3,) default extents along the object's own x (front), y, z for a known category
+    (read-only: one array per category, shared by every caller)."""
     from ambinav.sim.scene import CATEGORIES  # the shared category table (plain data)
 
     info = CATEGORIES.get(category)
-    return None if info is None else np.asarray(info.size, float)
+    if info is None:
+        return None
+    size = np.asarray(info.size, float)
+    size.flags.writeable = False
+    return size
 
 
 @dataclass
@@ -84,6 +91,7 @@ class Observations:
     visible: np.ndarray
     tol: np.ndarray
     row: np.ndarray | None = None  # (n,) index of each row's detection in the caller's table
+    code: np.ndarray | None = None  # (n,) int, equal for rows of one category (else computed)
 
     def __len__(self) -> int:
         return len(self.view)
@@ -230,9 +238,14 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # Rows hold at most max_points points, spread evenly over a longer detection's.
     M = max(min(int(counts.max(initial=0)), max_points), 2)
     take = np.minimum(counts, M)
-    col = np.arange(M)
     # exactly (col counts) // take: a float quotient is never within rounding of the next integer
-    src = start[:-1, None] + ((col * counts[:, None]) / np.maximum(take, 1)[:, None]).astype(np.int64)
+    # (1 / take); float32 while col counts < 2^24 (exact, and its rounding below 1 / M), in int32
+    ft = np.float32 if M * int(counts.max(initial=0)) < 1 << 24 else np.float64
+    col = np.arange(M, dtype=ft)
+    q = col * counts[:, None].astype(ft)
+    q /= np.maximum(take, 1)[:, None].astype(ft)
+    src = q.astype(np.int32)
+    src += start[:-1, None].astype(np.int32)
     # the points as rows x, y, z with one more column for the padding: x, y 0 (finite, so that
     # masked sums stay plain products), the height NaN
     N = len(P)
@@ -488,7 +501,7 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     gap = dist - obs.tol[:, None] - obs.tol[None, :]
     radius = np.hypot(obs.size[:, 0], obs.size[:, 1])
     side = obs.size[:, :2].min(axis=1)
-    cat = np.unique(np.asarray(obs.category), return_inverse=True)[1].reshape(-1)
+    cat = obs.code if obs.code is not None else np.unique(np.asarray(obs.category), return_inverse=True)[1].reshape(-1)
     maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
     # the loop is Python over plain lists: per observation only the ones it could pair with
     partners: list[list[int]] = [[] for _ in range(n)]
@@ -572,8 +585,8 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     spread = 2 * (np.maximum.reduceat(obs.tol[order], starts) if m else np.zeros(0))
     # and only where the uncut views' estimate is short of the category's usual size: a long
     # union of a small thing is two things, or one seen in wildly different places
-    names, group = np.unique(obs.category[first], return_inverse=True)
-    usual = np.array([np.nan if (p := size_prior(str(c))) is None else p[:2].max() for c in names])[group]
+    usual = np.array([np.nan if (p := size_prior(str(c))) is None else p[:2].max()
+                      for c in obs.category[first].tolist()], float)
     with np.errstate(invalid="ignore"):
         short = est_long < UNION_SHORT * usual
     # and the union longer, not fatter: views that leak onto neighbours or disagree spread it both ways

@@ -278,7 +278,7 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
         center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
         weight=est["n_points"][k] * np.maximum(scores[k], 0.05) * np.where(truncated, 0.15, 1.0),
         truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k],
-        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=k)
+        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=k, code=group[k])
     return obs, [inst[g] for g in k.tolist()]
 
 
