@@ -156,37 +156,40 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
         f"detection {js[i]} skipped: {why}")
     for i in np.flatnonzero(~sampled).tolist():
         say(i, f"its box {[round(float(v)) for v in xyxy[i]]} is outside the image.")
-    # Depth (and instance value) at each pixel by one flat lookup per image, much cheaper than
-    # (row, column) indexing: one view's pixels are contiguous.
+    # Depth at each pixel by one flat lookup per image, much cheaper than (row, column)
+    # indexing: one view's pixels are contiguous.
     z = np.zeros(len(flat_px), np.float32)
-    inst = np.zeros(len(flat_px), np.int32)  # uint16 instance values
     pstart = np.concatenate([[0], np.cumsum(counts)])
     dstart = np.searchsorted(fis, usable + [len(flat)])
     for fi, a, b in zip(usable, pstart[dstart[:-1]].tolist(), pstart[dstart[1:]].tolist(), strict=True):
-        view = flat[fi][1]
-        z[a:b] = take_flat(view.depth, flat_px[a:b])
-        if view.instances is not None:
-            inst[a:b] = take_flat(view.instances, flat_px[a:b])
+        z[a:b] = take_flat(flat[fi][1].depth, flat_px[a:b])
     # The readings kept are those with a value (not 0, NaN, negative, inf or out of range).
     ok = (z > 0) & (z < MAX_RANGE)
-    placed = np.zeros(len(fis), bool)  # a detection with a valid reading
+    kept = np.zeros(len(fis), int)  # per detection
     filled = counts > 0
     if filled.any():
-        placed[filled] = np.logical_or.reduceat(ok, pstart[:-1][filled])
+        kept[filled] = np.add.reduceat(ok, pstart[:-1][filled], dtype=int)
+    placed = kept > 0  # a detection with a valid reading
     for i in np.flatnonzero(sampled & ~placed).tolist():
         say(i, "no valid depth in its mask.")
     pf, pj = fis[placed].tolist(), js[placed].tolist()
     table = {"view": fis[placed], "det": js[placed], "bbox": xyxy[placed],
              "category": np.array([str(flat_dets[f].category[j]) for f, j in zip(pf, pj, strict=True)], object),
              "score": np.array([flat_dets[f].score[j] for f, j in zip(pf, pj, strict=True)], float)}
-    # Per point its view and detection row, in int32; no selection where every reading counts.
-    sel = (lambda a: a) if ok.all() else (lambda a: a[ok])  # noqa: E731
+    # Per kept point its view and detection row (int32, repeated by the kept counts) and its
+    # instance value (looked up for the kept pixels only).
     i32 = np.int32
-    keep = sel(flat_px)
+    every = bool(ok.all())
+    keep = flat_px if every else flat_px[ok]
     widths = np.unique(hw[:, 1])
-    v, u = np.divmod(keep, i32(widths[0]) if len(widths) == 1 else sel(np.repeat(hw[:, 1].astype(i32), counts)))
-    px = {"u": u, "v": v, "z": sel(z), "view": sel(np.repeat(fis.astype(i32), counts)),
-          "det": sel(np.repeat((np.cumsum(placed) - 1).astype(i32), counts)), "inst": sel(inst)}
+    v, u = np.divmod(keep, i32(widths[0]) if len(widths) == 1 else np.repeat(hw[:, 1].astype(i32), kept))
+    inst = np.zeros(len(keep), np.int32)  # uint16 instance values
+    kstart = np.concatenate([[0], np.cumsum(kept)])
+    for fi, a, b in zip(usable, kstart[dstart[:-1]].tolist(), kstart[dstart[1:]].tolist(), strict=True):
+        if flat[fi][1].instances is not None:
+            inst[a:b] = take_flat(flat[fi][1].instances, keep[a:b])
+    px = {"u": u, "v": v, "z": z if every else z[ok], "view": np.repeat(fis.astype(i32), kept),
+          "det": np.repeat((np.cumsum(placed) - 1).astype(i32), kept), "inst": inst}
     return px, table, depths
 
 
@@ -229,7 +232,7 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
                     k, rs, cs = k2, -(-b0 // k2) * k2, -(-a0 // k2) * k2
             grid = mask[j, rs:b1:k, cs:a1:k]
             nc = grid.shape[1]
-            idx = np.flatnonzero(np.ascontiguousarray(grid))  # 1-D: far faster than a 2-D nonzero
+            idx = np.ascontiguousarray(grid).ravel().nonzero()[0]  # 1-D: far faster than a 2-D nonzero
         out.append(idx)
         lattice.append((len(idx), nc, k, rs * w + cs))
     counts = np.zeros(n, int)
