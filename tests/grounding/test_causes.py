@@ -945,3 +945,21 @@ def test_this_side_and_the_far_side(lab5, turns, want):
 ])
 def test_none_of_them(lab5, turns, want):
     assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the second closest stool", ["s3"]), ("the second nearest stool to me", ["s3"]),
+    ("the second farthest stool", ["s1"]), ("the stool third closest to you", ["s1"]),
+])
+def test_the_second_closest_counts_from_the_closest(lab5, text, want):
+    # from (0, 0): s2 2.61 m, s3 2.84, s1 3.41, s4 3.48
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair to the left of the red chair", ["c2"]), ("the chair right of c1", ["c2"]),
+    ("the chair just right of the red one", ["c8"]), ("the chair left of c6", ["c5"]),
+])
+def test_left_of_it_is_along_its_row_not_in_the_row_behind(boardroom, text, want):
+    # from the robot, c6 (behind c3) bears a little left of c3 too; c2 is beside it
+    assert play(boardroom, text) == want

@@ -104,7 +104,11 @@ class Evaluator:
             group = c.kind == "pos" and c.value in ("left", "right", "front", "back") and \
                 any(d.selects and (d.kind != "pos" or _axis(c.value) == "x" and _axis(d.value) == "depth")
                     for d in ordered[k + 1:])
-            S = self.apply_one(c, S, np_, group=group)
+            outer, self._then_selects = getattr(self, "_then_selects", False), any(d.selects for d in ordered[k + 1:])
+            try:
+                S = self.apply_one(c, S, np_, group=group)
+            finally:
+                self._then_selects = outer  # an anchor's phrase, judged inside, has its own
         return S
 
     def attach(self, constraints: list[Constraint], S: np.ndarray, np_: NP) -> list[Constraint]:
@@ -347,7 +351,19 @@ class Evaluator:
             got = self._clearly_nearest(S, A, got)
         elif name in _DIRECTIONAL and self._one and not c.negated and got.sum() > 1:
             # "the plant right of the entrance": the one beside it, not another across the room
-            got = self._clearly_nearest(S, A, got, margin=DIRECTIONAL_MARGIN)
+            picked = self._clearly_nearest(S, A, got, margin=DIRECTIONAL_MARGIN)
+            if name in ("left_of", "right_of") and picked.sum() > 1 and not getattr(self, "_then_selects", False):
+                # of several, the one clearly nearest along the anchor's row, when one is
+                side = got & rel.sideways(self.ix, S, A)
+                if 0 < side.sum() < got.sum():
+                    if side.sum() > 1:
+                        near_side = self._clearly_nearest(S, A, side)
+                    else:  # the only one beside it, when it is about as near as any
+                        d = rel.distance(self.ix, S, A)
+                        near_side = side if d[side].min() <= 1.5 * d[got].min() + 0.1 else got
+                    if near_side.sum() == 1:
+                        picked = near_side
+            got = picked
         return got
 
     def _room_part(self, c: Constraint, S: np.ndarray, part: str) -> np.ndarray | None:
@@ -520,7 +536,8 @@ class Evaluator:
                 if d is None:
                     self.note("I do not know where you are")
                     return None
-                return S[np.argsort(d * direction, kind="stable")]
+                # ("distance", -1) is closest first: "the second closest chair" (to you)
+                return S[np.argsort(-direction * d, kind="stable")]
             if dim in ("lateral", "depth"):
                 o = {("lateral", 1): "left", ("lateral", -1): "right", ("depth", -1): "front",
                      ("depth", 1): "back"}[o]

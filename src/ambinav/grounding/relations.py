@@ -254,6 +254,16 @@ def _sight_frame(ix: MapIndex, P, A):
     return along, across, dist
 
 
+def sideways(ix: MapIndex, P, A):
+    """(p,) True where P[i] is more beside than before or behind some anchor, as the viewer sees
+    it turned towards the anchor ("left of the red chair": the one along its row, not the one in
+    the row behind whose bearing is also a little to the left)."""
+    if ix.viewpoint is None or not len(A):
+        return np.ones(len(P), bool)
+    along, across, dist = _sight_frame(ix, P, A)
+    return (np.abs(across) >= np.abs(along - dist[None])).any(axis=1)
+
+
 def _sight_extents(ix: MapIndex, A):
     """(a,), (a,): half extents of A's footprints along and across the viewer's line of sight to them."""
     d = ix.xy[A] - (ix.viewpoint.x, ix.viewpoint.y)
