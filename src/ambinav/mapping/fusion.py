@@ -148,19 +148,30 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     k_in = np.arange(band)
     c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, K, band)
     H, W = c(h), c(w)
-    # Per side, the rows and columns just inside and just outside it: one of them (n, K, 1)
-    # along the side, the other (n, 1, band) across it; clipped before they broadcast.
-    inside = [(rows, c(x1) + k_in), (rows, c(x2) - 1 - k_in), (c(y1) + k_in, cols), (c(y2) - 1 - k_in, cols)]
-    beyond = [(rows, c(x1) - 1 - k_in), (rows, c(x2) + k_in), (c(y1) - 1 - k_in, cols), (c(y2) + k_in, cols)]
     shape4 = (4, n, lines, band)
+    # Per side, the rows and columns just inside and just outside it: the lines along it
+    # (n, K, 1) lie in the box (the last row or column at most, clipped), the band across it
+    # (n, band) is clipped to the image before the two broadcast into flat indices.
     clip = lambda a, hi: np.minimum(np.maximum(a, 0), hi - 1)  # noqa: E731 - np.clip is slow on small arrays
-    lin_in = np.stack([clip(r, H) * W + clip(q, W) for r, q in inside])  # (4, n, K, band)
-    lin_out = np.stack([clip(r, H) * W + clip(q, W) for r, q in beyond])
-    # only the coordinate across a side can leave the image (the lines along it lie in the box)
-    outside = np.stack([np.broadcast_to(a, shape4[1:]) for a in (beyond[0][1] < 0, beyond[1][1] >= W,
-                                                                 beyond[2][0] < 0, beyond[3][0] >= H)])
-    r_out = np.broadcast_to(clip(beyond[3][0], H), shape4[1:])  # the bottom's, for the floor test
-    c_out = np.broadcast_to(clip(beyond[3][1], W), shape4[1:])
+    row_w = np.minimum(rows, H - 1) * W  # (n, K, 1)
+    col = np.minimum(cols, W - 1)
+    wc, hc = w[:, None], h[:, None]
+    across = {"in": (x1[:, None] + k_in, x2[:, None] - 1 - k_in, y1[:, None] + k_in, y2[:, None] - 1 - k_in),
+              "out": (x1[:, None] - 1 - k_in, x2[:, None] + k_in, y1[:, None] - 1 - k_in, y2[:, None] + k_in)}
+    lin = {}
+    for key, (left, right, top, bottom) in across.items():
+        li = np.empty(shape4, int)
+        li[0] = row_w + clip(left, wc)[:, None, :]
+        li[1] = row_w + clip(right, wc)[:, None, :]
+        li[2] = (clip(top, hc) * wc)[:, None, :] + col
+        li[3] = (clip(bottom, hc) * wc)[:, None, :] + col
+        lin[key] = li
+    lin_in, lin_out = lin["in"], lin["out"]
+    # only the coordinate across a side can leave the image
+    left, right, top, bottom = across["out"]
+    outside = np.stack([left < 0, right >= wc, top < 0, bottom >= hc])[:, :, None, :]  # (4, n, 1, band)
+    r_out = clip(bottom, hc)[:, None, :]  # the bottom's, for the floor test
+    c_out = col
     zi = np.full(shape4, np.nan, np.float32)
     zo = np.full(shape4, np.nan, np.float32)
     mi = np.ones(shape4, bool)
@@ -176,7 +187,7 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
             stack = masks[fi]
             mi[:, sel] = take_flat(stack, det[sel][None, :, None, None] * (stack.shape[1] * stack.shape[2])
                                    + lin_in[:, sel])
-    zo[outside] = np.nan
+    np.copyto(zo, np.float32(np.nan), where=outside)
     own = mi & (zi > 0) & (zi < MAX_RANGE)
     inner = np.where(own, zi, np.float32(np.inf))
     edge = inner[..., 0]  # (4, n, K): the object's nearest edge reading (a loop: the band is short)
