@@ -518,8 +518,22 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     partners: list[list[int]] = [[] for _ in range(n)]
     for h, i in zip(*(a.tolist() for a in np.nonzero(maybe & ~np.eye(n, dtype=bool))), strict=True):
         partners[i].append(h)
-    seen_c = obs.visible.mean(axis=1)  # (n, 2) centre of each observation's seen points
+    seen_c = obs.visible.mean(axis=1).tolist()  # (n, 2) centre of each observation's seen points
     views, cut = obs.view.tolist(), obs.truncated.tolist()
+    # plain lists and per-row arrays: element access on numpy arrays costs more than the tests
+    dist, gap, side = dist.tolist(), gap.tolist(), side.tolist()
+    fps, own = list(fps), list(own)
+    areas: dict[int, float] = {}
+
+    def area(i: int) -> float:
+        if i not in areas:
+            areas[i] = cv2.contourArea(fps[i])
+        return areas[i]
+
+    def overlaps(h: int, i: int) -> bool:  # ``overlap(fps[h], fps[i]) >= min_overlap``
+        small = min(area(h), area(i))
+        share = float(cv2.intersectConvexConvex(fps[h], fps[i])[0]) / small if small > 1e-9 else 0.0
+        return share >= min_overlap
     cluster = [-1] * n  # of each observation placed so far
     head = [False] * n  # the first (most trusted) member of its cluster
     seen_in: list[set] = []  # the images each cluster was seen in
@@ -530,12 +544,11 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
             k = cluster[h]
             if k < 0 or vi in seen_in[k]:
                 continue
-            d = float(dist[h, i])
+            d = dist[h][i]
             if best is not None and (d, k) >= best:
                 continue
             if head[h]:
-                fits = (gap[h, i] < 0.5 * min(side[h], side[i]) or overlap(fps[h], fps[i]) >= min_overlap
-                        or _holds(fps[h], seen_c[i]))
+                fits = gap[h][i] < 0.5 * min(side[h], side[i]) or overlaps(h, i) or _holds(fps[h], seen_c[i])
             else:  # a cut view's own box is poor: what it saw may lie in another member's box
                 fits = cut[i] and _holds(own[h], seen_c[i])
             if fits:
@@ -558,7 +571,7 @@ def position_tolerance(r: np.ndarray, model_error: np.ndarray) -> np.ndarray:
 
 def _holds(fp: np.ndarray, c: np.ndarray, margin: float = 0.05) -> bool:
     """Whether footprint ``fp`` (4, 2) contains the point c (2,) (a seen-points footprint's centre)."""
-    return cv2.pointPolygonTest(fp.astype(np.float32), (float(c[0]), float(c[1])), True) >= -margin
+    return cv2.pointPolygonTest(np.asarray(fp, np.float32), (float(c[0]), float(c[1])), True) >= -margin
 
 
 def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ...]:
