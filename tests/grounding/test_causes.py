@@ -963,3 +963,20 @@ def test_the_second_closest_counts_from_the_closest(lab5, text, want):
 def test_left_of_it_is_along_its_row_not_in_the_row_behind(boardroom, text, want):
     # from the robot, c6 (behind c3) bears a little left of c3 too; c2 is beside it
     assert play(boardroom, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stools in front of the grey bench", ["s1", "s2"]),  # s1 at the bench's far end, seen at an angle
+    ("the stools in front of the white bench", ["s3", "s4"]),
+    ("the fume hood behind the grey bench", ["hood1"]),
+])
+def test_in_front_of_a_long_thing_seen_at_an_angle(lab5, text, want):
+    assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the workbench on which the laptop sits", ["bench2"]), ("the bench on which the microscope is standing", ["bench1"]),
+    ("the bench upon which the laptop rests", ["bench2"]), ("the counter on which the cup is", ["counter1"]),
+])
+def test_a_clause_fronted_by_its_preposition(lab5, text, want):
+    assert play(lab5, text) == want

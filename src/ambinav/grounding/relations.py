@@ -235,9 +235,33 @@ def _viewer_depth(ix: MapIndex, P, A, sign: float):
     fp, lp, fa = _sight_frame(ix, P, A)
     deep, wide = _sight_extents(ix, A)
     ahead = sign * (fa[None] - fp) > 0.1 + 0.5 * deep[None]
+    ahead |= _on_sight_ray(ix, P, A, sign)
     aligned = np.abs(lp) <= np.maximum(0.5, wide[None] + 0.2)
     reach = FRONT_REACH + deep[None] + ix.half[P].min(axis=1)[:, None]
     return ahead & aligned & (np.abs(fa[None] - fp) <= reach)
+
+
+def _on_sight_ray(ix: MapIndex, P, A, sign: float):
+    """(p, a) True where the viewer's line of sight through P meets A's footprint (grown by P's
+    half size) past P (sign +1) or before it (-1): a stool at the end of a long bench seen at an
+    angle is in front of it, though its centre is little nearer than the bench's centre."""
+    v = np.array([ix.viewpoint.x, ix.viewpoint.y])
+    rp = ix.xy[P] - v
+    dp = np.maximum(np.hypot(rp[:, 0], rp[:, 1]), 1e-6)
+    u = rp / dp[:, None]
+    c, s = np.cos(ix.yaw[A]), np.sin(ix.yaw[A])  # (a,)
+    d = v - ix.xy[A]  # (a, 2)
+    lo = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=-1)[None]  # (1, a, 2)
+    du = np.stack([c[None] * u[:, :1] + s[None] * u[:, 1:], -s[None] * u[:, :1] + c[None] * u[:, 1:]], axis=-1)
+    du = np.where(np.abs(du) < 1e-9, 1e-9, du)  # (p, a, 2)
+    h = ix.half[A][None] + ix.half[P].min(axis=1)[:, None, None]
+    t1, t2 = (-h - lo) / du, (h - lo) / du
+    t_in, t_out = np.minimum(t1, t2).max(axis=-1), np.maximum(t1, t2).min(axis=-1)
+    hit = t_out >= np.maximum(t_in, 0.0)
+    r = ix.half[P].min(axis=1)[:, None]
+    if sign > 0:  # P before A's near face
+        return hit & (t_in >= dp[:, None] - r)
+    return hit & (t_out <= dp[:, None] + r)  # P past A's far face
 
 
 def _sight_frame(ix: MapIndex, P, A):

@@ -391,6 +391,15 @@ def _corner(m: re.Match) -> str:
 _ALONG = re.compile(r"\b(ones?)\s+along\b(?=\s*(?:$|,|from\b|please\b|then\b|to the\b|on the\b))")
 
 
+# "the workbench on which the laptop sits", "the table under which the bin is": a relative clause
+# fronted by its preposition names what is there
+_ON_WHICH = re.compile(r"\b(on|upon|on top of|under|underneath|beneath|next to|beside|behind|near) which\s+"
+                       r"((?:the|a|an|my|your)\s+(?:\w+\s+){0,2}?\w+)\s+(?:is|sits|stands|rests|lies|was|has been)"
+                       r"(?:\s+(?:sitting|standing|resting|lying|placed|put|kept))?\b")
+_WHICH_REL = {"on": "with", "upon": "with", "on top of": "with", "under": "above", "underneath": "above",
+              "beneath": "above", "next to": "next to", "beside": "beside", "behind": "in front of", "near": "near"}
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -403,6 +412,7 @@ def normalize(text: str) -> str:
     t = _WHAT_IS.sub("the thing thats ", t)
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
+    t = _ON_WHICH.sub(lambda m: f"{_WHICH_REL[m.group(1)]} {m.group(2)}", t)
     t = _WHO_IS_NEAR.sub(lambda m: f"{m.group(2)} to {_SPEAKER[m.group(1)]}", t)
     t = re.sub(r"[,;:]", " , ", t)
     t = re.sub(r"[^\w\s,#\-]", " ", t)
