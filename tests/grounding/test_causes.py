@@ -980,3 +980,34 @@ def test_in_front_of_a_long_thing_seen_at_an_angle(lab5, text, want):
 ])
 def test_a_clause_fronted_by_its_preposition(lab5, text, want):
     assert play(lab5, text) == want
+
+
+@pytest.fixture(scope="module")
+def bedroom5():
+    return room(("bed1", "bed", (0, 4, 0.3), (1.6, 2.0, 0.6), {"front": -NORTH}),
+                ("ns1", "nightstand", (-1.2, 4.7, 0.3), (0.5, 0.4, 0.6)),
+                ("ns2", "nightstand", (1.2, 4.7, 0.3), (0.5, 0.4, 0.6)),
+                ("ward1", "wardrobe", (3.5, 4.5, 1.0), (1.0, 0.6, 2.0)),
+                ("dress1", "dresser", (-3.5, 2.5, 0.5), (0.5, 1.2, 1.0)),
+                ("rug1", "rug", (0, 2.2, 0.01), (2, 1.2, 0.02), {"color": "red"}),
+                ("bag1", "backpack", (1.0, 2.0, 0.2), (0.3, 0.2, 0.4)),
+                ("shoe1", "shoe", (-0.9, 2.6, 0.05), (0.3, 0.1, 0.1)),
+                ("box1", "box", (3, 1, 0.2), (0.4, 0.4, 0.4)), pose=(0, -0.2, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the bedside table on the left", ["ns1"]), ("the night stand on the right", ["ns2"]),
+    ("the bedside cabinet on the right", ["ns2"]), ("the closet", ["ward1"]), ("the chest of drawers", ["dress1"]),
+    ("the mat", ["rug1"]), ("the carpet", ["rug1"]),
+])
+def test_bedroom_words(bedroom5, text, want):
+    # 'bedside' is no slip for 'beside'
+    assert play(bedroom5, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the thing on the rug", ["bag1", "shoe1"]), ("the backpack on the rug", ["bag1"]),
+    ("what's on the red rug", ["bag1", "shoe1"]), ("the box not on the rug", ["box1"]),
+])
+def test_on_a_rug_from_the_floor_up(bedroom5, text, want):
+    assert play(bedroom5, text) == want

@@ -127,6 +127,8 @@ def _on_matrix(ix: MapIndex, P, A):
     bp = ix.bottom[P][:, None]
     # (a thin board - a wall shelf - has no floor to rest beside: half its thickness will do)
     lift = np.minimum(0.1, np.where(ix.has_size[A], ix.size[A, 2] / 2, 0.1))
+    # a rug or a mat lies on the floor: what stands on it may be mapped from the floor up
+    lift = np.where(ix.has_size[A] & (ix.size[A, 2] <= 0.05), -TOUCH, lift)
     touching = (bp >= ix.bottom[A][None] + lift[None]) & (bp <= ix.top[A][None] + TOUCH) & \
         (ix.center[P, 2][:, None] > ix.center[A, 2][None])
     out = inside & touching
