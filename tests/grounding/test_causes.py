@@ -1011,3 +1011,16 @@ def test_bedroom_words(bedroom5, text, want):
 ])
 def test_on_a_rug_from_the_floor_up(bedroom5, text, want):
     assert play(bedroom5, text) == want
+
+
+@pytest.mark.parametrize("said, category", [
+    ("knapsack", "backpack"), ("textbook", "book"), ("flask", "bottle"), ("teacup", "cup"), ("houseplant", "potted plant"),
+    ("bookcase", "shelf"), ("loveseat", "sofa"), ("wastepaper basket", "trash can"), ("photocopier", "printer"),
+    ("washbasin", "sink"), ("loo", "toilet"), ("painting", "picture"), ("coat stand", "coat rack"),
+    ("telephone", "phone"), ("crate", "box"), ("cushion", "pillow"), ("floor lamp", "lamp"), ("macbook", "laptop"),
+])
+def test_everyday_names_of_things(said, category):
+    cats = ["backpack", "book", "bottle", "cup", "potted plant", "shelf", "sofa", "trash can", "printer", "sink",
+            "toilet", "picture", "coat rack", "phone", "box", "pillow", "lamp", "laptop"]
+    omap = room(*[(f"o{k}", c, (k % 6, 1 + k // 6, 0.4), (0.5, 0.5, 0.8)) for k, c in enumerate(cats)], pose=(2.5, -1, NORTH))
+    assert play(omap, f"go to the {said}") == [f"o{cats.index(category)}"]
