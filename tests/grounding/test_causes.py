@@ -1024,3 +1024,20 @@ def test_everyday_names_of_things(said, category):
             "toilet", "picture", "coat rack", "phone", "box", "pillow", "lamp", "laptop"]
     omap = room(*[(f"o{k}", c, (k % 6, 1 + k // 6, 0.4), (0.5, 0.5, 0.8)) for k, c in enumerate(cats)], pose=(2.5, -1, NORTH))
     assert play(omap, f"go to the {said}") == [f"o{cats.index(category)}"]
+
+
+@pytest.mark.parametrize("said, want", [
+    ("scarlet", "c0"), ("navy", "c1"), ("charcoal", "c4"), ("ivory", "c3"), ("khaki", "c9"), ("lilac", "c10"),
+    ("rose", "c11"), ("lime", "c6"), ("reddish", "c0"), ("bluish", "c1"), ("greyish", "c4"), ("mustard", "c7"),
+])
+def test_colour_names_beyond_the_basic_ones(said, want):
+    cols = ["red", "blue", "black", "white", "gray", "brown", "green", "yellow", "orange", "beige", "purple", "pink"]
+    omap = room(*[(f"c{k}", "chair", (k - 6, 3, 0.45), CHAIR, {"color": c}) for k, c in enumerate(cols)])
+    assert play(omap, "go to the chair", f"the {said} one") == [want]
+
+
+def test_a_circular_table_is_the_round_one():
+    omap = room(("t1", "table", (0, 4, 0.375), (2.4, 0.8, 0.75)),
+                ("t3", "table", (-4, 4, 0.3), (1.2, 1.2, 0.6), {"attributes": {"shape": "round"}}))
+    assert play(omap, "the circular table") == ["t3"]
+    assert play(omap, "go to the table", "the oval one") == ["t3"]

@@ -208,6 +208,16 @@ COLORS = {
     "yellow": "yellow", "gold": "yellow", "golden": "yellow", "green": "green", "olive": "green",
     "blue": "blue", "navy": "blue", "teal": "blue", "cyan": "blue", "purple": "purple",
     "violet": "purple", "brown": "brown", "beige": "beige", "tan": "beige", "cream": "beige",
+    "scarlet": "red", "ruby": "red", "burgundy": "red", "wine": "red", "cherry": "red",
+    "charcoal": "gray", "slate": "gray", "graphite": "gray", "ivory": "white", "snow": "white",
+    "khaki": "beige", "sand": "beige", "sandy": "beige", "camel": "beige", "rose": "pink", "salmon": "pink",
+    "magenta": "pink", "fuchsia": "pink", "turquoise": "blue", "aqua": "blue", "azure": "blue", "cobalt": "blue",
+    "indigo": "blue", "lime": "green", "emerald": "green", "mint": "green", "sage": "green", "amber": "yellow",
+    "mustard": "yellow", "lemon": "yellow", "lilac": "purple", "lavender": "purple", "mauve": "purple",
+    "plum": "purple", "chocolate": "brown", "walnut": "brown", "mahogany": "brown", "oak": "brown",
+    "reddish": "red", "bluish": "blue", "blueish": "blue", "greenish": "green", "greyish": "gray", "grayish": "gray",
+    "yellowish": "yellow", "brownish": "brown", "whitish": "white", "blackish": "black", "pinkish": "pink",
+    "purplish": "purple", "orangey": "orange", "orangish": "orange",
     "wooden": "brown", "wood": "brown", "dark": "dark", "light": "light", "light colored": "light", "dark colored": "dark",
 }
 SHADE_WORDS = {"light", "dark", "pale", "bright", "deep", "navy", "sky", "baby", "royal", "off", "jet"}

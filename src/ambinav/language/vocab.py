@@ -246,9 +246,16 @@ class Vocabulary:
 _POINTING = {"over there", "over here", "right there", "down there", "up there", "out there"}
 
 
+_STYLE_ALIASES = {"round": ("circular", "oval", "rounded"), "wooden": ("wood",), "wood": ("wooden",),
+                  "metal": ("metallic", "steel", "metal framed"), "leather": ("leathery",),
+                  "plastic": ("plastic made",), "glass": ("glass topped",), "fabric": ("cloth", "upholstered")}
+
+
 def _add_style(styles: dict[str, str], value: str) -> None:
     """A style value and the ways it is said: 'four-leg' as 'four leg', 'four legs', 'four legged'."""
     styles[value] = value
+    for alias in _STYLE_ALIASES.get(value, ()):
+        styles.setdefault(alias, value)  # "the circular table" where the map says round
     said = normalize(value)
     if not said or said == value and " " not in said:
         return
