@@ -1,6 +1,6 @@
 """Speech step accuracy: WER and unchanged dialogue targets, domain model vs. general model.
 
-    .venv/bin/python benchmarks/speech_wer.py                       # ~120 turns, 4 voices, clean/20/10 dB
+    .venv/bin/python benchmarks/speech_wer.py                       # ~120 turns, 5 voices, clean/20/10 dB
     .venv/bin/python benchmarks/speech_wer.py --limit 40 --snr clean --json
     .venv/bin/python benchmarks/speech_wer.py --corpus tests/grounding/heldout2/corpus.jsonl --snr clean
     .venv/bin/python benchmarks/speech_wer.py --corpus dev --snr clean      # the development set
