@@ -445,16 +445,30 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
 
 def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:
     """(n, a) closeness score of the points x, y (n, 1, m) for angles t (a,)."""
-    c, s = np.cos(t).astype(np.float32)[None, :, None], np.sin(t).astype(np.float32)[None, :, None]
-    d = None
-    for a in (x * c + y * s, y * c - x * s):  # (n, a, m): the points along each rectangle axis
-        # distance to the nearer edge along this axis, in place (these arrays are the bulk of the work)
-        to_max = np.subtract(a.max(axis=2, keepdims=True), a)
-        a -= a.min(axis=2, keepdims=True)
-        np.minimum(a, to_max, out=a)
-        d = a if d is None else np.minimum(d, a, out=d)
+    n, _, m = x.shape
+    k = len(t)
+    # The points along each rectangle axis, laid out (m, n a): points outer, so that the
+    # extremes are reductions over rows (far faster than over m short rows), in buffers reused
+    # in place (fresh temporaries of this size cost more than the arithmetic).
+    c = np.tile(np.cos(t).astype(np.float32), n)  # (n a,)
+    s = np.tile(np.sin(t).astype(np.float32), n)
+    X = np.repeat(x[:, 0, :].T, k, axis=1)  # (m, n a)
+    Y = np.repeat(y[:, 0, :].T, k, axis=1)
+    along = np.multiply(X, c)
+    tmp = np.multiply(Y, s)
+    along += tmp
+    across = np.multiply(Y, c, out=Y)
+    np.multiply(X, s, out=tmp)
+    across -= tmp
+    for a in (along, across):  # the distance to the nearer edge along this axis
+        np.subtract(a.max(axis=0), a, out=tmp)
+        a -= a.min(axis=0)
+        np.minimum(a, tmp, out=a)
+    d = np.minimum(along, across, out=along)
     np.maximum(d, np.float32(d0), out=d)
-    return np.reciprocal(d, out=d).sum(axis=2)
+    np.reciprocal(d, out=d)
+    # summed along the points in memory order, as over an (n, a, m) array (the same bits)
+    return np.ascontiguousarray(d.T).sum(axis=1).reshape(n, k)
 
 
 def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
