@@ -1041,3 +1041,15 @@ def test_a_circular_table_is_the_round_one():
                 ("t3", "table", (-4, 4, 0.3), (1.2, 1.2, 0.6), {"attributes": {"shape": "round"}}))
     assert play(omap, "the circular table") == ["t3"]
     assert play(omap, "go to the table", "the oval one") == ["t3"]
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("option 2", ["s2"]), ("choice number three", ["s3"]), ("2", ["s2"]), ("the second option", ["s2"]),
+    ("the latter", ["s4"]), ("the former", ["s1"]), ("the third choice", ["s3"]),
+])
+def test_an_answer_by_its_place_in_the_question(lab5, reply, want):
+    # the robot asked "Do you mean the red one, the blue one on the left, the blue one on the right, or the black one?"
+    s = DialogueSession(lab5)
+    assert [c["id"] for c in s.turn("go to the stool").choices] == ["s1", "s2", "s3", "s4"]
+    res = s.turn(reply)
+    assert sorted(res.candidates) == want and not res.not_understood

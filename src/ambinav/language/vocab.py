@@ -407,6 +407,17 @@ _WHICH_REL = {"on": "with", "upon": "with", "on top of": "with", "under": "above
               "beneath": "above", "next to": "next to", "beside": "beside", "behind": "in front of", "near": "near"}
 
 
+# "option 2", "choice number three", a bare "2." as the answer to a question: that one of the choices
+_OPTION = re.compile(r"^\s*(?:(?:option|choice|answer)\s+(?:number\s+|no\s+)?)?(\d|two|three|four|five|six)"
+                     r"(?:\s+(?:please|thanks|thank you))?\s*$|\b(?:option|choice)\s+(?:number\s+)?(\d|one|two|three|four|five|six)\b")
+
+
+def _option(m: re.Match) -> str:
+    said = m.group(1) or m.group(2)
+    n = int(said) if said.isdigit() else lx.number_word(said)[0]
+    return f"the {lx.ordinal_name(n)} one" if 1 <= n <= 9 else m.group(0)
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -419,6 +430,9 @@ def normalize(text: str) -> str:
     t = _WHAT_IS.sub("the thing thats ", t)
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
+    t = _OPTION.sub(_option, t)
+    t = re.sub(r"\bthe latter\b", "the last one", t)
+    t = re.sub(r"\bthe former\b", "the first one", t)
     t = _ON_WHICH.sub(lambda m: f"{_WHICH_REL[m.group(1)]} {m.group(2)}", t)
     t = _WHO_IS_NEAR.sub(lambda m: f"{m.group(2)} to {_SPEAKER[m.group(1)]}", t)
     t = re.sub(r"[,;:]", " , ", t)
