@@ -1053,3 +1053,20 @@ def test_an_answer_by_its_place_in_the_question(lab5, reply, want):
     assert [c["id"] for c in s.turn("go to the stool").choices] == ["s1", "s2", "s3", "s4"]
     res = s.turn(reply)
     assert sorted(res.candidates) == want and not res.not_understood
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the stool", "the blue ones", "neither"), ["s1", "s4"]),
+    (("go to the stool", "the blue ones", "none of them"), ["s1", "s4"]),
+    (("go to the stool", "the blue ones", "neither of them, the red one"), ["s1"]),
+])
+def test_neither_turns_all_of_them_down(lab5, turns, want):
+    assert play(lab5, *turns) == want
+
+
+def test_neither_when_there_is_no_other():
+    omap = room(("h1", "fume hood", (-2, 4, 1), (1.5, 0.8, 2)), ("h2", "fume hood", (2, 4, 1), (1.5, 0.8, 2)))
+    s = DialogueSession(omap)
+    s.turn("go to the fume hood")
+    res = s.turn("neither")
+    assert sorted(res.candidates) == ["h1", "h2"] and res.reply.startswith("There is no other one to choose. The")

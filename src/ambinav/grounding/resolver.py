@@ -148,7 +148,7 @@ class MapResolver:
             if len(pool) == 0 and len(refused):
                 pool = before[~np.isin(before, cur_idx)]
             if len(pool) == 0:
-                return self._unchanged(ix, keep, "There is no other one to choose; "
+                return self._unchanged(ix, keep, "There is no other one to choose. "
                                                  + self._lines(ix, cur_idx, ctx), q.unknown)
         elif np_.ids:
             pool = np.array([ix.pos[i] for i in np_.ids], int)

@@ -426,7 +426,10 @@ CORRECTIONS = {"no the other one": "other", "the other one": "other", "the other
                "not that one": "not_that", "not this one": "not_that", "not those": "not_that",
                "not these": "not_that", "not that": "not_that", "not it": "not_that",
                "wrong one": "not_that", "thats wrong": "not_that", "that's wrong": "not_that",
-               "not the one you said": "not_that", "not them": "not_that", "another one": "other"}
+               "not the one you said": "not_that", "not them": "not_that", "another one": "other",
+               # an answer to "Do you mean A or B?" that turns all of them down
+               "neither": "other", "neither of them": "other", "neither of those": "other", "none of them": "other",
+               "none of those": "other", "none of these": "other", "not any of them": "other"}
 
 # Everyday indoor nouns: a said noun from here that is not in the map is "not here", not "not understood".
 KNOWN_NOUNS = set("""
