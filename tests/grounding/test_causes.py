@@ -1070,3 +1070,12 @@ def test_neither_when_there_is_no_other():
     s.turn("go to the fume hood")
     res = s.turn("neither")
     assert sorted(res.candidates) == ["h1", "h2"] and res.reply.startswith("There is no other one to choose. The")
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("go to the stool", "not black or red"), ["s2", "s3"]), (("go to the stool", "not the black one or the red one"), ["s2", "s3"]),
+    (("go to the stool", "neither black nor red"), ["s2", "s3"]), (("a stool, neither red nor blue",), ["s4"]),
+    (("a non-blue stool",), ["s1", "s4"]),
+])
+def test_not_this_or_that_is_neither(lab5, turns, want):
+    assert play(lab5, *turns) == want

@@ -390,7 +390,7 @@ NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather tha
              "excluding", "except for", "anything but", "isnt", "arent", "nor", "never", "no",
              "dont mean", "do not mean", "didnt mean", "did not mean", "wrong", "doesnt", "does not", "dont",
              "do not", "never mind", "nevermind", "forget it", "forget that", "scratch that", "none of",
-             "neither of", "not any of"}
+             "neither of", "not any of", "non"}
 # Said first, they turn the last answer down rather than negate what follows ("never mind, the red one")
 INTERJECTIONS = {"never mind", "nevermind", "forget it", "forget that", "scratch that"}
 # Words that carry no constraint; knowing them keeps them out of "not understood".

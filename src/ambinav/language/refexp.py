@@ -193,6 +193,12 @@ def _either_parse(text: str, voc: Vocabulary, followup: bool) -> Query | None:
         alts.append(np_)
         q.unknown += a.unknown
         q.n_known += a.n_known
+    if re.match(r"\s*(?:not|never|neither)\b", first_text, re.I) and all(
+            a.constraints and not a.categories and all(c.kind in _MODIFIERS for c in a.constraints) for a in alts):
+        # "not black or red": neither of them - each one more thing it is not
+        for a in alts:
+            q.np.constraints += [replace(c, negated=True) for c in a.constraints]
+        alts = []
     q.text, q.alternatives = text, alts
     return q
 

@@ -431,6 +431,7 @@ def normalize(text: str) -> str:
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
     t = _OPTION.sub(_option, t)
+    t = re.sub(r"\bneither\s+(?!of\b)(.+?)\s+nor\s+", r"not \1 and not ", t)  # "neither black nor red"
     t = re.sub(r"\bthe latter\b", "the last one", t)
     t = re.sub(r"\bthe former\b", "the first one", t)
     t = _ON_WHICH.sub(lambda m: f"{_WHICH_REL[m.group(1)]} {m.group(2)}", t)
