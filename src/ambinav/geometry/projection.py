@@ -69,7 +69,8 @@ def backproject(u, v, depth, view, cams: Cameras, model: str = "pinhole") -> np.
     taken in views ``view`` (n,) int indexing ``cams``.
 
     Invalid depth gives NaN rows. Points grouped by view (as ``np.nonzero`` over a stack gives
-    them) are handled without a sort; the work is whole-array per view, never per pixel.
+    them) are handled without a sort; the work is whole-array per view, never per pixel. The
+    result is the transpose of a contiguous (3, n) array (x, y, z rows: each written at once).
     """
     if model not in PROJECTIONS:
         raise InputError(f"unknown projection {model!r}; choose one of: {', '.join(PROJECTIONS)}.")
@@ -80,9 +81,9 @@ def backproject(u, v, depth, view, cams: Cameras, model: str = "pinhole") -> np.
     n = len(depth)
     if not (len(u) == len(v) == len(view) == n):
         raise ValueError("u, v, depth and view must have the same length")
-    out = np.empty((n, 3), np.float32)
+    out = np.empty((3, n), np.float32)
     if n == 0:
-        return out
+        return out.T
     order = None
     if np.any(view[1:] < view[:-1]):
         order = np.argsort(view, kind="stable")
@@ -93,12 +94,12 @@ def backproject(u, v, depth, view, cams: Cameras, model: str = "pinhole") -> np.
     fn = _pinhole if model == "pinhole" else _paper
     for i, s, e in zip(ids[:-1].tolist(), edges[:-1], edges[1:], strict=True):
         if e > s:
-            fn(u[s:e], v[s:e], depth[s:e], i, cams, out[s:e])
+            fn(u[s:e], v[s:e], depth[s:e], i, cams, out[:, s:e])
     if order is not None:
         back = np.empty_like(out)
-        back[order] = out
+        back[:, order] = out
         out = back
-    return out
+    return out.T
 
 
 def _pinhole(u, v, z, i, cams: Cameras, out) -> None:
@@ -108,7 +109,7 @@ def _pinhole(u, v, z, i, cams: Cameras, out) -> None:
     xc = (u.astype(np.float32) + np.float32(0.5 - cx)) * (z * np.float32(1.0 / fx))
     yc = (v.astype(np.float32) + np.float32(0.5 - cy)) * (z * np.float32(1.0 / fy))
     for k in range(3):  # the three map coordinates, each a whole-array expression
-        out[:, k] = R[k, 0] * xc + R[k, 1] * yc + R[k, 2] * z + t[k]
+        out[k] = R[k, 0] * xc + R[k, 1] * yc + R[k, 2] * z + t[k]
 
 
 def _paper(u, v, d, i, cams: Cameras, out) -> None:
@@ -120,9 +121,9 @@ def _paper(u, v, d, i, cams: Cameras, out) -> None:
     phi = (v.astype(np.float32) - np.float32(h / 2.0 - 0.5)) * np.float32(fov_y / h)
     d_h = d * np.cos(phi)
     ang = theta + np.float32(a_cur)
-    out[:, 0] = d_h * np.cos(ang) + np.float32(x0)
-    out[:, 1] = d_h * np.sin(ang) + np.float32(y0)
-    out[:, 2] = np.float32(cams.mount_height[i]) - d * np.sin(phi)
+    out[0] = d_h * np.cos(ang) + np.float32(x0)
+    out[1] = d_h * np.sin(ang) + np.float32(y0)
+    out[2] = np.float32(cams.mount_height[i]) - d * np.sin(phi)
 
 
 def project_points(xyz, cams: Cameras, i: int | None = None) -> tuple[np.ndarray, np.ndarray]:
