@@ -1079,3 +1079,17 @@ def test_neither_when_there_is_no_other():
 ])
 def test_not_this_or_that_is_neither(lab5, turns, want):
     assert play(lab5, *turns) == want
+
+
+@pytest.mark.parametrize("text, want, action", [
+    ("I'd love a coffee \u2014 could you get the cup from the counter?", ["mug1"], "bring"),
+    ("I'd love a coffee - could you get the cup off the counter", ["mug1"], "bring"),
+    ("get the cup that's on the white bench", ["mug2"], "bring"),
+    ("get to the fridge", ["fridge1"], "go_to"),
+    ("the red stool -- no, the black one", ["s4"], "go_to"),
+    ("the red stool \u2013 no the black one", ["s4"], "go_to"),
+])
+def test_a_dash_parts_clauses_and_get_the_thing_is_fetching_it(lab5, text, want, action):
+    s = DialogueSession(lab5)
+    res = s.turn(text)
+    assert sorted(res.candidates) == want and s.mission.action == action

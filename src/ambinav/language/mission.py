@@ -26,7 +26,7 @@ ACTIONS: list[tuple[str, str]] = [
     ("turn_on", r"\b(turn|switch|power)\s+on\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+on\b"),
     ("turn_off", r"\b(turn|switch|power)\s+(off|out)\b|\b(turn|switch|power)\s+(the\s+|it\s+|that\s+)?\w+(\s+\w+)?\s+off\b"),
     ("go_to", r"\b(take|bring|lead|walk|guide)\s+(me|us)\s+(over\s+)?to\b"),
-    ("bring", r"\b(bring|fetch|grab|deliver)\b|(?<!left )(?<!right )\bhand\b(?!\s+side)|\bget\s+(me|us|him|her|them)\b|\bgive\s+(me|us)\b|\bpass\s+me\b"),
+    ("bring", r"\b(bring|fetch|grab|deliver)\b|(?<!left )(?<!right )\bhand\b(?!\s+side)|\bget\s+(me|us|him|her|them)\b|\bget\s+(the|a|an|my|our|some|that|this|those|these)\s+(?!way\b)|\bgive\s+(me|us)\b|\bpass\s+me\b"),
     ("take", r"\b(take|carry|move|put|place|throw|toss|dump|chuck|drop)\b(?!\s+(a\s+)?(look|picture|photo|seat)\b)"
              r"(?=.*\b(to|into|onto|in|on)\b)"),
     # "move the stool behind the bench", "put the cup next to the laptop": where it goes, not 'to'
@@ -312,7 +312,7 @@ def _action_clause(text: str, voc: Vocabulary) -> str:
     When the first clause that asks for something comes after others that do not, and it names
     an object, the text from it on describes the target; the clauses before give the reason.
     """
-    parts = re.split(r"\s*[,;]\s*", text)
+    parts = re.split(r"\s*(?:[,;:\u2014\u2013]|\s-+\s|\.\.+)\s*", text)  # a dash or '...' parts clauses too
     if len(parts) < 2:
         return text
     for k, part in enumerate(parts):

@@ -208,7 +208,7 @@ def _either_parse(text: str, voc: Vocabulary, followup: bool) -> Query | None:
 _STRONG_BACK = r"no(?=\s+(?:the|a|an|that|this|its)\s)|never\s*mind|forget\s+that|forget\s+it|no[\s,.!]+wait|no[\s,.!]+i\s+mean[t]?|no[\s,.!]+sorry|sorry[\s,.!]+i\s+mean[t]?|i\s+mean[t]?|" \
     r"or\s+rather|scratch\s+that|make\s+that|actually[\s,.!]+no|oops|whoops|my\s+bad"
 _TAKEN_BACK = re.compile(rf"(?:[.,;:!?\u2026\u2014-]+\s*|\s+)(?:{_STRONG_BACK})\b[\s,.!]*"
-                         r"|(?:\.\.+|[,;:!?\u2026\u2014]|\s-)\s*(?:no|wait|sorry|actually|rather)\b[\s,.!]*", re.I)
+                         r"|(?:\.\.+|[,;:!?\u2026\u2014\u2013]|\s-+)\s*(?:no|wait|sorry|actually|rather)\b[\s,.!]*", re.I)
 
 
 def _taken_back(text: str) -> tuple[str, str, str] | None:

@@ -426,6 +426,7 @@ def normalize(text: str) -> str:
     t = unicodedata.normalize("NFKC", text).lower()
     t = _EMOJI.sub(" ", t)
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
+    t = re.sub(r"\s+-+\s+|[\u2014\u2013]", " , ", t)  # a dash between words parts clauses as a comma does
     t = re.sub(r"-(?!\d)", " ", t)
     t = _WHAT_IS.sub("the thing thats ", t)
     t = _CORNER.sub(_corner, t)
