@@ -1093,3 +1093,11 @@ def test_a_dash_parts_clauses_and_get_the_thing_is_fetching_it(lab5, text, want,
     s = DialogueSession(lab5)
     res = s.turn(text)
     assert sorted(res.candidates) == want and s.mission.action == action
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("the one next to the black one", ["s3"]), ("beside the black one", ["s3"]),  # not the black laptop
+    ("the one right next to the red one", ["s2"]),
+])
+def test_an_anchor_one_in_a_reply_is_of_the_candidates_kind(lab5, reply, want):
+    assert play(lab5, "go to the stool", reply) == want

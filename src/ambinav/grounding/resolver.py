@@ -23,7 +23,7 @@ from ambinav.grounding.index import MapIndex
 from ambinav.grounding.refgen import clarifying_question
 from ambinav.language import lexicon as lx
 from ambinav.language.mission import split_mission, unread_time
-from ambinav.language.refexp import NP, parse
+from ambinav.language.refexp import NP, one_means_head, parse
 from ambinav.language.vocab import Vocabulary, is_mostly_foreign, normalize
 from ambinav.mapping.objectmap import ObjectMap
 
@@ -102,6 +102,11 @@ class MapResolver:
         if prev_anchor is None and len(keep) == 1:
             prev_anchor = NP(ids=list(keep))  # "no, the black one next to it": it = the one just found
         _bind_pronouns(np_, prev_anchor)
+        if not first and not np_.categories and keep:
+            # "the one next to the black one", said of stools: the black one is a stool too
+            kinds = sorted({str(ix.cat[ix.pos[i]]) for i in keep if i in ix.pos})
+            if kinds:
+                one_means_head(np_, NP(categories=kinds, noun=kinds[0]))
         listing = [c.get("ids") or [c["id"]] for c in ctx.resolutions[-1].choices] if ctx.resolutions else []
         ev = Evaluator(ix, listing)
         notes: list[str] = []

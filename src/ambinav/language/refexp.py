@@ -827,6 +827,12 @@ def _reduced_relative(np: NP) -> None:
             c.value, c.text = _INVERSE[last.value], last.text
 
 
+def one_means_head(np: NP, target: NP) -> None:
+    """An anchor 'one' without a noun is one of ``target``'s kind (recursive); the resolver calls
+    it with the candidates' kinds for a reply that names none ("the one next to the black one")."""
+    _one_means_head(np, target)
+
+
 def _one_means_head(np: NP, target: NP) -> None:
     """'the chair between the grey one and the navy one': an anchor 'one' is one of the target's kind."""
     for c in np.constraints:
