@@ -83,7 +83,7 @@ def _corpus(key: str, omap: ObjectMap | None) -> list[str]:
 
 
 def context_model(omap: ObjectMap | None, sentences: list[str], cache_dir: str | Path) -> Path:
-    """The domain model with ``sentences`` (the answers one question expects) added, ~0.3 s once.
+    """The domain model with ``sentences`` (the answers one question expects) added, ~0.5 s once.
 
     Cached next to the map's model by the sentences' hash; at most MAX_CONTEXT_MODELS are kept.
     """

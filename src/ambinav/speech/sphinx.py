@@ -23,7 +23,7 @@ our own (simulated-user dialogues in generated rooms) this alone took the word e
 With a DialogueContext (``transcribe(audio, ctx)``) the utterance is decoded with the model of
 that dialogue state: the map's corpus plus answers to the robot's last question (its choices as
 offered and shortened, the candidates' ids; ``vocab.answer_sentences``), built once per question
-(~0.4 s) and kept as a second search of the same decoder. A real robot knows what it asked.
+(~0.5 s) and kept as a second search of the same decoder. A real robot knows what it asked.
 """
 
 from __future__ import annotations
