@@ -1098,6 +1098,7 @@ def test_a_dash_parts_clauses_and_get_the_thing_is_fetching_it(lab5, text, want,
 @pytest.mark.parametrize("reply, want", [
     ("the one next to the black one", ["s3"]), ("beside the black one", ["s3"]),  # not the black laptop
     ("the one right next to the red one", ["s2"]),
+    ("the one in front of the grey one", ["s1", "s2"]),  # no stool is grey: the grey workbench
 ])
 def test_an_anchor_one_in_a_reply_is_of_the_candidates_kind(lab5, reply, want):
     assert play(lab5, "go to the stool", reply) == want

@@ -11,6 +11,7 @@ a turn would leave nothing, and ask one question while more than one candidate r
 
 from __future__ import annotations
 
+import copy
 import re
 import time
 from dataclasses import replace
@@ -106,7 +107,10 @@ class MapResolver:
             # "the one next to the black one", said of stools: the black one is a stool too
             kinds = sorted({str(ix.cat[ix.pos[i]]) for i in keep if i in ix.pos})
             if kinds:
-                one_means_head(np_, NP(categories=kinds, noun=kinds[0]))
+                typed = copy.deepcopy(np_)
+                one_means_head(typed, NP(categories=kinds, noun=kinds[0]))
+                if _anchors_name_something(ix, typed, np_):  # else "the one by the green one": the green bin
+                    np_ = typed
         listing = [c.get("ids") or [c["id"]] for c in ctx.resolutions[-1].choices] if ctx.resolutions else []
         ev = Evaluator(ix, listing)
         notes: list[str] = []
@@ -369,6 +373,17 @@ def _bind_pronouns(np_, prev) -> None:
     for a in _anchors(np_):
         if a.pronoun and a.ref is None and prev is not None:
             a.ref = prev
+
+
+def _anchors_name_something(ix: MapIndex, typed: NP, said: NP) -> bool:
+    """True when every anchor given the candidates' kind still names an object of the map (its
+    colour as stored, no neighbouring colours)."""
+    ev = Evaluator(ix)
+    ev.fixed = ev.fixed_colors = True
+    for new, old in zip(_anchors(typed), _anchors(said), strict=False):
+        if new.categories != old.categories and len(ev.select(new, None)) == 0:
+            return False
+    return True
 
 
 def _last_anchor(np_):
