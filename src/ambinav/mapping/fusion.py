@@ -274,20 +274,25 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     if estimator != "mean":
         # Outliers along the ray: keep the gap-free run of ranges that holds the median.
         # ranges (np.hypot is several times slower), dropped entries at infinity
-        r = np.sqrt(dx * dx + dy * dy) + np.where(keep, np.float32(0.0), np.float32(np.inf))
+        r = dx * dx
+        r += dy * dy
+        np.sqrt(r, out=r)
+        r += np.where(keep, np.float32(0.0), np.float32(np.inf))
         rs = np.sort(r, axis=1)
         nv = keep.sum(axis=1)
         with np.errstate(invalid="ignore"):
-            gaps = np.diff(rs, axis=1) > DEPTH_GAP  # the jump to the padding counts too
+            gaps = np.subtract(rs[:, 1:], rs[:, :-1]) > DEPTH_GAP  # the jump to the padding counts too
         # the last gap before the median and the first after it (few gaps: work on their list)
         g_row, g_col = np.divmod(np.flatnonzero(gaps), M - 1)  # row-major: each row's gaps in order
         before = g_col < (nv // 2)[g_row]
         lo, hi = np.full(n, -1), np.full(n, M - 1)
         r_b, c_b, r_a, c_a = g_row[before], g_col[before], g_row[~before], g_col[~before]
-        last = np.flatnonzero(np.diff(r_b, append=-1) != 0)  # a row's last gap before its median
-        first = np.flatnonzero(np.diff(r_a, prepend=-1) != 0)  # and its first one after
+        last = np.ones(len(r_b), bool)  # a row's last gap before its median
+        np.not_equal(r_b[1:], r_b[:-1], out=last[:-1])
+        first = np.ones(len(r_a), bool)  # and its first one after
+        np.not_equal(r_a[1:], r_a[:-1], out=first[1:])
         lo[r_b[last]], hi[r_a[first]] = c_b[last], c_a[first]
-        r_min = np.where(lo >= 0, rs[rows, np.clip(lo + 1, 0, M - 1)], -np.inf)
+        r_min = np.where(lo >= 0, rs[rows, np.minimum(lo + 1, M - 1)], -np.inf)
         keep &= (r >= r_min[:, None]) & (r <= rs[rows, hi][:, None])
     nk = keep.sum(axis=1)
     ok = nk >= MIN_POINTS
@@ -423,14 +428,15 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     does not. At most ``max_points`` points per row.
     """
     n, M = dx.shape
-    # max_points spread evenly over each row's kept points (a short row repeats some of them)
+    # max_points spread evenly over each row's kept points (a short row repeats some of them),
+    # gathered points-outer (m, n) as the closeness search lays them out
     flat = np.flatnonzero(keep)
     nk = np.count_nonzero(keep, axis=1)
     m = min(max_points, M)
     first = np.cumsum(nk) - nk
-    pick = first[:, None] + ((np.arange(m) + 0.5) * nk[:, None] / m).astype(int)
-    src = flat[np.minimum(pick, max(len(flat) - 1, 0))] if len(flat) else np.zeros((n, m), int)
-    x, y = (np.where(nk[:, None] > 0, a.reshape(-1)[src], 0.0)[:, None, :] for a in (dx, dy))  # (n, 1, m)
+    pick = first + ((np.arange(m) + 0.5)[:, None] * nk / m).astype(int)  # (m, n)
+    src = flat[np.minimum(pick, max(len(flat) - 1, 0))] if len(flat) else np.zeros((m, n), int)
+    x, y = (np.where(nk > 0, a.reshape(-1)[src], 0.0) for a in (dx, dy))  # (m, n)
     step = np.pi / 2 / coarse
     score = _closeness(x, y, np.arange(coarse) * step, d0)
     i = np.argmax(score, axis=1)
@@ -444,16 +450,16 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
 
 
 def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:
-    """(n, a) closeness score of the points x, y (n, 1, m) for angles t (a,)."""
-    n, _, m = x.shape
+    """(n, a) closeness score of n rows of m points x, y (m, n) for angles t (a,)."""
+    m, n = x.shape
     k = len(t)
     # The points along each rectangle axis, laid out (m, n a): points outer, so that the
     # extremes are reductions over rows (far faster than over m short rows), in buffers reused
     # in place (fresh temporaries of this size cost more than the arithmetic).
     c = np.tile(np.cos(t).astype(np.float32), n)  # (n a,)
     s = np.tile(np.sin(t).astype(np.float32), n)
-    X = np.repeat(x[:, 0, :].T, k, axis=1)  # (m, n a)
-    Y = np.repeat(y[:, 0, :].T, k, axis=1)
+    X = np.repeat(x, k, axis=1)  # (m, n a)
+    Y = np.repeat(y, k, axis=1)
     along = np.multiply(X, c)
     tmp = np.multiply(Y, s)
     along += tmp
