@@ -1102,3 +1102,14 @@ def test_a_dash_parts_clauses_and_get_the_thing_is_fetching_it(lab5, text, want,
 ])
 def test_an_anchor_one_in_a_reply_is_of_the_candidates_kind(lab5, reply, want):
     assert play(lab5, "go to the stool", reply) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the chair at the near end of the table", ["e1"]), ("the chair at this end of the table", ["e1"]),
+    ("the chair at the other end of the table", ["e2"]), ("the chair at the far end of the table", ["e2"]),
+])
+def test_the_near_and_the_other_end(text, want):
+    omap = room(("t1", "table", (0, 3, 0.375), (0.9, 1.8, 0.75)),
+                ("e1", "chair", (0, 1.8, 0.45), CHAIR), ("e2", "chair", (0, 4.2, 0.45), CHAIR),
+                ("s1", "chair", (0.8, 3, 0.45), CHAIR), ("s2", "chair", (-0.8, 3, 0.45), CHAIR))
+    assert play(omap, text) == want

@@ -676,7 +676,7 @@ class Evaluator:
 
 
 _ROOM_SIDES = {"left_of": "left", "left_side_of": "left", "right_of": "right", "right_side_of": "right",
-               "far_end_of": "back", "far_side_of": "back", "behind": "back", "near_side_of": "front",
+               "far_end_of": "back", "near_end_of": "front", "far_side_of": "back", "behind": "back", "near_side_of": "front",
                "front_of": "front", "end_of": "back"}
 _DIRECTIONAL = {"left_of", "right_of", "front_of", "behind", "left_side_of", "right_side_of"}
 _THIS_SPACE = {"room", "here", "office", "classroom", "cafeteria", "meeting room", "kitchen", "lab", "hall",

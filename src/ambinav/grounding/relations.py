@@ -573,6 +573,14 @@ def far_end_of(ix: MapIndex, P, A):
     return ends & (vd > va)
 
 
+def near_end_of(ix: MapIndex, P, A):
+    """'At the near end of the table': at an end, the one on the speaker's side."""
+    ends = end_of(ix, P, A)
+    if ix.viewpoint is None or not ends.any():
+        return ends
+    return ends & (ix.viewer_dist(P) < ix.viewer_dist(A).min())
+
+
 def between(ix: MapIndex, P, A, B):
     """P lies between some a in A and some b in B (a != b): projects inside the segment, close to it."""
     if len(A) == 0 or len(B) == 0:
@@ -612,5 +620,5 @@ PREDICATES = {
     "left_of": left_of, "right_of": right_of, "left_side_of": left_side_of, "right_side_of": right_side_of,
     "facing": facing, "facing_away": facing_away,
     "opposite": opposite, "end_of": end_of, "edge_of": edge_of, "corner_of": corner_of,
-    "side_of": side_of, "far_end_of": far_end_of, "far_side_of": far_side_of, "near_side_of": near_side_of,
+    "side_of": side_of, "far_end_of": far_end_of, "near_end_of": near_end_of, "far_side_of": far_side_of, "near_side_of": near_side_of,
 }
