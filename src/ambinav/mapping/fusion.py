@@ -369,8 +369,8 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # scaled down when the silhouette, seen whole across the ray, is narrower than the prior's.
     wide = prior0[:, 0] * s_ + prior0[:, 1] * c
     with np.errstate(divide="ignore", invalid="ignore"):
-        shrink = np.where(sideways, 1.0, np.clip((s_hi - s_lo) / wide, MIN_SHRINK, 1.0))
-    fill = prior0[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]
+        shrink = np.where(sideways, 1.0, np.minimum(np.maximum((s_hi - s_lo) / wide, MIN_SHRINK), 1.0))
+    fill = prior0[:, :2] * np.where(np.isnan(shrink), 1.0, shrink)[:, None]  # (no inf: clipped)
     dims = np.maximum(seen, fill)
     # Grow the seen extents to the footprint: into the unseen depth behind the visible surface,
     # or out of the image side that cuts the object; evenly where the near edge is hidden (a
@@ -412,8 +412,8 @@ def _square_turn(turn, has_prior, prior, yaw, ex, ey, ray, across, sideways, nea
         rel = yaw + q - np.arctan2(ray[:, 1], ray[:, 0])
         wide = prior[:, 0] * np.abs(np.sin(rel)) + prior[:, 1] * np.abs(np.cos(rel))
         with np.errstate(divide="ignore", invalid="ignore"):
-            shrink = np.where(sideways, 1.0, np.clip(across / wide, MIN_SHRINK, 1.0))
-        area.append(np.prod(np.maximum(seen, prior[:, :2] * np.nan_to_num(shrink, nan=1.0)[:, None]), axis=1))
+            shrink = np.where(sideways, 1.0, np.minimum(np.maximum(across / wide, MIN_SHRINK), 1.0))
+        area.append(np.prod(np.maximum(seen, prior[:, :2] * np.where(np.isnan(shrink), 1.0, shrink)[:, None]), axis=1))
     return np.where(square & (np.abs(area[0] - area[1]) > 1e-6), area[1] < area[0], turn)
 
 
@@ -446,7 +446,7 @@ def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12,
     curve = lo - 2 * mid + hi
     with np.errstate(divide="ignore", invalid="ignore"):
         shift = np.where(curve < 0, 0.5 * (lo - hi) / curve, 0.0)
-    return (i + np.clip(shift, -0.5, 0.5)) * step % (np.pi / 2)
+    return (i + np.minimum(np.maximum(shift, -0.5), 0.5)) * step % (np.pi / 2)
 
 
 def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:

@@ -225,14 +225,19 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
             # Sampled by its box, a mask that fills little of it (a table half hidden by
             # chairs keeps a thin top) falls apart into range gaps: resample it by its own
             # pixel count, at most twice as densely.
+            # (a contiguous copy of the lattice counts and searches far faster than a strided view)
+            grid = None
             if max_points and k > min_stride:  # (at the finest stride there is nothing to resample)
-                found = np.count_nonzero(mask[j, rs:b1:k, cs:a1:k])
+                grid = np.ascontiguousarray(mask[j, rs:b1:k, cs:a1:k])
+                found = np.count_nonzero(grid)
                 k2 = max(min_stride, -(-k // 2), math.ceil(math.sqrt(found * k * k / max_points)))
                 if k2 < k:
                     k, rs, cs = k2, -(-b0 // k2) * k2, -(-a0 // k2) * k2
-            grid = mask[j, rs:b1:k, cs:a1:k]
+                    grid = None
+            if grid is None:
+                grid = np.ascontiguousarray(mask[j, rs:b1:k, cs:a1:k])
             nc = grid.shape[1]
-            idx = np.ascontiguousarray(grid).ravel().nonzero()[0]  # 1-D: far faster than a 2-D nonzero
+            idx = grid.ravel().nonzero()[0]  # 1-D: far faster than a 2-D nonzero
         out.append(idx)
         lattice.append((len(idx), nc, k, rs * w + cs))
     counts = np.zeros(n, int)
