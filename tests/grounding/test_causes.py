@@ -1113,3 +1113,14 @@ def test_the_near_and_the_other_end(text, want):
                 ("e1", "chair", (0, 1.8, 0.45), CHAIR), ("e2", "chair", (0, 4.2, 0.45), CHAIR),
                 ("s1", "chair", (0.8, 3, 0.45), CHAIR), ("s2", "chair", (-0.8, 3, 0.45), CHAIR))
     assert play(omap, text) == want
+
+
+@pytest.mark.parametrize("said, want", [
+    ("the arm chair", "a1"), ("the arm-chair", "a1"), ("the coffeetable", "ct"), ("the fumehood", "fh"),
+    ("the book shelf", "bs"), ("the back pack", "bp"), ("the T.V.", "tv"), ("the floorlamp", "fl"),
+])
+def test_a_kind_spaced_or_run_together(said, want):
+    cats = [("a1", "armchair"), ("ct", "coffee table"), ("fh", "fume hood"), ("bs", "bookshelf"), ("bp", "backpack"),
+            ("tv", "tv"), ("fl", "floor lamp"), ("c1", "chair")]
+    omap = room(*[(oid, c, (k, 3, 0.4), (0.5, 0.5, 0.8)) for k, (oid, c) in enumerate(cats)])
+    assert play(omap, f"go to {said}") == [want]

@@ -81,6 +81,11 @@ class Vocabulary:
         heads = [c for c in self.categories if c.endswith(" " + noun)]
         if heads:
             return heads
+        # spaced or run together otherwise: "arm chair", "coffeetable", "fume-hood", "T.V."
+        squash = noun.replace(" ", "")
+        joined = [c for c in self.categories if c.replace(" ", "") == squash and len(squash) >= 2]
+        if joined:
+            return joined
         # a closed compound: "bench" for a workbench, "shelf" for a bookshelf
         heads = [c for c in self.categories if len(noun) >= 4 and c.endswith(noun) and " " not in c]
         if heads and noun in lx.KNOWN_NOUNS:
