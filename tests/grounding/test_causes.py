@@ -1124,3 +1124,13 @@ def test_a_kind_spaced_or_run_together(said, want):
             ("tv", "tv"), ("fl", "floor lamp"), ("c1", "chair")]
     omap = room(*[(oid, c, (k, 3, 0.4), (0.5, 0.5, 0.8)) for k, (oid, c) in enumerate(cats)])
     assert play(omap, f"go to {said}") == [want]
+
+
+@pytest.mark.parametrize("reply, want", [
+    ("no, the next one", ["h3"]), ("the next one along", ["h3"]), ("one further right", ["h3"]),
+    ("no, one to the right", ["h3"]), ("the one to its right", ["h3"]), ("the one after that", ["h3"]),
+    ("the one before", ["h1"]), ("the previous one", ["h1"]),
+])
+def test_moving_along_the_row_from_the_one_found(reply, want):
+    omap = room(*[(f"h{k}", "shelf", (x, 5, 0.9), (1.5, 0.5, 1.8)) for k, x in enumerate([-3, -1, 1, 3], start=1)])
+    assert play(omap, "go to the shelf", "the second from the left", reply) == want

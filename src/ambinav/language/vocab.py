@@ -417,6 +417,18 @@ _OPTION = re.compile(r"^\s*(?:(?:option|choice|answer)\s+(?:number\s+|no\s+)?)?(
                      r"(?:\s+(?:please|thanks|thank you))?\s*$|\b(?:option|choice)\s+(?:number\s+)?(\d|one|two|three|four|five|six)\b")
 
 
+# moving along a row from the one just found: "the next one", "one further right", "the one before"
+_ALONG_THE_ROW = [(re.compile(p), r) for p, r in (
+    (r"\b(?:the\s+)?next\s+one(?:\s+(?:along|over|down|up))?\b(?!\s+(?:to|after|by)\b)", "the one to the right of it"),
+    (r"\b(?:the\s+)?one\s+after\s+(?:that|it|this)(?:\s+one)?\b", "the one to the right of it"),
+    (r"\b(?:the\s+)?(?:one\s+before\s+(?:that|it|this)(?:\s+one)?|one\s+before\s*$|previous\s+one)\b",
+     "the one to the left of it"),
+    (r"\b(?:the\s+)?one\s+(?:further|farther|more)\s+(?:to\s+the\s+|to\s+)?(right|left)\b", r"the one to the \1 of it"),
+    (r"(?<!the )(?<!\w)one\s+to\s+the\s+(right|left)\s*$", r"the one to the \1 of it"),
+    (r"\bto\s+its\s+(right|left)\s*$", r"to the \1 of it"),
+)]
+
+
 def _option(m: re.Match) -> str:
     said = m.group(1) or m.group(2)
     n = int(said) if said.isdigit() else lx.number_word(said)[0]
@@ -437,6 +449,8 @@ def normalize(text: str) -> str:
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
     t = _OPTION.sub(_option, t)
+    for pat, rep in _ALONG_THE_ROW:
+        t = pat.sub(rep, t)
     t = re.sub(r"\bneither\s+(?!of\b)(.+?)\s+nor\s+", r"not \1 and not ", t)  # "neither black nor red"
     t = re.sub(r"\bthe latter\b", "the last one", t)
     t = re.sub(r"\bthe former\b", "the first one", t)
