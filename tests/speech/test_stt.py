@@ -170,3 +170,13 @@ def test_unsure_marks_low_confidence_and_answers_about_other_objects(omap):
     assert unsure(Transcript("the one by the door", "", "sphinx", confidence=UNSURE_BELOW / 2), omap, s.ctx)
     assert unsure(Transcript("go to the sofa", "", "sphinx", confidence=sure), omap, s.ctx)  # no chair is a sofa
     assert not unsure(Transcript("go to the sofa", "", "sphinx", confidence=sure), omap, None)
+
+
+def test_context_models_are_cached_and_pruned(omap, tmp_path, monkeypatch):
+    from ambinav.speech import lm
+
+    monkeypatch.setattr(lm, "MAX_CONTEXT_MODELS", 2)
+    paths = [lm.context_model(omap, [f"the {c} one"] * 50, tmp_path) for c in ("red", "black", "blue")]
+    assert paths[2].is_file() and lm.context_model(omap, ["the blue one"] * 50, tmp_path) == paths[2]
+    assert len(list(paths[0].parent.glob("context-*.lm"))) == 2 and not list(paths[0].parent.glob("*.tmp*"))
+    assert not paths[0].is_file() and paths[1].is_file()  # the oldest went first
