@@ -485,10 +485,15 @@ def footprint(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
 def footprints(center: np.ndarray, size: np.ndarray, yaw: np.ndarray) -> np.ndarray:
     """(n, 4, 2) footprint corners of n boxes: center (n, 2+), size (n, 2+), yaw (n,)."""
     half = np.asarray(size, float)[:, :2] / 2.0
-    local = half[:, None, :] * np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]], float)  # (n, 4, 2)
-    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    x, y = local[..., 0], local[..., 1]
-    return np.stack([c * x - s * y, s * x + c * y], axis=-1) + np.asarray(center, float)[:, None, :2]
+    c, s = np.cos(yaw), np.sin(yaw)
+    # corners (x, y) = (+-hx, +-hy) rotated: c x - s y, s x + c y, with the signs outside the
+    # products (exact), so each corner is one addition of two of these four
+    a, b, e, f = c * half[:, 0], s * half[:, 1], s * half[:, 0], c * half[:, 1]
+    out = np.empty((len(half), 4, 2))
+    out[:, 0, 0], out[:, 1, 0], out[:, 2, 0], out[:, 3, 0] = a - b, -a - b, -a + b, a + b
+    out[:, 0, 1], out[:, 1, 1], out[:, 2, 1], out[:, 3, 1] = e + f, -e + f, -e - f, e - f
+    out += np.asarray(center, float)[:, None, :2]
+    return out
 
 
 def box_corners(center: np.ndarray, size: np.ndarray, yaw: float) -> np.ndarray:
@@ -535,13 +540,15 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     cat = obs.code if obs.code is not None else np.unique(np.asarray(obs.category), return_inverse=True)[1].reshape(-1)
     maybe = (cat[:, None] == cat[None, :]) & (gap < radius[:, None] + radius[None, :])
     # the loop is Python over plain lists: per observation only the ones it could pair with
-    partners: list[list[int]] = [[] for _ in range(n)]
-    for h, i in zip(*(a.tolist() for a in np.nonzero(maybe & ~np.eye(n, dtype=bool))), strict=True):
-        partners[i].append(h)
+    # (h, distance, gap) for every partner h of each observation
+    partners: list[list[tuple]] = [[] for _ in range(n)]
+    hs, js = np.nonzero(maybe & ~np.eye(n, dtype=bool))
+    for h, i, d, g in zip(hs.tolist(), js.tolist(), dist[hs, js].tolist(), gap[hs, js].tolist(), strict=True):
+        partners[i].append((h, d, g))
     seen_c = obs.visible.mean(axis=1).tolist()  # (n, 2) centre of each observation's seen points
     views, cut = obs.view.tolist(), obs.truncated.tolist()
     # plain lists and per-row arrays: element access on numpy arrays costs more than the tests
-    dist, gap, side = dist.tolist(), gap.tolist(), side.tolist()
+    side = side.tolist()
     fps, own = list(fps), list(own)
     areas: dict[int, float] = {}
 
@@ -560,15 +567,14 @@ def associate(obs: Observations, min_overlap: float = 0.3) -> np.ndarray:
     for i in order.tolist():
         best = None  # (distance, cluster) of the nearest member that admits it
         vi = views[i]
-        for h in partners[i]:
+        for h, d, g in partners[i]:
             k = cluster[h]
             if k < 0 or vi in seen_in[k]:
                 continue
-            d = dist[h][i]
             if best is not None and (d, k) >= best:
                 continue
             if head[h]:
-                fits = gap[h][i] < 0.5 * min(side[h], side[i]) or overlaps(h, i) or _holds(fps[h], seen_c[i])
+                fits = g < 0.5 * min(side[h], side[i]) or overlaps(h, i) or _holds(fps[h], seen_c[i])
             else:  # a cut view's own box is poor: what it saw may lie in another member's box
                 fits = cut[i] and _holds(own[h], seen_c[i])
             if fits:
