@@ -1134,3 +1134,11 @@ def test_a_kind_spaced_or_run_together(said, want):
 def test_moving_along_the_row_from_the_one_found(reply, want):
     omap = room(*[(f"h{k}", "shelf", (x, 5, 0.9), (1.5, 0.5, 1.8)) for k, x in enumerate([-3, -1, 1, 3], start=1)])
     assert play(omap, "go to the shelf", "the second from the left", reply) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool between the red and the black one", ["s2", "s3"]),
+    ("the stool in between the red and the black stool", ["s2", "s3"]),
+])
+def test_between_the_red_and_the_black_one(lab5, text, want):
+    assert play(lab5, text) == want

@@ -358,6 +358,13 @@ class _Parser:
 
     def on_and(self, t: Token, i: int) -> None:
         if (self.open is not None and self.open.value == "between" and len(self.open.anchors) == 1
+                and self.anchor is not None and not self.anchor.has_head and self.pending
+                and all(c.kind in _MODIFIERS for c in self.pending)):
+            # "between the red and the black one": the first is a 'one' too
+            self.anchor.one = True
+            self.anchor.constraints += self.pending
+            self.pending = []
+        if (self.open is not None and self.open.value == "between" and len(self.open.anchors) == 1
                 and self.anchor is not None and self.anchor.has_head):
             self.anchor = NP()
             self.open.anchors.append(self.anchor)
