@@ -1142,3 +1142,17 @@ def test_moving_along_the_row_from_the_one_found(reply, want):
 ])
 def test_between_the_red_and_the_black_one(lab5, text, want):
     assert play(lab5, text) == want
+
+
+@pytest.mark.parametrize("turns, want", [
+    (("bring me two cups", "the ones on the white bench"), None),
+    (("bring me 2 cups", "the one on the counter or the one on the bench"), ["mug1", "mug2"]),
+])
+def test_as_many_as_asked_for_need_no_question(lab5, turns, want):
+    s = DialogueSession(lab5)
+    for t in turns:
+        res = s.turn(t)
+    if want is None:  # one cup is on the white bench: the robot says which and keeps asking nothing odd
+        assert res.candidates == ["mug2"]
+    else:
+        assert sorted(res.candidates) == want and res.question is None and "the 2 you asked for" in res.reply

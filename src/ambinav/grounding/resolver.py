@@ -227,7 +227,8 @@ class MapResolver:
             notes.append(f"I cannot tell whose things are whose, so I did not use '{q.owners[0]}'s'.")
         if q.unknown:
             notes.append(f"I did not understand: {', '.join(q.unknown[:8])}.")
-        res = self._reply(ix, voc, ev, got, notes, ctx)
+        wanted = (mission or ctx.mission).quantity if (mission or ctx.mission) is not None else 1
+        res = self._reply(ix, voc, ev, got, notes, ctx, wanted)
         res.mission = mission
         res.last_anchor = _last_anchor(np_) or prev_anchor
         earlier = getattr(ctx.resolutions[-1], "last_np", None) if ctx.resolutions else None
@@ -267,9 +268,12 @@ class MapResolver:
 
     # -- replies -------------------------------------------------------------------------------
     def _reply(self, ix: MapIndex, voc: Vocabulary, ev: Evaluator, S: np.ndarray, notes: list[str],
-               ctx: DialogueContext) -> Resolution:
+               ctx: DialogueContext, wanted: int = 1) -> Resolution:
         ids = [ix.ids[i] for i in S]
         body = self._lines(ix, S, ctx)
+        if 1 < len(S) == wanted:
+            # "bring me two cups" and two are left: those are the ones, nothing to ask
+            return Resolution(ids, " ".join(notes + [body, f"Those are the {len(S)} you asked for."]))
         question, choices = clarifying_question(Evaluator(ix), S, voc) if len(S) > 1 else (None, [])
         reply = " ".join(notes + [body] + ([question] if question else []))
         return Resolution(ids, reply, question=question, choices=choices)

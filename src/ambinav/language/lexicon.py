@@ -397,7 +397,7 @@ NEGATIONS = {"not", "except", "other than", "apart from", "but not", "rather tha
 INTERJECTIONS = {"never mind", "nevermind", "forget it", "forget that", "scratch that"}
 # Words that carry no constraint; knowing them keeps them out of "not understood".
 FILLERS = set("""
-option options choice
+option options choice all every way
 a an the please go to get me my i im i'm we you your yours it its it's is are was were be been
 being do does did done can could would should will shall might may must want wanted wanna need
 needs needed like liked love mean meant means think thought guess believe suppose actually really
