@@ -131,46 +131,47 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     n = len(boxes)
     if n == 0:
         return {k: np.zeros(0, bool) for k in (*CUT_SIDES, "bottom_occluded")}
-    shape = np.array([depths[i].shape if depths[i] is not None else (1, 1) for i in view.tolist()])
+    i32 = np.int32  # (indices into one image or mask stack)
+    shape = np.array([depths[i].shape if depths[i] is not None else (1, 1) for i in view.tolist()], i32)
     h, w = shape[:, 0], shape[:, 1]
-    b = np.round(np.asarray(boxes, float)).astype(int)
+    b = np.round(np.asarray(boxes, float)).astype(i32)
     x1, y1 = np.clip(b[:, 0], 0, w), np.clip(b[:, 1], 0, h)
     x2, y2 = np.clip(b[:, 2], x1, w), np.clip(b[:, 3], y1, h)
     t = (np.arange(lines) + 0.5) / lines
-    rows = (y1[:, None] + t * (y2 - y1)[:, None]).astype(int)[:, :, None]  # (n, K, 1)
-    cols = (x1[:, None] + t * (x2 - x1)[:, None]).astype(int)[:, :, None]
+    rows = (y1[:, None] + t * (y2 - y1)[:, None]).astype(i32)[:, None, :]  # (n, 1, K)
+    cols = (x1[:, None] + t * (x2 - x1)[:, None]).astype(i32)[:, None, :]
     order = np.argsort(view, kind="stable")  # one view's boxes as one slice (usually already so)
     if np.any(order != np.arange(n)):
         inv = np.argsort(order)
         return {k: v[inv] for k, v in find_cuts(depths, masks, boxes[order], view[order], det[order],
                                                  np.asarray(z_near)[order], height_of, band, lines,
                                                  margin, share).items()}
-    k_in = np.arange(band)
-    c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, K, band)
+    k_in = np.arange(band, dtype=i32)
+    c = lambda a: a[:, None, None]  # noqa: E731 - per-box value against (n, band, K)
     H, W = c(h), c(w)
-    shape4 = (4, n, lines, band)
+    shape4 = (4, n, band, lines)  # side, box, band across the side, line along it (innermost)
     # Per side, the rows and columns just inside and just outside it: the lines along it
-    # (n, K, 1) lie in the box (the last row or column at most, clipped), the band across it
-    # (n, band) is clipped to the image before the two broadcast into flat indices.
+    # (n, 1, K) lie in the box (the last row or column at most, clipped), the band across it
+    # (n, band, 1) is clipped to the image before the two broadcast into flat indices.
     clip = lambda a, hi: np.minimum(np.maximum(a, 0), hi - 1)  # noqa: E731 - np.clip is slow on small arrays
-    row_w = np.minimum(rows, H - 1) * W  # (n, K, 1)
+    row_w = np.minimum(rows, H - 1) * W  # (n, 1, K)
     col = np.minimum(cols, W - 1)
     wc, hc = w[:, None], h[:, None]
     across = {"in": (x1[:, None] + k_in, x2[:, None] - 1 - k_in, y1[:, None] + k_in, y2[:, None] - 1 - k_in),
               "out": (x1[:, None] - 1 - k_in, x2[:, None] + k_in, y1[:, None] - 1 - k_in, y2[:, None] + k_in)}
     lin = {}
     for key, (left, right, top, bottom) in across.items():
-        li = np.empty(shape4, int)
-        li[0] = row_w + clip(left, wc)[:, None, :]
-        li[1] = row_w + clip(right, wc)[:, None, :]
-        li[2] = (clip(top, hc) * wc)[:, None, :] + col
-        li[3] = (clip(bottom, hc) * wc)[:, None, :] + col
+        li = np.empty(shape4, np.intp)  # (take wants intp: no conversion pass)
+        np.add(row_w, clip(left, wc)[:, :, None], out=li[0])
+        np.add(row_w, clip(right, wc)[:, :, None], out=li[1])
+        np.add((clip(top, hc) * wc)[:, :, None], col, out=li[2])
+        np.add((clip(bottom, hc) * wc)[:, :, None], col, out=li[3])
         lin[key] = li
     lin_in, lin_out = lin["in"], lin["out"]
     # only the coordinate across a side can leave the image
     left, right, top, bottom = across["out"]
-    outside = np.stack([left < 0, right >= wc, top < 0, bottom >= hc])[:, :, None, :]  # (4, n, 1, band)
-    r_out = clip(bottom, hc)[:, None, :]  # the bottom's, for the floor test
+    outside = np.stack([left < 0, right >= wc, top < 0, bottom >= hc])[..., None]  # (4, n, band, 1)
+    r_out = clip(bottom, hc)[:, :, None]  # the bottom's, for the floor test
     c_out = col
     zi = np.full(shape4, np.nan, np.float32)
     zo = np.full(shape4, np.nan, np.float32)
@@ -190,19 +191,19 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     np.copyto(zo, np.float32(np.nan), where=outside)
     own = mi & (zi > 0) & (zi < MAX_RANGE)
     inner = np.where(own, zi, np.float32(np.inf))
-    edge = inner[..., 0]  # (4, n, K): the object's nearest edge reading (a loop: the band is short)
+    edge = inner[:, :, 0]  # (4, n, K): the object's nearest edge reading (a loop: the band is short)
     for k in range(1, band):
-        edge = np.minimum(edge, inner[..., k])
+        edge = np.minimum(edge, inner[:, :, k])
     no_mask = np.array([masks[fi] is None for fi in view.tolist()])
     edge = np.where(no_mask[None, :, None], np.asarray(z_near, np.float32)[None, :, None], edge)
-    near = (zo > 0) & (zo < edge[..., None] - margin)  # False for NaN (no reading) too
+    near = (zo > 0) & (zo < edge[:, :, None, :] - margin)  # False for NaN (no reading) too
     if height_of is not None and near[3].any():  # only below an object is the floor nearer
         with np.errstate(invalid="ignore"):
             near[3] &= height_of(c_out, r_out, zo[3], c(view)) > FLOOR_CUT + 0.03
     reach = np.isfinite(edge)
-    hit = near[..., 0]
+    hit = near[:, :, 0]
     for k in range(1, band):
-        hit = hit | near[..., k]
+        hit = hit | near[:, :, k]
     hits = np.count_nonzero(hit & reach, axis=2)
     occluded = hits >= np.maximum(share * np.count_nonzero(reach, axis=2), 1)  # (4, n)
     border = np.stack([x1 <= EDGE_PX, x2 >= w - EDGE_PX, y1 <= EDGE_PX, y2 >= h - EDGE_PX])

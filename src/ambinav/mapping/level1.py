@@ -182,7 +182,9 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     every = bool(ok.all())
     keep = flat_px if every else flat_px[ok]
     widths = np.unique(hw[:, 1])
-    v, u = np.divmod(keep, i32(widths[0]) if len(widths) == 1 else np.repeat(hw[:, 1].astype(i32), kept))
+    width = i32(widths[0]) if len(widths) == 1 else np.repeat(hw[:, 1].astype(i32), kept)
+    v = keep // width  # (by a scalar: vectorised, unlike divmod)
+    u = keep - v * width
     inst = np.zeros(len(keep), np.int32)  # uint16 instance values
     kstart = np.concatenate([[0], np.cumsum(kept)])
     for fi, a, b in zip(usable, kstart[dstart[:-1]].tolist(), kstart[dstart[1:]].tolist(), strict=True):
