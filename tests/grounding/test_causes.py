@@ -1156,3 +1156,16 @@ def test_as_many_as_asked_for_need_no_question(lab5, turns, want):
         assert res.candidates == ["mug2"]
     else:
         assert sorted(res.candidates) == want and res.question is None and "the 2 you asked for" in res.reply
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the stool closet to the fridge", ["s1"]), ("the stool nex to the red one", ["s2"]),
+    ("the stools infront of the white bench", ["s3", "s4"]), ("the fume hood behing the grey bench", ["hood1"]),
+    ("the cup neer the oven", ["mug1"]), ("go to the closet to the left of the fridge", None),
+])
+def test_slips_in_relation_words(lab5, text, want):
+    res = DialogueSession(lab5).turn(text)
+    if want is None:  # 'the closet' is a thing, not a slip (there is none in this lab)
+        assert "closet" in res.reply
+    else:
+        assert sorted(res.candidates) == want

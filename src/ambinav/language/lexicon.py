@@ -469,7 +469,13 @@ SPELLINGS = {"pls": "please", "plz": "please", "teh": "the", "u": "you", "ur": "
              "3rd": "third", "1st": "first", "nxt": "next", "lft": "left", "rght": "right",
              # short colour slips, too short for the similarity match
              "blu": "blue", "bleu": "blue", "grn": "green", "blk": "black", "wht": "white", "gry": "gray",
-             "yelow": "yellow"}
+             "yelow": "yellow",
+             # relation slips: short, or closer to another word than to the one meant ('neer' is no 'never')
+             "nex": "next", "neer": "near", "nere": "near", "behing": "behind", "behnd": "behind",
+             "infront": "in front", "infornt": "in front", "inbetween": "in between", "betwen": "between",
+             "beween": "between", "ontop": "on top", "underneth": "underneath", "nexto": "next to",
+             "nextto": "next to", "closeset": "closest", "clostest": "closest", "nearst": "nearest",
+             "furthur": "further", "oposite": "opposite", "opposit": "opposite", "lef": "left"}
 
 
 def known_words() -> set[str]:

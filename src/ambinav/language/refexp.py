@@ -327,7 +327,9 @@ class _Parser:
             if k not in ("filler", "unknown", "comma"):
                 q.n_known += 1
                 if t.said is not None:
-                    q.corrected += [(a, b) for a, b in zip(t.said.split(), t.text.split(), strict=False) if a != b]
+                    a_, b_ = t.said.split(), t.text.split()
+                    q.corrected += [(a, b) for a, b in zip(a_, b_, strict=False) if a != b] if len(a_) == len(b_) \
+                        else [(t.said, t.text)]  # "infront of" read as "in front of"
             handler = getattr(self, f"on_{k}", None)
             if handler is not None:
                 handler(t, i)

@@ -449,6 +449,8 @@ def normalize(text: str) -> str:
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
     t = _OPTION.sub(_option, t)
+    # "the stool closet to the door": a slip for closest (a closet is 'the closet', 'a closet')
+    t = re.sub(r"(?<!\bthe )(?<!\ba )(?<!\bthat )(?<!\bthis )(?<!\bmy )(?<!\byour )\bcloset to\b", "closest to", t)
     for pat, rep in _ALONG_THE_ROW:
         t = pat.sub(rep, t)
     t = re.sub(r"\bneither\s+(?!of\b)(.+?)\s+nor\s+", r"not \1 and not ", t)  # "neither black nor red"
