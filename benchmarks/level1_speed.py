@@ -7,7 +7,11 @@ against the paper's Eq. 1 as a naive per-pixel Python loop.
 The sweep is a simulator render of the generated meeting-room-1 (cached in --cache under a
 hash of the generated scene and the render settings: a changed generator renders anew); the
 `sim` detector and segmenter run once, untimed. Times are process CPU time, so that other
-jobs on a shared machine do not count.
+jobs on a shared machine do not count. On this VM the first runs after a few tenths of a
+second of other work (the naive loop, but a sleep just as well) are up to 1.5x slower, whatever
+runs: the page-table state of the memory they touch has been reset meanwhile (by the host's
+memory monitor), not anything of the code; so each round first runs the vectorised path
+--warmup times untimed, and `first_ms` reports the median first run of a round.
 
 - vectorised: ``map_detections`` without the colour/front description: projection of the
   sampled mask pixels, box estimation, association, fusion, ids, reprojection of missed boxes.
@@ -111,9 +115,11 @@ def rendered_sweep(cache: Path, settings: dict = RENDER):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print one JSON line")
-    ap.add_argument("--repeat", type=int, default=9, help="timed runs of the vectorised path")
+    ap.add_argument("--repeat", type=int, default=15, help="timed runs of the vectorised path (all rounds)")
     ap.add_argument("--rounds", type=int, default=3, help="rounds: each times the naive loop once and "
                     "the vectorised path repeat/rounds times (medians)")
+    ap.add_argument("--warmup", type=int, default=2, help="untimed runs of the vectorised path before each "
+                    "round's timed ones (the first is reported as first_ms)")
     ap.add_argument("--cache", type=Path, default=Path(tempfile.gettempdir()) / "ambinav-level1-speed")
     args = ap.parse_args(argv)
 
@@ -134,10 +140,15 @@ def main(argv=None) -> int:
             times.append(time.process_time() - t0)
         return statistics.median(times) * 1000
 
-    # Rounds of both, interleaved, so that a load change on a shared machine hits both alike.
-    vec, naive = [], []
+    # Rounds of both, interleaved, so that a load change on a shared machine hits both alike;
+    # each round warms the vectorised path first (see the module docstring).
+    vec, naive, first = [], [], []
+    run = lambda: map_detections([sweep], dets, describe=False)  # noqa: E731
     for _ in range(args.rounds):
-        vec.append(timed(lambda: map_detections([sweep], dets, describe=False), max(args.repeat // args.rounds, 1)))
+        first.append(timed(run, 1))
+        for _ in range(args.warmup - 1):
+            run()
+        vec.append(timed(run, max(args.repeat // args.rounds, 1)))
         naive.append(timed(lambda: naive_eq1(sweep, dets[0]), 1))
     vec_ms, naive_ms = statistics.median(vec), statistics.median(naive)
     full_ms = timed(lambda: map_detections([sweep], dets))
@@ -147,14 +158,16 @@ def main(argv=None) -> int:
     proj_ms = timed(lambda: backproject(u, v, z, vi, cams, "paper"))
     res = {"vectorised_ms": round(vec_ms, 2), "naive_ms": round(naive_ms, 1), "ratio": round(naive_ms / vec_ms, 1),
            "projection_all_pixels_ms": round(proj_ms, 2), "projection_ratio": round(naive_ms / proj_ms, 1),
-           "description_ms": round(full_ms - vec_ms, 2), "detections": n_dets, "mask_pixels": n_pixels,
+           "description_ms": round(full_ms - vec_ms, 2), "first_ms": round(statistics.median(first), 2),
+           "detections": n_dets, "mask_pixels": n_pixels,
            "objects": len(omap.objects)}
     if args.json:
         print(json.dumps(res))
     else:
         print(f"sweep: {len(sweep.views)} views {sweep.intrinsics.width}x{sweep.intrinsics.height}, "
               f"{n_dets} detections, {n_pixels} mask pixels, {len(omap.objects)} objects")
-        print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (target <= 50)")
+        print(f"vectorised projection + fusion:  {vec_ms:8.1f} ms  (target <= 50; first run of a round "
+              f"{statistics.median(first):.1f} ms)")
         print(f"naive per-pixel loop of Eq. 1:   {naive_ms:8.1f} ms  (medians over {args.rounds} rounds)")
         print(f"ratio:                           {res['ratio']:8.1f} x  (target >= 50)")
         print(f"Eq. 1 vectorised, all {len(u)} pixels: {proj_ms:6.1f} ms  ({res['projection_ratio']:.0f} x the loop)")
