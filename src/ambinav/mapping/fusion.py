@@ -251,13 +251,13 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     M = max(min(int(counts.max(initial=0)), max_points), 2)
     take = np.minimum(counts, M)
     # exactly (col counts) // take: a float quotient is never within rounding of the next integer
-    # (1 / take); float32 while col counts < 2^24 (exact, and its rounding below 1 / M), in int32
+    # (1 / take); float32 while col counts < 2^24 (exact, and its rounding below 1 / M)
     ft = np.float32 if M * int(counts.max(initial=0)) < 1 << 24 else np.float64
     col = np.arange(M, dtype=ft)
     q = col * counts[:, None].astype(ft)
     q /= np.maximum(take, 1)[:, None].astype(ft)
-    src = q.astype(np.int32)
-    src += start[:-1, None].astype(np.int32)
+    src = q.astype(np.intp)  # (take wants intp: no conversion pass per lookup)
+    src += start[:-1, None]
     # the points as rows x, y, z with one more column for the padding: x, y 0 (finite, so that
     # masked sums stay plain products), the height NaN
     N = len(P)

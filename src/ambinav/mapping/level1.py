@@ -273,7 +273,9 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
         a, b = start[g], start[g + 1]
         z_near[g] = np.partition(z[a:b], (b - a) // 10)[(b - a) // 10]
     cuts = find_cuts(depths, masks, boxes, fis, js, z_near, _height_fn(cams))
-    names, group = np.unique(cats, return_inverse=True)
+    names = sorted(set(cats.tolist()))  # as np.unique, without sorting an object array
+    code = {c: i for i, c in enumerate(names)}
+    group = np.array([code[c] for c in cats.tolist()], int)
     priors = np.array([_prior_or_nan(c) for c in names], float).reshape(-1, 3)[group]
     est = estimate_boxes(points, start, cams.centers[fis].reshape(-1, 3), priors, cuts, estimator, group)
     inst = _dominant_instance(px, n)
