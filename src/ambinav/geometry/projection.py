@@ -106,10 +106,20 @@ def _pinhole(u, v, z, i, cams: Cameras, out) -> None:
     fx, fy, cx, cy = cams.K[i]
     R = cams.T_map_cam[i, :3, :3].astype(np.float32)
     t = cams.T_map_cam[i, :3, 3].astype(np.float32)
-    xc = (u.astype(np.float32) + np.float32(0.5 - cx)) * (z * np.float32(1.0 / fx))
-    yc = (v.astype(np.float32) + np.float32(0.5 - cy)) * (z * np.float32(1.0 / fy))
-    for k in range(3):  # the three map coordinates, each a whole-array expression
-        out[k] = R[k, 0] * xc + R[k, 1] * yc + R[k, 2] * z + t[k]
+    xc = u.astype(np.float32)
+    xc += np.float32(0.5 - cx)
+    xc *= z * np.float32(1.0 / fx)
+    yc = v.astype(np.float32)
+    yc += np.float32(0.5 - cy)
+    yc *= z * np.float32(1.0 / fy)
+    # the three map coordinates, each ((R0 xc + R1 yc) + R2 z) + t, accumulated in its row
+    tmp = np.empty_like(xc)
+    for k in range(3):
+        row = out[k]
+        np.multiply(xc, R[k, 0], out=row)
+        row += np.multiply(yc, R[k, 1], out=tmp)
+        row += np.multiply(z, R[k, 2], out=tmp)
+        row += t[k]
 
 
 def _paper(u, v, d, i, cams: Cameras, out) -> None:

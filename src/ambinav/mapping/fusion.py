@@ -65,6 +65,13 @@ def size_prior(category: str) -> np.ndarray | None:
     return size
 
 
+@functools.cache
+def _usual_length(category: str) -> float:
+    """The category's usual footprint length (its prior's longer side), NaN when unknown."""
+    p = size_prior(category)
+    return np.nan if p is None else float(p[:2].max())
+
+
 @dataclass
 class Observations:
     """One placed detection per row (arrays with the detection count n first).
@@ -636,8 +643,7 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     spread = 2 * (np.maximum.reduceat(obs.tol[order], starts) if m else np.zeros(0))
     # and only where the uncut views' estimate is short of the category's usual size: a long
     # union of a small thing is two things, or one seen in wildly different places
-    usual = np.array([np.nan if (p := size_prior(str(c))) is None else p[:2].max()
-                      for c in obs.category[first].tolist()], float)
+    usual = np.array([_usual_length(str(c)) for c in obs.category[first].tolist()], float)
     with np.errstate(invalid="ignore"):
         short = est_long < UNION_SHORT * usual
     # and the union longer, not fatter: views that leak onto neighbours or disagree spread it both ways
