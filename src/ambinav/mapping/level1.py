@@ -172,10 +172,10 @@ def _gather_pixels(sweeps, flat, flat_dets, min_stride, max_points, warnings):
     placed = kept > 0  # a detection with a valid reading
     for i in np.flatnonzero(sampled & ~placed).tolist():
         say(i, "no valid depth in its mask.")
-    pf, pj = fis[placed].tolist(), js[placed].tolist()
+    cats = np.concatenate([flat_dets[fi].category for fi in usable])[placed] if usable else np.zeros(0, object)
+    scores = np.concatenate([flat_dets[fi].score for fi in usable])[placed] if usable else np.zeros(0)
     table = {"view": fis[placed], "det": js[placed], "bbox": xyxy[placed],
-             "category": np.array([str(flat_dets[f].category[j]) for f, j in zip(pf, pj, strict=True)], object),
-             "score": np.array([flat_dets[f].score[j] for f, j in zip(pf, pj, strict=True)], float)}
+             "category": np.array([str(c) for c in cats.tolist()], object), "score": scores.astype(float)}
     # Per kept point its view and detection row (int32, repeated by the kept counts) and its
     # instance value (looked up for the kept pixels only).
     i32 = np.int32
