@@ -314,7 +314,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     cy, sy = np.cos(yaw).astype(np.float32)[:, None], np.sin(yaw).astype(np.float32)[:, None]
     kept = keep.astype(np.float32)
     ray = np.stack([np.einsum("ij,ij->i", dx, kept), np.einsum("ij,ij->i", dy, kept)], 1) / safe[:, None]
-    ray /= np.maximum(np.linalg.norm(ray, axis=1, keepdims=True), 1e-9)
+    ray /= np.maximum(np.sqrt(np.add.reduce(ray * ray, axis=1, keepdims=True)), 1e-9)  # (as np.linalg.norm)
     perp = np.stack([-ray[:, 1], ray[:, 0]], 1)  # to the camera's left: image left
     px_, py_ = perp.astype(np.float32).T
     As = np.empty((4, n, M), np.float32)  # filled in place, sorted in place: one buffer
@@ -366,13 +366,16 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     whole = (cam[:, 2] - top >= TOP_MARGIN) & ~sideways & ~cuts["top"] & ~cuts["bottom_occluded"] & ok
     if group is not None:
         prior0 = prior0.copy()
-        for g in np.unique(group[whole & has_prior]):
+        group = np.asarray(group)
+        if group.dtype.kind not in "iu" or (len(group) and group.min() < 0):  # labels as codes 0..k-1
+            group = np.unique(group, return_inverse=True)[1].reshape(-1)
+        seen_whole = np.bincount(group[whole & has_prior])  # per group (a category shares its prior)
+        for g in np.flatnonzero(seen_whole >= MIN_WHOLE).tolist():
             alike = whole & (group == g)
-            if np.count_nonzero(alike) >= MIN_WHOLE:
-                v = np.sort(seen[alike], axis=0)
-                q = 0.75 * (len(v) - 1)  # the upper quartile, interpolated
-                lo = int(q)
-                prior0[group == g, :2] = v[lo] + (q - lo) * (v[min(lo + 1, len(v) - 1)] - v[lo])
+            v = np.sort(seen[alike], axis=0)
+            q = 0.75 * (len(v) - 1)  # the upper quartile, interpolated
+            lo = int(q)
+            prior0[group == g, :2] = v[lo] + (q - lo) * (v[min(lo + 1, len(v) - 1)] - v[lo])
     # The prior fills in what the points do not show (the depth of a cabinet seen face-on),
     # scaled down when the silhouette, seen whole across the ray, is narrower than the prior's.
     wide = prior0[:, 0] * s_ + prior0[:, 1] * c
