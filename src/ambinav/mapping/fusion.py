@@ -166,22 +166,20 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     wc, hc = w[:, None], h[:, None]
     across = {"in": (x1[:, None] + k_in, x2[:, None] - 1 - k_in, y1[:, None] + k_in, y2[:, None] - 1 - k_in),
               "out": (x1[:, None] - 1 - k_in, x2[:, None] + k_in, y1[:, None] - 1 - k_in, y2[:, None] + k_in)}
-    lin = {}
-    for key, (left, right, top, bottom) in across.items():
-        li = np.empty(shape4, np.intp)  # (take wants intp: no conversion pass)
+    lin = np.empty((2, *shape4), np.intp)  # inside, outside (take wants intp: no conversion pass)
+    for li, (left, right, top, bottom) in zip(lin, across.values(), strict=True):
         np.add(row_w, clip(left, wc)[:, :, None], out=li[0])
         np.add(row_w, clip(right, wc)[:, :, None], out=li[1])
         np.add((clip(top, hc) * wc)[:, :, None], col, out=li[2])
         np.add((clip(bottom, hc) * wc)[:, :, None], col, out=li[3])
-        lin[key] = li
-    lin_in, lin_out = lin["in"], lin["out"]
+    lin_in = lin[0]
     # only the coordinate across a side can leave the image
     left, right, top, bottom = across["out"]
     outside = np.stack([left < 0, right >= wc, top < 0, bottom >= hc])[..., None]  # (4, n, band, 1)
     r_out = clip(bottom, hc)[:, :, None]  # the bottom's, for the floor test
     c_out = col
-    zi = np.full(shape4, np.nan, np.float32)
-    zo = np.full(shape4, np.nan, np.float32)
+    z_io = np.full((2, *shape4), np.nan, np.float32)  # readings inside and outside each side
+    zi, zo = z_io
     mi = np.ones(shape4, bool)
     bounds = np.flatnonzero(np.diff(view)) + 1
     for a, b in zip([0, *bounds.tolist()], [*bounds.tolist(), n], strict=True):
@@ -189,8 +187,7 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
         d = depths[fi]
         if d is None:
             continue
-        zi[:, sel] = take_flat(d, lin_in[:, sel])
-        zo[:, sel] = take_flat(d, lin_out[:, sel])
+        z_io[:, :, sel] = take_flat(d, lin[:, :, sel])
         if masks[fi] is not None:
             stack = masks[fi]
             mi[:, sel] = take_flat(stack, det[sel][None, :, None, None] * (stack.shape[1] * stack.shape[2])

@@ -416,9 +416,10 @@ def _reproject_missed(objects, obs, flat, sweeps, cams, min_area: float = 0.003,
             boxes_in.setdefault((r.sweep, r.view, o.category), []).append(r.bbox)
     uv, z = project_points(corners, cams)  # (V, m, 8, 2), (V, m, 8)
     image = cams.size[:, None, :]
-    u, v = uv[..., 0], uv[..., 1]  # (V, m, 8): reduced over their last axis, much faster than over a middle one
-    lo = np.maximum(np.stack([u.min(axis=2), v.min(axis=2)], axis=2), 0)  # (V, m, 2) clipped boxes
-    hi = np.minimum(np.stack([u.max(axis=2), v.max(axis=2)], axis=2), image)
+    # u, v as contiguous (2, V, m, 8): reduced over their last axis, much faster than strided
+    uv_ = np.ascontiguousarray(np.moveaxis(uv, -1, 0))
+    lo = np.maximum(np.moveaxis(uv_.min(axis=3), 0, -1), 0)  # (V, m, 2) clipped boxes
+    hi = np.minimum(np.moveaxis(uv_.max(axis=3), 0, -1), image)
     wh = hi - lo
     shows = ((z.min(axis=2) > 0.2) & (wh >= 6).all(axis=2)
              & (wh.prod(axis=2) >= min_area * image.prod(axis=2)))  # (V, m)
