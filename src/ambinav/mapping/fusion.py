@@ -464,8 +464,8 @@ def _closeness(x, y, t: np.ndarray, d0: float) -> np.ndarray:
     # The points along each rectangle axis, laid out (m, n a): points outer, so that the
     # extremes are reductions over rows (far faster than over m short rows), in buffers reused
     # in place (fresh temporaries of this size cost more than the arithmetic).
-    c = np.tile(np.cos(t).astype(np.float32), n)  # (n a,)
-    s = np.tile(np.sin(t).astype(np.float32), n)
+    c = np.broadcast_to(np.cos(t).astype(np.float32), (n, k)).reshape(-1)  # (n a,): the angles per row
+    s = np.broadcast_to(np.sin(t).astype(np.float32), (n, k)).reshape(-1)
     X = np.repeat(x, k, axis=1)  # (m, n a)
     Y = np.repeat(y, k, axis=1)
     along = np.multiply(X, c)

@@ -218,8 +218,9 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
     out, lattice = [], []  # lattice: columns, stride, origin
     rows = np.flatnonzero(sampled)
     boxes = np.column_stack([lo, hi, first, stride, hw[:, 1]])[rows].tolist()
+    js = js.tolist()
     for i, (a0, b0, a1, b1, cs, rs, k, w) in zip(rows.tolist(), boxes, strict=True):
-        mask, j = masks[i], int(js[i])
+        mask, j = masks[i], js[i]
         if mask is None:
             nc = (a1 - cs + k - 1) // k
             idx = np.arange(((b1 - rs + k - 1) // k) * nc)
