@@ -307,7 +307,7 @@ def estimate_boxes(P: np.ndarray, start: np.ndarray, cam: np.ndarray, prior: np.
     # The footprint the points show: the yaw that best fits a rectangle to them, and their
     # trimmed extents along its two axes (camera at the origin; noise and leaks trimmed), with
     # the extent across the mean ray (image left positive) and the heights in the same sort.
-    yaw = _fit_yaw(dx, dy, keep)
+    yaw = _fit_yaw(dx, dy, keep, nk=nk)
     cy, sy = np.cos(yaw).astype(np.float32)[:, None], np.sin(yaw).astype(np.float32)[:, None]
     kept = keep.astype(np.float32)
     ray = np.stack([np.einsum("ij,ij->i", dx, kept), np.einsum("ij,ij->i", dy, kept)], 1) / safe[:, None]
@@ -426,20 +426,21 @@ def _square_turn(turn, has_prior, prior, yaw, ex, ey, ray, across, sideways, nea
 
 
 def _fit_yaw(dx: np.ndarray, dy: np.ndarray, keep: np.ndarray, coarse: int = 12, d0: float = 0.05,
-             max_points: int = 120) -> np.ndarray:
+             max_points: int = 120, nk: np.ndarray | None = None) -> np.ndarray:
     """(n,) yaw in [0, pi/2) of the rectangle that best fits each row's kept points (n, M).
 
     The closeness criterion of L-shape fitting (Zhang et al., IV 2017): the angle whose
     rectangle has the points nearest its edges, each point scoring 1 / max(distance to the
     nearest edge, ``d0``); searched over ``coarse`` angles, the best refined by a parabola.
     A minimum-area rectangle turns diagonal when a box shows a long face and a short one; this
-    does not. At most ``max_points`` points per row.
+    does not. At most ``max_points`` points per row; ``nk`` (n,) the rows' kept counts, if known.
     """
     n, M = dx.shape
     # max_points spread evenly over each row's kept points (a short row repeats some of them),
     # gathered points-outer (m, n) as the closeness search lays them out
     flat = np.flatnonzero(keep)
-    nk = np.count_nonzero(keep, axis=1)
+    if nk is None:
+        nk = np.count_nonzero(keep, axis=1)
     m = min(max_points, M)
     first = np.cumsum(nk) - nk
     pick = first + ((np.arange(m) + 0.5)[:, None] * nk / m).astype(int)  # (m, n)

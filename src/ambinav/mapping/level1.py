@@ -344,7 +344,8 @@ def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     counts[:, values == 0] = 0
     best = counts.argmax(axis=1)
     top = counts[np.arange(n), best]
-    return [(int(values[b]), int(c)) if c else (0, 0) for b, c in zip(best.tolist(), top.tolist(), strict=True)]
+    values = values.tolist()
+    return [(int(values[b]), c) if c else (0, 0) for b, c in zip(best.tolist(), top.tolist(), strict=True)]
 
 
 def _fuse(obs: Observations, inst, flat, sweeps) -> tuple[list[MapObject], np.ndarray]:
