@@ -618,8 +618,11 @@ def fuse_clusters(obs: Observations, labels: np.ndarray) -> tuple[np.ndarray, ..
     has_full = np.bincount(labels, full, minlength=m) > 0
     w = np.where(np.where(has_full[labels], full, True), obs.weight, 0.0)
     wsum = np.maximum(np.bincount(labels, w, minlength=m), 1e-12)
-    center = np.stack([np.bincount(labels, w * obs.center[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
-    size = np.stack([np.bincount(labels, w * obs.size[:, k], minlength=m) for k in range(3)], 1) / wsum[:, None]
+    # weighted sums per cluster and coordinate, one count over (cluster, coordinate) bins
+    # (each bin sums its observations in their order, as a count per coordinate does)
+    bins = (labels[:, None] * 3 + np.arange(3)).reshape(-1)
+    center = np.bincount(bins, (w[:, None] * obs.center).reshape(-1), minlength=3 * m).reshape(m, 3) / wsum[:, None]
+    size = np.bincount(bins, (w[:, None] * obs.size).reshape(-1), minlength=3 * m).reshape(m, 3) / wsum[:, None]
     order = np.lexsort((-w, labels))
     starts = np.concatenate([[0], np.cumsum(count)[:-1]]) if m else np.zeros(0, int)
     first = order[starts]

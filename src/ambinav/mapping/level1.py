@@ -285,14 +285,16 @@ def _observe(points, px, table, depths, masks, cams, flat, sweeps, estimator, pr
         warnings.append(f"{sweeps[si].id} view {view.index}: {cats[g]} detection {js[g]} skipped: "
                         "too few points with valid depth in the object's height band.")
     k = np.flatnonzero(est["ok"])
+    if len(k) == n:  # all placed: no row selection
+        k = slice(None)
     truncated = (cuts["left"] | cuts["right"])[k]
     obs = Observations(
         view=fis[k], det=js[k], category=cats[k], score=scores[k], bbox=boxes[k],
         center=est["center"][k], size=est["size"][k], yaw=est["yaw"][k],
         weight=est["n_points"][k] * np.maximum(scores[k], 0.05) * np.where(truncated, 0.15, 1.0),
         truncated=truncated, n_points=est["n_points"][k], visible=est["visible"][k],
-        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=k, code=group[k])
-    return obs, [inst[g] for g in k.tolist()]
+        tol=_tolerance(px, start, cams, projection, est["center"], fis)[k], row=np.arange(n)[k], code=group[k])
+    return obs, [inst[g] for g in obs.row.tolist()]
 
 
 def _tolerance(px, start, cams: Cameras, projection: str, center, fis) -> np.ndarray:
@@ -341,7 +343,7 @@ def _dominant_instance(px, n: int) -> list[tuple[int, int]]:
     else:  # large instance values: number the ones present first
         values, code = np.unique(inst, return_inverse=True)
         counts = np.bincount(det * len(values) + code.reshape(-1), minlength=n * len(values)).reshape(n, -1)
-    counts[:, values == 0] = 0
+    counts[:, values == 0] = 0  # (value 0 is the first column when values are 0..top)
     best = counts.argmax(axis=1)
     top = counts[np.arange(n), best]
     values = values.tolist()
@@ -382,13 +384,15 @@ def _number(objects: list[MapObject], sweeps: list[Sweep]) -> None:
     step = 2 * math.pi / max(len(sweeps[0].views), 1)
     start = origin.yaw - step / 2
 
-    def key(o: MapObject):
-        dx, dy = o.center[0] - origin.x, o.center[1] - origin.y
+    xy = [(float(o.center[0]), float(o.center[1])) for o in objects]  # plain floats: the same sums, faster
+
+    def key(i: int):
+        dx, dy = xy[i][0] - origin.x, xy[i][1] - origin.y
         bearing = (math.atan2(dy, dx) - start) % (2 * math.pi)
-        return (round(bearing, 4), round(math.hypot(dx, dy), 4))
+        return (objects[i].category, round(bearing, 4), round(math.hypot(dx, dy), 4))
 
     counts: Counter = Counter()
-    for o in sorted(objects, key=lambda o: (o.category, key(o))):
+    for o in [objects[i] for i in sorted(range(len(objects)), key=key)]:
         counts[o.category] += 1
         o.id = f"{o.category.replace(' ', '_')}{counts[o.category]}"
     objects.sort(key=lambda o: (o.category, int(o.id[len(o.category):])))
