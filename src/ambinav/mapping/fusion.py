@@ -142,8 +142,8 @@ def find_cuts(depths: list, masks: list, boxes: np.ndarray, view: np.ndarray, de
     shape = np.array([depths[i].shape if depths[i] is not None else (1, 1) for i in view.tolist()], i32)
     h, w = shape[:, 0], shape[:, 1]
     b = np.round(np.asarray(boxes, float)).astype(i32)
-    x1, y1 = np.clip(b[:, 0], 0, w), np.clip(b[:, 1], 0, h)
-    x2, y2 = np.clip(b[:, 2], x1, w), np.clip(b[:, 3], y1, h)
+    x1, y1 = np.minimum(np.maximum(b[:, 0], 0), w), np.minimum(np.maximum(b[:, 1], 0), h)  # (as np.clip)
+    x2, y2 = np.minimum(np.maximum(b[:, 2], x1), w), np.minimum(np.maximum(b[:, 3], y1), h)
     t = (np.arange(lines) + 0.5) / lines
     rows = (y1[:, None] + t * (y2 - y1)[:, None]).astype(i32)[:, None, :]  # (n, 1, K)
     cols = (x1[:, None] + t * (x2 - x1)[:, None]).astype(i32)[:, None, :]

@@ -208,8 +208,9 @@ def _sample(masks: list, js: np.ndarray, xyxy: np.ndarray, hw: np.ndarray, min_s
     """
     n = len(js)
     wh = hw[:, ::-1]
-    lo = np.clip(np.floor(xyxy[:, :2]), 0, wh).astype(int)  # first column, row
-    hi = np.maximum(np.clip(np.ceil(xyxy[:, 2:]), 0, wh).astype(int), lo)  # past the last
+    # (np.clip is slow on small arrays: minimum(maximum(.)) is what it computes)
+    lo = np.minimum(np.maximum(np.floor(xyxy[:, :2]), 0), wh).astype(int)  # first column, row
+    hi = np.maximum(np.minimum(np.maximum(np.ceil(xyxy[:, 2:]), 0), wh).astype(int), lo)  # past the last
     stride = np.full(n, min_stride)
     if max_points:
         stride = np.maximum(stride, np.ceil(np.sqrt(np.prod(hi - lo, axis=1) / max_points)).astype(int))
