@@ -1169,3 +1169,12 @@ def test_slips_in_relation_words(lab5, text, want):
         assert "closet" in res.reply
     else:
         assert sorted(res.candidates) == want
+
+
+def test_metal_finishes_and_tables_by_their_use():
+    m = room(("l1", "lamp", (1, 3, 0.8), (0.3, 0.3, 1.6), {"color": "yellow"}),
+             ("l2", "lamp", (-1, 3, 0.8), (0.3, 0.3, 1.6), {"color": "black"}),
+             ("t1", "table", (0, 6, 0.4), (1.5, 0.8, 0.75)),
+             ("s1", "sofa", (3, 6, 0.4), (2, 0.9, 0.8)))
+    assert play(m, "the brass lamp") == ["l1"]
+    assert play(m, "go to the reading table") == ["t1"]

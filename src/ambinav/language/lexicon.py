@@ -107,6 +107,9 @@ SYNONYMS: dict[str, tuple[str, ...]] = {
     "range": ("oven", "stove"),
     "hob": ("stove", "oven", "cooker"),
     "worktop": ("counter",),
+    # a table by its use is a table ("the reading table", "the study desk")
+    "reading table": ("table",), "study table": ("table", "desk"), "work table": ("table", "desk"),
+    "writing table": ("table", "desk"), "side desk": ("desk", "table"), "study desk": ("desk", "table"),
     "countertop": ("counter",),
     "work surface": ("counter",),
 }
@@ -218,6 +221,9 @@ COLORS = {
     "reddish": "red", "bluish": "blue", "blueish": "blue", "greenish": "green", "greyish": "gray", "grayish": "gray",
     "yellowish": "yellow", "brownish": "brown", "whitish": "white", "blackish": "black", "pinkish": "pink",
     "purplish": "purple", "orangey": "orange", "orangish": "orange",
+    # metal finishes name the colour a camera sees of them ("the brass lamp")
+    "brass": "yellow", "brassy": "yellow", "bronze": "brown", "copper": "orange", "coppery": "orange",
+    "chrome": "gray", "steel": "gray", "metallic": "gray", "pewter": "gray",
     "wooden": "brown", "wood": "brown", "dark": "dark", "light": "light", "light colored": "light", "dark colored": "dark",
 }
 SHADE_WORDS = {"light", "dark", "pale", "bright", "deep", "navy", "sky", "baby", "royal", "off", "jet"}
