@@ -33,21 +33,27 @@ def load_corpus(path: str | Path) -> list[dict]:
 
 def score(items: list[dict], resolver: str = "map") -> dict:
     """Play every dialogue; return the figures, tallies per type, tag (the dialogue's tags and
-    the turn's relations) and map, and every failure."""
+    the turn's relations) and map, and every failure. A turn that raises counts as wrong, its
+    error is kept and its dialogue ends there (the resolver must never raise on text)."""
     maps: dict[str, ObjectMap] = {}
     turns_ok = turns_n = targets_ok = silent = 0
-    tally: dict[str, dict[str, list[int]]] = {k: defaultdict(lambda: [0, 0]) for k in ("type", "tag", "map")}
+    tally: dict[str, dict[str, list[int]]] = {k: defaultdict(lambda: [0, 0])
+                                              for k in ("type", "tag", "map", "target")}
     failures = []
     t0 = time.perf_counter()
     for it in items:
         omap = maps.setdefault(it["map"], ObjectMap.load(it["map"]))
         session = DialogueSession(omap, resolver=resolver)
         name = Path(it["map"]).stem
+        error = None
         for k, turn in enumerate(it["turns"]):
-            res = session.turn(turn["text"])
-            got = sorted(res.candidates)
+            try:
+                res = session.turn(turn["text"])
+                got, nu, reply = sorted(res.candidates), list(res.not_understood), res.reply or ""
+            except Exception as e:  # a bug in the resolver: record it, keep playing the others
+                got, nu, reply, error = [], [], "", f"{type(e).__name__}: {e}"
             ok = got == sorted(turn["candidates"])
-            silent += not (res.reply or "").strip()
+            silent += not reply.strip()
             turns_ok += ok
             turns_n += 1
             tags = [*it.get("tags", []), *turn.get("relations", [])]
@@ -58,14 +64,20 @@ def score(items: list[dict], resolver: str = "map") -> dict:
             if not ok:
                 failures.append({"id": it["id"], "map": name, "turn": k + 1, "text": turn["text"], "tags": tags,
                                  "expected": sorted(turn["candidates"]), "got": got,
-                                 "not_understood": list(res.not_understood), "reply": (res.reply or "")[:200]})
-        targets_ok += session.target == it["target"]
+                                 "not_understood": nu, "reply": reply[:200], "error": error})
+            if error:
+                break
+        hit = error is None and session.target == it["target"]
+        targets_ok += hit
+        tally["target"][name][0] += hit
+        tally["target"][name][1] += 1
     as_dict = lambda t: {k: {"ok": v[0], "n": v[1]} for k, v in sorted(t.items())}  # noqa: E731
     return {
         "resolver": resolver, "dialogues": len(items), "turns": turns_n,
-        "target_pct": round(100.0 * targets_ok / max(1, len(items)), 1),
-        "turn_set_pct": round(100.0 * turns_ok / max(1, turns_n), 1),
+        "target_pct": round(100.0 * targets_ok / max(1, len(items)), 1), "targets_ok": targets_ok,
+        "turn_set_pct": round(100.0 * turns_ok / max(1, turns_n), 1), "turns_ok": turns_ok,
         "per_type": as_dict(tally["type"]), "per_tag": as_dict(tally["tag"]), "per_map": as_dict(tally["map"]),
+        "targets_per_map": as_dict(tally["target"]),
         "turns_without_reply": silent, "seconds": round(time.perf_counter() - t0, 2), "failures": failures,
     }
 
@@ -86,18 +98,21 @@ def run(corpus: Path, doc: str, argv: list[str] | None = None) -> int:
     r = score(load_corpus(args.corpus), args.resolver)
     print(f"{Path(args.corpus).parent.name}: {r['dialogues']} dialogues, {r['turns']} turns, "
           f"resolver {r['resolver']!r}, {r['seconds']} s")
-    print(f"correct target       {r['target_pct']:5.1f} %   (issue 4: >= 95 %)")
-    print(f"correct set per turn {r['turn_set_pct']:5.1f} %   (issue 4: >= 90 %)")
-    for kind in ("type", "map"):
-        if r[f"per_{kind}"]:
-            print(f"per {kind}:", ", ".join(f"{k} {v['ok']}/{v['n']}" for k, v in r[f"per_{kind}"].items()))
-    print("per tag (turns right / turns):")
-    for tag, v in r["per_tag"].items():
+    print(f"correct target       {r['target_pct']:5.1f} %  ({r['targets_ok']}/{r['dialogues']}; issue 4: >= 95 %)")
+    print(f"correct set per turn {r['turn_set_pct']:5.1f} %  ({r['turns_ok']}/{r['turns']}; issue 4: >= 90 %)")
+    for key, label in (("per_type", "per type (turns)"), ("per_map", "per map (turns)"),
+                       ("targets_per_map", "per map (targets)")):
+        if r[key]:
+            print(f"{label}:", ", ".join(f"{k} {v['ok']}/{v['n']}" for k, v in r[key].items()))
+    print("per tag (turns right / turns), worst first:")
+    for tag, v in sorted(r["per_tag"].items(), key=lambda kv: (kv[1]["ok"] / kv[1]["n"], kv[0])):
         print(f"  {tag:20s} {v['ok']:3d}/{v['n']:3d}")
     print(f"failures ({len(r['failures'])}):")
     for f in r["failures"][:args.failures]:
-        print(f"  {f['id']} t{f['turn']} {f['text']!r}: expected {_short(f['expected'])}, got {_short(f['got'])}"
-              + (f"; not understood {f['not_understood']}" if f["not_understood"] else ""))
+        why = f" ERROR {f['error']}" if f["error"] else ""
+        why += f"; not understood {f['not_understood']}" if f["not_understood"] else ""
+        print(f"  {f['id']} t{f['turn']} [{', '.join(f['tags'])}] {f['text']!r}: "
+              f"expected {_short(f['expected'])}, got {_short(f['got'])}{why}")
     if args.json:
         Path(args.json).write_text(json.dumps(r, indent=1), encoding="utf-8")
     return 0
