@@ -1178,3 +1178,19 @@ def test_metal_finishes_and_tables_by_their_use():
              ("s1", "sofa", (3, 6, 0.4), (2, 0.9, 0.8)))
     assert play(m, "the brass lamp") == ["l1"]
     assert play(m, "go to the reading table") == ["t1"]
+
+
+@pytest.fixture(scope="module")
+def boards():
+    # four boards along the far wall; the robot at x=1 looks north, so b2 is straight ahead
+    return room(*[(f"b{i}", "whiteboard", (x, 5, 1.2), (1.2, 0.05, 1)) for i, x in
+                  ((1, -2.5), (2, 1.0), (3, 3.0), (4, -0.8))], pose=(1.0, 0.0, NORTH))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the whiteboard straight ahead", ["b2"]),
+    ("go to the one dead ahead of you", ["b2"]),
+    ("the board to the right of the one straight ahead of you", ["b3"]),
+])
+def test_straight_ahead_is_least_off_the_heading(boards, text, want):
+    assert play(boards, text) == want

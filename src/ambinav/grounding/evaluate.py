@@ -23,6 +23,7 @@ TIE_M = 0.1  # m: distances this close count as equally close
 DIRECTIONAL_MARGIN = 2.0  # m: "the plant right of the door" is the one beside it when the next is this much farther
 CENTRE_MARGIN = 0.25  # m: of footprints tied for closest, a middle this much nearer decides
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
+AHEAD_RAD = 0.26  # rad: "the ones straight ahead" are within 15 degrees of the one most ahead
 TIE_REL = 0.05  # relative: sizes this close count as equal
 ADJACENT = 0.5  # m: a gap this small is right by it, however close another one stands
 MAX_DEPTH = 12  # nested anchors deeper than people speak
@@ -601,6 +602,16 @@ class Evaluator:
             if plural:
                 return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)
+        if side == "ahead":
+            # "the one straight ahead": least off the viewer's heading, counting only what is before it
+            f = ix.viewer_frame(S)
+            if f is None:
+                self.note("I do not know which way you face")
+                return None
+            off = np.where(f[0] > 0, np.abs(np.arctan2(f[1], f[0])), np.pi)
+            if plural:
+                return S[off <= off.min() + AHEAD_RAD]
+            return _pick(S, -off, count, TIE_RAD)
         if side in ("front", "back"):
             # "the one in front": nearest the speaker (rows, not this, count from a room's board)
             d = ix.viewer_dist(S)

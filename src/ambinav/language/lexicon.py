@@ -375,6 +375,10 @@ POSITIONS = {
     "most to the left": "left", "farthest right": "right", "farthest left": "left",
     "on the far right": "right", "at the far right": "right", "to the far right": "right",
     "far right": "right", "on the very right": "right", "furthest right": "right",
+    # the one the viewer looks straight at: least off its heading
+    "straight ahead": "ahead", "straight ahead of you": "ahead", "directly ahead": "ahead",
+    "directly ahead of you": "ahead", "dead ahead": "ahead", "right ahead": "ahead", "right ahead of you": "ahead",
+    "straight in front of you": "ahead", "straight on": "ahead", "ahead of you": "ahead", "ahead": "ahead",
 }
 # "to your right", "on my left", "furthest to your right": the speaker's own side is the viewer's
 for _k, _v in list(POSITIONS.items()):

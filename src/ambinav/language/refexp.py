@@ -483,6 +483,10 @@ class _Parser:
             if c.kind == "ord" and c.order == "listing" and not c.anchors and t.value in ("left", "right", "front", "back"):
                 c.order, c.at_side = t.value, True  # "the second one on the left"
                 return
+        if t.value == "ahead" and self.anchor is not None and self.anchor.one and not self.anchor.constraints:
+            # "right of the one straight ahead of you": ahead picks that one, the anchor
+            self.anchor.constraints.append(Constraint("pos", "ahead", text=t.text))
+            return
         # viewer positions describe the target, not an anchor ("the chair at the head of the table on the left")
         c = Constraint("pos", t.value, text=t.text)
         if self.neg:
