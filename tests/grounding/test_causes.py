@@ -1194,3 +1194,9 @@ def boards():
 ])
 def test_straight_ahead_is_least_off_the_heading(boards, text, want):
     assert play(boards, text) == want
+
+
+@pytest.mark.parametrize("reply", ["No, chair 12 actually.", "no, chair12", "sorry, I meant chair 12"])
+def test_an_id_correction_names_the_one_meant(reply):
+    m = room(*[(f"chair{i}", "chair", (i * 0.8, 3, 0.45), CHAIR) for i in range(1, 14)])
+    assert play(m, "go to chair11", reply) == ["chair12"]

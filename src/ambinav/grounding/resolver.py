@@ -136,7 +136,9 @@ class MapResolver:
         rejected = list(getattr(ctx.resolutions[-1], "rejected", [])) if ctx.resolutions else []
         if correction and not first and len(keep) == 1:
             rejected = [*rejected, *keep]
-        if correction and not first:
+        if correction and not first and np_.ids:
+            pool = np.array([ix.pos[i] for i in np_.ids], int)  # "no, chair 12 actually": the one named
+        elif correction and not first:
             before = np.array([ix.pos[i] for i in (prev or []) if i in ix.pos], int)
             alt = getattr(ctx.resolutions[-1], "alternatives", None) if ctx.resolutions else None
             from_alt = bool(alt) and not np.isin([ix.pos[i] for i in alt if i in ix.pos], cur_idx).all()
