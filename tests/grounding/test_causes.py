@@ -1200,3 +1200,19 @@ def test_straight_ahead_is_least_off_the_heading(boards, text, want):
 def test_an_id_correction_names_the_one_meant(reply):
     m = room(*[(f"chair{i}", "chair", (i * 0.8, 3, 0.45), CHAIR) for i in range(1, 14)])
     assert play(m, "go to chair11", reply) == ["chair12"]
+
+
+@pytest.fixture(scope="module")
+def two_tables():
+    # a table left and one right of the robot, a red chair at each, a green chair at the right one
+    return room(("t1", "table", (-2, 4, 0.37), (1.6, 0.9, 0.75)),
+                ("t2", "table", (2, 4, 0.37), (1.6, 0.9, 0.75)),
+                ("c1", "chair", (-2, 3.2, 0.45), CHAIR, {"color": "red"}),
+                ("c2", "chair", (2, 3.2, 0.45), CHAIR, {"color": "red"}),
+                ("c3", "chair", (2, 4.8, 0.45), CHAIR, {"color": "green"}))
+
+
+@pytest.mark.parametrize("reply", ["The one at the right-hand table.", "the one at the righthand table",
+                                   "one by the right hand table please"])
+def test_a_hand_side_names_the_anchor_not_the_target(two_tables, reply):
+    assert play(two_tables, "go to the red chair", reply) == ["c2"]

@@ -445,6 +445,8 @@ def normalize(text: str) -> str:
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
     t = re.sub(r"\s+-+\s+|[\u2014\u2013]", " , ", t)  # a dash between words parts clauses as a comma does
     t = re.sub(r"-(?!\d)", " ", t)
+    # "the right-hand table": the side names the table; "right-hand side of" stays a relation
+    t = re.sub(r"\b(left|right) ?hand\b(?! ?side)", r"\1", t)
     t = _WHAT_IS.sub("the thing thats ", t)
     t = _CORNER.sub(_corner, t)
     t = _ALONG.sub(r"\1", t)
