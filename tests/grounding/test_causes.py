@@ -1216,3 +1216,11 @@ def two_tables():
                                    "one by the right hand table please"])
 def test_a_hand_side_names_the_anchor_not_the_target(two_tables, reply):
     assert play(two_tables, "go to the red chair", reply) == ["c2"]
+
+
+def test_a_thing_lying_on_a_corner_of_the_top():
+    m = room(("t1", "table", (0, 4, 0.37), (2.4, 1.0, 0.75)),
+             ("k1", "book", (0.1, 3.9, 0.77), (0.22, 0.16, 0.04)),
+             ("k2", "book", (1.0, 4.35, 0.77), (0.22, 0.16, 0.04)),
+             ("k3", "book", (-0.6, 4.1, 0.77), (0.22, 0.16, 0.04)))
+    assert play(m, "the book at the corner of the table") == ["k2"]

@@ -552,9 +552,14 @@ def edge_of(ix: MapIndex, P, A):
 
 
 def corner_of(ix: MapIndex, P, A):
+    """By a corner of an anchor's footprint: toward an end and toward a long side.
+
+    A book lying on a table's corner sits inside the top, so the side counts from a quarter of
+    a metre in (at most half the width), not from the edge itself.
+    """
     u, v, hl, hw = _along(ix, P, A)
     g = ix.gap(P, A)
-    return ((u >= hl - np.minimum(0.6, hl / 2)) & (v >= hw - 0.1) & (g <= NEAR)).any(axis=1)
+    return ((u >= hl - np.minimum(0.6, hl / 2)) & (v >= hw - np.minimum(0.25, hw / 2)) & (g <= NEAR)).any(axis=1)
 
 
 def side_of(ix: MapIndex, P, A):
