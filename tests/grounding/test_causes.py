@@ -1224,3 +1224,11 @@ def test_a_thing_lying_on_a_corner_of_the_top():
              ("k2", "book", (1.0, 4.35, 0.77), (0.22, 0.16, 0.04)),
              ("k3", "book", (-0.6, 4.1, 0.77), (0.22, 0.16, 0.04)))
     assert play(m, "the book at the corner of the table") == ["k2"]
+
+
+@pytest.mark.parametrize("text", ["I'm standing right next to you. Go to the armchair nearest to me.",
+                                  "we are right by you; the armchair closest to me please"])
+def test_the_speaker_saying_they_stand_by_the_robot_describes_no_object(text):
+    m = room(("a1", "armchair", (-2, 2, 0.4), (0.8, 0.8, 0.9)), ("a2", "armchair", (1, 1.5, 0.4), (0.8, 0.8, 0.9)),
+             ("a3", "armchair", (3, 6, 0.4), (0.8, 0.8, 0.9)))
+    assert play(m, text) == ["a2"]

@@ -435,6 +435,12 @@ def _option(m: re.Match) -> str:
     return f"the {lx.ordinal_name(n)} one" if 1 <= n <= 9 else m.group(0)
 
 
+# "I'm standing right next to you.": the speaker is where the viewer is, which the map already
+# assumes; said as a sentence of its own it describes no object
+_BY_YOU = re.compile(r"\b(?:im|i am|were|we are)\s+(?:standing\s+|sitting\s+|just\s+)?(?:right\s+)?"
+                     r"(?:next to|beside|by|with|near|behind|at)\s+(?:you|the robot)\s*(?:[.!;]|$)")
+
+
 def normalize(text: str) -> str:
     """Lower case, apostrophes dropped ("that's" -> "thats"), punctuation to spaces, commas kept.
 
@@ -443,6 +449,7 @@ def normalize(text: str) -> str:
     t = unicodedata.normalize("NFKC", text).lower()
     t = _EMOJI.sub(" ", t)
     t = t.replace("\u2019", "'").replace("'s ", " ").replace("'", "")
+    t = _BY_YOU.sub(" ", t)
     t = re.sub(r"\s+-+\s+|[\u2014\u2013]", " , ", t)  # a dash between words parts clauses as a comma does
     t = re.sub(r"-(?!\d)", " ", t)
     # "the right-hand table": the side names the table; "right-hand side of" stays a relation
