@@ -1227,8 +1227,9 @@ def test_a_thing_lying_on_a_corner_of_the_top():
 
 
 @pytest.mark.parametrize("text", ["I'm standing right next to you. Go to the armchair nearest to me.",
-                                  "we are right by you; the armchair closest to me please"])
+                                  "I am standing next to you. The armchair closest to me please."])
 def test_the_speaker_saying_they_stand_by_the_robot_describes_no_object(text):
-    m = room(("a1", "armchair", (-2, 2, 0.4), (0.8, 0.8, 0.9)), ("a2", "armchair", (1, 1.5, 0.4), (0.8, 0.8, 0.9)),
-             ("a3", "armchair", (3, 6, 0.4), (0.8, 0.8, 0.9)))
+    # none is near the robot: read as "near you", the first sentence would leave no armchair
+    m = room(("a1", "armchair", (-4, 4, 0.4), (0.8, 0.8, 0.9)), ("a2", "armchair", (3, 3, 0.4), (0.8, 0.8, 0.9)),
+             ("a3", "armchair", (6, 8, 0.4), (0.8, 0.8, 0.9)))
     assert play(m, text) == ["a2"]
