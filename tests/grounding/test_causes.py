@@ -1233,3 +1233,20 @@ def test_the_speaker_saying_they_stand_by_the_robot_describes_no_object(text):
     m = room(("a1", "armchair", (-4, 4, 0.4), (0.8, 0.8, 0.9)), ("a2", "armchair", (3, 3, 0.4), (0.8, 0.8, 0.9)),
              ("a3", "armchair", (6, 8, 0.4), (0.8, 0.8, 0.9)))
     assert play(m, text) == ["a2"]
+
+
+@pytest.fixture(scope="module")
+def shelves():
+    # three shelves against the north wall facing the robot (yaw -90 degrees: their fronts face south)
+    return room(*[(f"s{i}", "bookshelf", (x, 6, 1), (1.0, 0.4, 2), {"yaw": -NORTH}) for i, x in ((1, -3), (2, 0), (3, 3))],
+                ("st1", "stool", (0, 5.2, 0.3), (0.4, 0.4, 0.6), {"color": "red"}),
+                ("st2", "stool", (3, 5.2, 0.3), (0.4, 0.4, 0.6), {"color": "blue"}))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("go to the bookshelf that has the red stool in front of it", ["s2"]),
+    ("the shelf which has a blue stool in front of it", ["s3"]),
+    ("the bookshelf that has no stool in front of it", ["s1"]),
+])
+def test_a_thing_said_to_be_in_front_of_it(shelves, text, want):
+    assert play(shelves, text) == want

@@ -320,6 +320,9 @@ class Evaluator:
             return self.ix.bottom[S] > rel.TOUCH
         if c.anchors and c.anchors[0].place in lx.ROOM_PARTS:
             return self._room_part(c, S, lx.ROOM_PARTS[c.anchors[0].place])
+        back = _said_of_it(c)
+        if back is not None:
+            return self._has_it(c, back, S)
         A, viewer = self.anchor_set(c)
         if A is None and not viewer:
             return None
@@ -366,6 +369,23 @@ class Evaluator:
                         picked = near_side
             got = picked
         return got
+
+    def _has_it(self, c: Constraint, back: Constraint, S: np.ndarray) -> np.ndarray | None:
+        """"The shelf that has the red stool in front of it": those of S the anchor stands that way of.
+
+        ``back`` is the anchor's constraint whose 'it' is the head; the rest of the anchor's
+        constraints pick the anchor objects (the red stools).
+        """
+        a = c.anchors[0]
+        fn = rel.PREDICATES.get(back.value)
+        if fn is None:
+            return None
+        A = self.select(replace(a, constraints=[x for x in a.constraints if x is not back]), None)
+        if len(A) == 0:
+            self.note(f"I found no {a.describe().removeprefix('the ')} to use for '{c.text}'")
+            return None
+        # the relation seen from each of S in turn: is some anchor that way of it (S is a kind's few)
+        return np.array([bool(fn(self.ix, A, np.array([s])).any()) for s in S], bool)
 
     def _room_part(self, c: Constraint, S: np.ndarray, part: str) -> np.ndarray | None:
         """'On the floor' (standing on it, not on furniture), 'by the wall' (within reach of the room's
@@ -692,6 +712,17 @@ _ROOM_SIDES = {"left_of": "left", "left_side_of": "left", "right_of": "right", "
 _DIRECTIONAL = {"left_of", "right_of", "front_of", "behind", "left_side_of", "right_side_of"}
 _THIS_SPACE = {"room", "here", "office", "classroom", "cafeteria", "meeting room", "kitchen", "lab", "hall",
                "living room"}
+
+
+def _said_of_it(c: Constraint) -> Constraint | None:
+    """The anchor's constraint that points back at the head ("that has a stool in front of it"), or None."""
+    if c.value != "with" or not c.anchors:
+        return None
+    for x in c.anchors[0].constraints:
+        if x.kind == "rel" and x.anchors and x.anchors[0].pronoun and x.anchors[0].ref is None \
+                and not x.anchors[0].categories and x.value in rel.PREDICATES:
+            return x
+    return None
 
 
 def _phrase(a: NP) -> str:
