@@ -1250,3 +1250,21 @@ def shelves():
 ])
 def test_a_thing_said_to_be_in_front_of_it(shelves, text, want):
     assert play(shelves, text) == want
+
+
+@pytest.fixture(scope="module")
+def sofa_room():
+    # a sofa to the north; two chairs south of it turned north, one near, one far and a little off
+    return room(("so1", "sofa", (0, 6, 0.4), (2.0, 0.9, 0.8)),
+                ("c1", "chair", (0.1, 4.0, 0.45), CHAIR, {"front": NORTH}),
+                ("c2", "chair", (1.0, 2.0, 0.45), CHAIR, {"front": NORTH}),
+                ("c3", "chair", (-3, 2.0, 0.45), CHAIR, {"front": 0.0}))
+
+
+@pytest.mark.parametrize("text, want", [
+    ("go to the chair that faces the sofa", ["c1"]),
+    ("the chair that's facing the sofa", ["c1"]),
+    ("the chairs facing the sofa", ["c1", "c2"]),
+])
+def test_the_one_facing_it_is_also_near_it(sofa_room, text, want):
+    assert play(sofa_room, text) == want

@@ -353,6 +353,8 @@ class Evaluator:
             got = self._relatively_near(S, A, region=c.anchors[0].plural)
         elif name in ("near", "with") and self._one and not c.negated and got.sum() > 1:
             got = self._clearly_nearest(S, A, got)
+        elif name == "facing" and self._one and not c.negated and got.sum() > 1:
+            got = self._most_facing(S, A, got)
         elif name in _DIRECTIONAL and self._one and not c.negated and got.sum() > 1:
             # "the plant right of the entrance": the one beside it, not another across the room
             picked = self._clearly_nearest(S, A, got, margin=DIRECTIONAL_MARGIN)
@@ -416,6 +418,20 @@ class Evaluator:
         # chairs round a table all stand right by it (the next one within ADJACENT): ask which
         if srt[1] > ADJACENT and srt[1] >= max(srt[0] + margin, (1.5 if margin < 1 else 2.0) * srt[0]):
             return got & (d <= srt[0] + 1e-9)
+        return got
+
+    def _most_facing(self, S: np.ndarray, A: np.ndarray, got: np.ndarray) -> np.ndarray:
+        """'The chair that faces the sofa' (one): of those turned to it, the one both nearest and most
+        squarely turned, when the next is clearly farther; a chair across the room that happens to
+        point that way is not meant. Else all of them, to ask about."""
+        ix = self.ix
+        d = np.where(got, rel.distance(ix, S, A), np.inf)
+        v = ix.xy[A][None] - ix.xy[S][:, None]  # (s, a, 2)
+        off = np.abs((np.arctan2(v[..., 1], v[..., 0]) - np.nan_to_num(ix.front[S])[:, None] + np.pi)
+                     % (2 * np.pi) - np.pi).min(axis=1)
+        i, j = int(np.argmin(d)), int(np.argmin(np.where(got, off, np.inf)))
+        if i == j and np.sort(d)[1] >= d[i] + 0.3:
+            return np.arange(len(S)) == i
         return got
 
     def _relatively_near(self, S: np.ndarray, A: np.ndarray, region: bool = False) -> np.ndarray:
