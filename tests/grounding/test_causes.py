@@ -1268,3 +1268,12 @@ def sofa_room():
 ])
 def test_the_one_facing_it_is_also_near_it(sofa_room, text, want):
     assert play(sofa_room, text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("go to the red chair at the left table, no wait, at the right table", ["c2"]),
+    ("the green chair by the left table, sorry, by the right table", ["c3"]),
+    ("the red chair at the left table, no wait, the green one", ["c3"]),
+])
+def test_a_self_correction_of_the_place_keeps_the_colour(two_tables, text, want):
+    assert play(two_tables, text) == want

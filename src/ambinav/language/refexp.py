@@ -242,13 +242,20 @@ def _corrected_parse(text: str, before: str, after: str, marker: str, voc: Vocab
     if no_kind and first.np.categories:
         np_.categories, np_.noun = first.np.categories, first.np.noun
         np_.plural = np_.plural or first.np.plural
-    if no_kind and not first.np.ids and re.fullmatch(r"[\s,.;:!?\u2026\u2014-]*i\s+mean[t]?[\s,.!]*", marker, re.I):
+    # "the red chair at the left table, no wait, at the right table": a bare phrase (no "one",
+    # no kind) replaces only what it restates; the red stays
+    fragment = no_kind and not np_.pronoun and not np_.viewer \
+        and not any(t.kind in ("one", "color", "adj", "style", "pron") for t in voc.tokenize(after))
+    if no_kind and not first.np.ids and (fragment or re.fullmatch(
+            r"[\s,.;:!?\u2026\u2014-]*i\s+mean[t]?[\s,.!]*", marker, re.I)):
         kept = [c for c in first.np.constraints if not any(_restates(c, n) for n in np_.constraints)]
         if kept:
             q.retracted = replace(np_, constraints=list(np_.constraints))  # if the two together name nothing
             q.retracted_text = before.strip()
             np_.constraints = kept + np_.constraints
         q.text, q.unknown = text, first.unknown + q.unknown
+        if fragment:
+            q.self_corrected = before.strip()  # taken back all the same, and said so
         return q
     q.text, q.self_corrected = text, before.strip()
     q.unknown = first.unknown + q.unknown
