@@ -1277,3 +1277,18 @@ def test_the_one_facing_it_is_also_near_it(sofa_room, text, want):
 ])
 def test_a_self_correction_of_the_place_keeps_the_colour(two_tables, text, want):
     assert play(two_tables, text) == want
+
+
+def _long_table(pose):
+    # a 2.4 m table along x; three side chairs on its north side, one on its south side, a head chair at each end
+    return room(("t1", "table", (0, 4, 0.37), (2.4, 1.0, 0.75)),
+                *[(f"n{i}", "chair", (x, 4.85, 0.45), CHAIR) for i, x in ((1, -0.8), (2, 0.0), (3, 0.8))],
+                ("s1", "chair", (0, 3.15, 0.45), CHAIR),
+                ("h1", "chair", (-1.6, 4, 0.45), CHAIR), ("h2", "chair", (1.6, 4, 0.45), CHAIR), pose=pose)
+
+
+def test_side_chairs_not_the_head_chair():
+    # seen across the table from its right end: the far side is the north side; h1 is farther but at the head
+    assert play(_long_table((2.0, 0.0, NORTH)), "the chairs on the far side of the table") == ["n1", "n2", "n3"]
+    # seen along the table from its west end: the left side is the north side; h1 is left of the centre, at the head
+    assert play(_long_table((-5.0, 3.0, 0.0)), "one of the chairs along the left side of the table") == ["n1", "n2", "n3"]

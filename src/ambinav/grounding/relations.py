@@ -10,6 +10,8 @@ map lacks (no viewer, no facing direction).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ambinav.grounding.index import MapIndex
@@ -374,8 +376,29 @@ def right_side_of(ix: MapIndex, P, A):
 def _side_by(ix: MapIndex, P, A, sign: float):
     """Left (right) of an anchor and by it; with nothing by it, left (right) of it at all."""
     side = _side_matrix(ix, P, A, sign)
-    by = (side & _near_matrix(ix, P, A)).any(axis=1)  # left of this one and by this same one
+    by = _not_at_the_head(ix, P, A, side & _near_matrix(ix, P, A), lengthwise=True).any(axis=1)
     return by if by.any() else side.any(axis=1)
+
+
+def _not_at_the_head(ix: MapIndex, P, A, ok: np.ndarray, lengthwise: bool) -> np.ndarray:
+    """``ok (p, a)`` without what sits at an elongated anchor's ends when the side said is a long one.
+
+    "The chairs along the left side of the table", "on the far side of it": the side chairs, not the
+    head chair at its end, which also lies that way of the centre. A side is a long one when the
+    viewer looks along the table (``lengthwise``: left and right) or across it (far and near).
+    Anchors none of whose side objects qualify keep their head ones.
+    """
+    if ix.viewpoint is None or not ok.any():
+        return ok
+    u, v, hl, hw = _along(ix, P, A)
+    head = (u > hl) & (v < hw) & (hl > 1.3 * hw)  # (p, a) beyond a short end
+    axis = ix.yaw[A] + np.where(ix.size[A, 1] > ix.size[A, 0], np.pi / 2, 0.0)  # (a,) long axis
+    sight = np.arctan2(ix.xy[A, 1] - ix.viewpoint.y, ix.xy[A, 0] - ix.viewpoint.x)
+    looks_along = np.abs(np.cos(axis - sight)) > math.cos(math.radians(45))
+    long_side = looks_along if lengthwise else ~looks_along
+    keep = ok & ~head
+    use = long_side & keep.any(axis=0)  # (a,) anchors whose named side has side objects
+    return np.where(use[None], keep, ok)
 
 
 FACING_DEG = 35.0  # the anchor's centre this far off an object's front still counts as faced
@@ -608,7 +631,7 @@ def _across(ix: MapIndex, P, A, sign: float):
         raise Unsupported("there is no viewpoint, so I do not know which side of it is the far one")
     fp, _, fa = _sight_frame(ix, P, A)
     by = ix.gap(P, A) <= 2 * NEAR
-    return (by & (sign * (fp - fa[None]) > 0.1)).any(axis=1)
+    return _not_at_the_head(ix, P, A, by & (sign * (fp - fa[None]) > 0.1), lengthwise=False).any(axis=1)
 
 
 def far_side_of(ix: MapIndex, P, A):
