@@ -1292,3 +1292,21 @@ def test_side_chairs_not_the_head_chair():
     assert play(_long_table((2.0, 0.0, NORTH)), "the chairs on the far side of the table") == ["n1", "n2", "n3"]
     # seen along the table from its west end: the left side is the north side; h1 is left of the centre, at the head
     assert play(_long_table((-5.0, 3.0, 0.0)), "one of the chairs along the left side of the table") == ["n1", "n2", "n3"]
+
+
+@pytest.fixture(scope="module")
+def desks_both_sides():
+    # two desks on the robot's left (one behind-left), two on its right; a chair and a mug at each
+    desks = {"d1": (-3, 2), "d2": (-3, -1.5), "d3": (3, 2), "d4": (3, 4.5)}
+    objs = []
+    for k, (x, y) in enumerate(desks.values(), 1):
+        objs += [(f"d{k}", "desk", (x, y, 0.37), (1.4, 0.8, 0.75)),
+                 (f"c{k}", "chair", (x + (0.7 if x < 0 else -0.7), y, 0.45), CHAIR),
+                 (f"m{k}", "mug", (x, y, 0.8), (0.08, 0.08, 0.1))]
+    return room(*objs)
+
+
+def test_the_speakers_side_places_a_group_of_anchors(desks_both_sides):
+    assert play(desks_both_sides, "go to a chair at the desks on your left") == ["c1", "c2"]
+    assert play(desks_both_sides, "the desks on your left") == ["d1", "d2"]
+    assert play(desks_both_sides, "fetch me the mug", "not one of the ones on the desks to your left") == ["m3", "m4"]

@@ -10,6 +10,7 @@ no viewer) is skipped and reported, never raised: the rest of the turn still cou
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -23,6 +24,7 @@ TIE_M = 0.1  # m: distances this close count as equally close
 DIRECTIONAL_MARGIN = 2.0  # m: "the plant right of the door" is the one beside it when the next is this much farther
 CENTRE_MARGIN = 0.25  # m: of footprints tied for closest, a middle this much nearer decides
 TIE_RAD = 0.035  # rad: bearings this close count as equally far left
+OWN_SIDE_RAD = 0.17  # rad: "the ones on your left" are at least 10 degrees left of the heading
 AHEAD_RAD = 0.26  # rad: "the ones straight ahead" are within 15 degrees of the one most ahead
 TIE_REL = 0.05  # relative: sizes this close count as equal
 ADJACENT = 0.5  # m: a gap this small is right by it, however close another one stands
@@ -635,6 +637,10 @@ class Evaluator:
             v = b if side == "left" else -b
             if plural and c.count and 1 < c.count < len(S):
                 return _pick(S, v, c.count, TIE_RAD)  # "the two on the right"
+            if plural and re.search(r"\b(your|my|our)\b", c.text or "") and (v > OWN_SIDE_RAD).any():
+                # "the desks on your left": all on the speaker's own left, behind-left too, not
+                # the left half of whatever is there
+                return v > OWN_SIDE_RAD
             if plural:
                 return v > (v.max() + v.min()) / 2 + TIE_RAD
             return _pick(S, v, count, TIE_RAD)

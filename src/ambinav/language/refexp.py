@@ -490,6 +490,12 @@ class _Parser:
             if c.kind == "ord" and c.order == "listing" and not c.anchors and t.value in ("left", "right", "front", "back"):
                 c.order, c.at_side = t.value, True  # "the second one on the left"
                 return
+        prev = self.toks[i - 1] if i else None
+        if self.anchor is not None and self.anchor.plural and self.anchor.categories and prev is not None \
+                and prev.kind == "cat" and t.value in ("left", "right") and re.search(r"\b(your|my|our)\b", t.text):
+            # "a chair at the desks on your left": the speaker's side places the group of desks
+            self.anchor.constraints.append(Constraint("pos", t.value, text=t.text))
+            return
         if t.value == "ahead" and self.anchor is not None and self.anchor.one and not self.anchor.constraints:
             # "right of the one straight ahead of you": ahead picks that one, the anchor
             self.anchor.constraints.append(Constraint("pos", "ahead", text=t.text))
