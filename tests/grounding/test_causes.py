@@ -1310,3 +1310,12 @@ def test_the_speakers_side_places_a_group_of_anchors(desks_both_sides):
     assert play(desks_both_sides, "go to a chair at the desks on your left") == ["c1", "c2"]
     assert play(desks_both_sides, "the desks on your left") == ["d1", "d2"]
     assert play(desks_both_sides, "fetch me the mug", "not one of the ones on the desks to your left") == ["m3", "m4"]
+
+
+def test_by_a_small_thing_the_one_it_leans_on():
+    # a backpack against one chair's back, another chair 0.4 m off: the backpack is that first chair's
+    m = room(("bp1", "backpack", (0, 4.0, 0.22), (0.22, 0.32, 0.45), {"color": "green"}),
+             ("c1", "chair", (0, 4.45, 0.45), CHAIR), ("c2", "chair", (0, 3.2, 0.45), CHAIR),
+             ("c3", "chair", (3, 4, 0.45), CHAIR))
+    assert play(m, "go to the chair beside the green backpack") == ["c1"]
+    assert play(m, "the chairs near the backpack") == ["c1", "c2"]

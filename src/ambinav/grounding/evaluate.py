@@ -28,6 +28,8 @@ OWN_SIDE_RAD = 0.17  # rad: "the ones on your left" are at least 10 degrees left
 AHEAD_RAD = 0.26  # rad: "the ones straight ahead" are within 15 degrees of the one most ahead
 TIE_REL = 0.05  # relative: sizes this close count as equal
 ADJACENT = 0.5  # m: a gap this small is right by it, however close another one stands
+SMALL_ANCHOR_M = 0.6  # m: an anchor no longer than this (a backpack, a bin) touches one thing at most
+ADJACENT_SMALL = 0.25  # m: ADJACENT for such a small anchor
 MAX_DEPTH = 12  # nested anchors deeper than people speak
 ROW_GAP = 0.6  # m: a jump in depth from the front this large starts the next row
 FOCAL = ("whiteboard", "blackboard", "chalkboard", "board", "podium", "lectern", "stage", "screen",
@@ -417,8 +419,10 @@ class Evaluator:
         else all of those by it, to ask about. ``margin``: how much farther (m) the next must be."""
         d = rel.distance(self.ix, S, A)
         srt = np.sort(d[got])
-        # chairs round a table all stand right by it (the next one within ADJACENT): ask which
-        if srt[1] > ADJACENT and srt[1] >= max(srt[0] + margin, (1.5 if margin < 1 else 2.0) * srt[0]):
+        # chairs round a table all stand right by it (the next one within ADJACENT): ask which; by
+        # something small (a backpack against one chair) the next within ADJACENT is already apart
+        adjacent = ADJACENT if self.ix.size[A, :2].max() >= SMALL_ANCHOR_M else ADJACENT_SMALL
+        if srt[1] > adjacent and srt[1] >= max(srt[0] + margin, (1.5 if margin < 1 else 2.0) * srt[0]):
             return got & (d <= srt[0] + 1e-9)
         return got
 
