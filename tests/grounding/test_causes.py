@@ -1184,7 +1184,7 @@ def test_metal_finishes_and_tables_by_their_use():
 def boards():
     # four boards along the far wall; the robot at x=1 looks north, so b2 is straight ahead
     return room(*[(f"b{i}", "whiteboard", (x, 5, 1.2), (1.2, 0.05, 1)) for i, x in
-                  ((1, -2.5), (2, 1.0), (3, 3.0), (4, -0.8))], pose=(1.0, 0.0, NORTH))
+                  ((1, -4.5), (2, 1.0), (3, 3.0), (4, -0.8))], pose=(1.0, 0.0, NORTH))
 
 
 @pytest.mark.parametrize("text, want", [
@@ -1319,3 +1319,8 @@ def test_by_a_small_thing_the_one_it_leans_on():
              ("c3", "chair", (3, 4, 0.45), CHAIR))
     assert play(m, "go to the chair beside the green backpack") == ["c1"]
     assert play(m, "the chairs near the backpack") == ["c1", "c2"]
+
+
+@pytest.mark.parametrize("reply, want", [("No, the one to its left.", ["b4"]), ("no, the one on its right", ["b3"])])
+def test_its_side_in_a_reply_is_the_one_found_before(boards, reply, want):
+    assert play(boards, "whiteboard", "the one straight ahead", reply) == want

@@ -579,8 +579,9 @@ class _Parser:
 
     def on_rel(self, t: Token, i: int) -> None:
         head = self.head
-        if "its" in t.text.split() and self.last_anchor is not None and head.has_head:
-            # "the plant next to the door, on its left": the plant, left of the door just named
+        if "its" in t.text.split() and head.has_head and (self.last_anchor is not None or self.followup):
+            # "the plant next to the door, on its left": the plant, left of the door just named;
+            # with none named, a reply's "its" is the one found before (bound by the resolver)
             c = Constraint("rel", t.value, anchors=[NP(pronoun=True, ref=self.last_anchor)], text=t.text)
             if self.neg:
                 c.negated, self.neg = True, None
