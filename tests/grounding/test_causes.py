@@ -1324,3 +1324,10 @@ def test_by_a_small_thing_the_one_it_leans_on():
 @pytest.mark.parametrize("reply, want", [("No, the one to its left.", ["b4"]), ("no, the one on its right", ["b3"])])
 def test_its_side_in_a_reply_is_the_one_found_before(boards, reply, want):
     assert play(boards, "whiteboard", "the one straight ahead", reply) == want
+
+
+def test_in_front_of_you_is_ahead_of_the_heading():
+    # one plant far ahead, one a little way behind the robot
+    m = room(("p1", "potted plant", (2, 7, 0.5), (0.5, 0.5, 1.0)), ("p2", "potted plant", (-1, -2, 0.5), (0.5, 0.5, 1.0)))
+    assert play(m, "the plant", "the one in front of you, not the one behind") == ["p1"]
+    assert play(m, "the plant behind you") == ["p2"]

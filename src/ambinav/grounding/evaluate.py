@@ -342,6 +342,10 @@ class Evaluator:
                 return d <= 1.5
             if name == "far":
                 return d >= rel.FAR
+            if name in ("front_of", "behind"):
+                # "the one in front of you": ahead of the viewer's heading, not behind its back
+                fwd = self.ix.viewer_frame(S)[0]
+                return fwd > 0 if name == "front_of" else fwd < 0
             return None
         if name == "taken_from":  # on it, else in it, when the map tells; else by it
             for fn in ((rel.on, rel.inside) if not self.ix.flat else ()) + (rel.near,):
