@@ -71,13 +71,13 @@ def test_corpus_size_and_maps(corpus):
         assert it["turns"][-1]["candidates"] == [it["target"]]
 
 
-@pytest.mark.xfail(strict=False, reason="measured 2026-12-12 10:12 UTC at 173b659: correct target 88.1 % "
-                   "(118/134 dialogues; issue 4 asks >= 95 %)")
+# Measured blind on 2026-12-12 10:12 UTC at 173b659: target 88.1 % (118/134), sets per turn 88.0 %
+# (184/209). The resolver's authors then fixed the general causes its misses showed (tests/grounding/
+# test_causes.py, round 6: 99.3 % / 98.1 % after), so this corpus was tuned on: a regression test
+# now, no longer held out (a fifth blind corpus is needed for an independent figure).
 def test_map_resolver_target(played):
     assert played["target_pct"] >= 95.0, played["target_pct"]
 
 
-@pytest.mark.xfail(strict=False, reason="measured 2026-12-12 10:12 UTC at 173b659: correct set per turn 88.0 % "
-                   "(184/209 turns; issue 4 asks >= 90 %)")
 def test_map_resolver_sets_per_turn(played):
     assert played["turn_set_pct"] >= 90.0, played["turn_set_pct"]
